@@ -1,0 +1,3 @@
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(rodbed ${app_sources})
+target_link_libraries(rodbed PRIVATE rodbed_sim hypre::hypre CLI11::CLI11 rodbed_options)

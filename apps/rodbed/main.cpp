@@ -1,0 +1,106 @@
+// rodbed: CFD-DEM of rod-like particles in gas-fluidised beds. Command-line entry point.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <mpi.h>
+
+#include "commands.hpp"
+#include "rodbed/core/error.hpp"
+#include "rodbed/core/version.hpp"
+
+namespace {
+
+void add_common(CLI::App* sub, rodbed::app::CommonOptions& o, bool needs_case = true) {
+  auto* c = sub->add_option("case", o.case_file, "Case file (YAML), e.g. cases/small_bed.yaml");
+  if (needs_case) c->required();
+  sub->add_option("--set", o.overrides,
+                  "Override a case key, e.g. --set gas.inlet_velocity=2.0 (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  sub->add_option("--out", o.out_dir, "Output folder (default: runs/<case name>)");
+  sub->add_flag("--quiet", o.quiet, "No progress display");
+  sub->add_option("--threads", o.threads, "OpenMP threads (default: the case's, or all cores)");
+}
+
+// hypre is built on MPI; a serial run is one rank.
+struct MpiSession {
+  MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
+  ~MpiSession() { MPI_Finalize(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace rodbed::app;
+  MpiSession mpi(argc, argv);
+  CLI::App app{"rodbed: CFD-DEM simulation of rod-like (spherocylinder) particles in "
+               "gas-fluidised beds"};
+  app.set_version_flag("--version", std::string("rodbed ") + rodbed::kVersion);
+  app.require_subcommand(1);
+
+  CommonOptions common;
+  InfoOptions info;
+  RunOptions run;
+  BenchOptions bench;
+  SweepOptions sweep;
+  AnalyseOptions analyse;
+
+  auto* s_info = app.add_subcommand("info", "Print rod properties, contact times, DEM step, "
+                                            "bed pressure drop and an Ergun U_mf estimate");
+  add_common(s_info, common, false);
+  s_info->add_flag("--json", info.json, "Print as JSON");
+  s_info->add_flag("--schema", info.schema, "Print the case-file reference (Markdown)");
+
+  auto* s_pack = app.add_subcommand("pack", "Pour the rods into the bed and let them settle; "
+                                            "writes OUT/packed.h5");
+  add_common(s_pack, common);
+
+  auto* s_run = app.add_subcommand("run", "Run the coupled CFD-DEM simulation");
+  add_common(s_run, common);
+  s_run->add_option("--from", run.from, "Start (or continue) from this checkpoint");
+
+  auto* s_bench = app.add_subcommand("bench", "Time DEM steps (no gas) on a packed bed");
+  add_common(s_bench, common);
+  s_bench->add_option("--from", bench.from, "Packed state (default: pack first, not timed)");
+  s_bench->add_option("--steps", bench.steps, "DEM steps to time")->check(CLI::PositiveNumber);
+  s_bench->add_flag("--json", bench.json, "Last line: a JSON object with particle_steps_per_s");
+  s_bench->add_flag("--agitated", bench.agitated,
+                    "Give every rod a random velocity of about 1 m/s first");
+  s_bench->add_flag("--coupled", bench.coupled, "Time whole coupled steps (gas + coupling + DEM)");
+
+  auto* s_sweep = app.add_subcommand("sweep", "Run the case at several gas velocities");
+  add_common(s_sweep, common);
+  s_sweep->add_option("--velocities", sweep.velocities, "first:last:step in m/s, or a,b,c");
+  s_sweep->add_option("--jobs", sweep.jobs, "Velocities run at the same time (processes)");
+
+  auto* s_analyse = app.add_subcommand("analyse", "Analyse a run folder (CSV + PNG)");
+  s_analyse->add_option("run_dir", analyse.run_dir, "Output folder of a run")->required();
+  s_analyse->add_flag("--quiet", common.quiet, "No progress display");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : rodbed::kExitBadInput;
+  }
+  try {
+    if (*s_info) return cmd_info(common, info);
+    if (*s_pack) return cmd_pack(common);
+    if (*s_run) return cmd_run(common, run);
+    if (*s_bench) return cmd_bench(common, bench);
+    if (*s_sweep) return cmd_sweep(common, sweep);
+    if (*s_analyse) return cmd_analyse(common, analyse);
+  } catch (const rodbed::InputError& e) {
+    std::cerr << "rodbed: error: " << e.what() << "\n";
+    return rodbed::kExitBadInput;
+  } catch (const rodbed::RunError& e) {
+    std::cerr << "rodbed: run failed: " << e.what() << "\n";
+    return rodbed::kExitRunFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "rodbed: failed: " << e.what() << "\n";
+    return rodbed::kExitRunFailure;
+  }
+  return rodbed::kExitOk;
+}

@@ -1,0 +1,43 @@
+find_package(GTest REQUIRED)
+# Debian's interpreter carries the numpy/matplotlib/vtk/h5py packages the tools need.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Unit tests: one executable per subsystem folder under tests/unit/<subsystem>/.
+# Integration tests (short physical runs) live in tests/integration/ and are labelled.
+function(rodbed_test_dir dir libs label)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  string(REPLACE "/" "_" exe test_${dir})
+  add_executable(${exe} ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/support/gtest_main_mpi.cpp)
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${exe} PRIVATE ${libs} GTest::gtest hypre::hypre rodbed_options)
+  target_compile_definitions(${exe} PRIVATE RODBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            RODBED_BINARY="$<TARGET_FILE:rodbed>")
+  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+include(GoogleTest)
+rodbed_test_dir(unit/core rodbed_core unit)
+rodbed_test_dir(unit/case rodbed_case unit)
+rodbed_test_dir(unit/shape rodbed_shape unit)
+rodbed_test_dir(unit/dem rodbed_dem unit)
+rodbed_test_dir(unit/cfd rodbed_cfd unit)
+rodbed_test_dir(unit/coupling rodbed_coupling unit)
+rodbed_test_dir(unit/io rodbed_io unit)
+rodbed_test_dir(unit/analysis rodbed_analysis unit)
+rodbed_test_dir(unit/setup rodbed_setup unit)
+rodbed_test_dir(integration rodbed_sim integration)
+
+# Command-line tests: malformed case files must give exit code 2 and name the file and key.
+add_test(NAME cli.bad_cases
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_cases.py
+                 $<TARGET_FILE:rodbed> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_cases)
+add_test(NAME cli.help_version_info
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py
+                 $<TARGET_FILE:rodbed> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bad_cases cli.help_version_info PROPERTIES LABELS cli)

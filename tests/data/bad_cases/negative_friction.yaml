@@ -1,0 +1,3 @@
+# expect-key: contact.friction_particle
+contact:
+  friction_particle: -0.1

@@ -1,0 +1,4 @@
+# expect-key: coupling.drag
+coupling:
+  preset: HDF
+  drag: sanjeevi

@@ -1,0 +1,3 @@
+# expect-key: contact.restitution_normal
+contact:
+  restitution_normal: 1.2

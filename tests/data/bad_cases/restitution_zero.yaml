@@ -1,0 +1,3 @@
+# expect-key: contact.restitution_tangential
+contact:
+  restitution_tangential: 0

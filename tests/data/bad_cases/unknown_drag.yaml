@@ -1,0 +1,4 @@
+# expect-key: coupling.drag
+coupling:
+  preset: custom
+  drag: stokes

@@ -1,0 +1,3 @@
+# expect-key: gas.inlet_velocty
+gas:
+  inlet_velocty: 2.0

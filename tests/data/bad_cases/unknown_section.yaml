@@ -1,0 +1,3 @@
+# expect-key: gass
+gass:
+  density: 1.2

@@ -1,0 +1,3 @@
+# expect-key: gas.inlet_velocity
+gas:
+  inlet_velocity: fast

@@ -1,0 +1,3 @@
+# expect-key: line
+gas: [inlet_velocity: 2.0
+  cells: 3
