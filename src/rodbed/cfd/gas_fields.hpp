@@ -1,0 +1,40 @@
+// The gas state on a staggered (MAC) grid: pressure, void fraction and exchange terms at cell
+// centres; each velocity component on the faces normal to it. u has (nx+1) ny nz values,
+// v has nx (ny+1) nz, w has nx ny (nz+1); face (i, j, k) of u is the face at x = i dx.
+// This is what the coupling fills and reads, what snapshots show and what checkpoints store.
+#pragma once
+
+#include <vector>
+
+#include "rodbed/cfd/grid.hpp"
+
+namespace rodbed {
+
+struct GasFields {
+  Grid grid;
+  std::vector<double> u, v, w;       // interstitial gas velocity on faces (m/s)
+  std::vector<double> pressure;      // cell centres (Pa), includes the hydrostatic part
+  std::vector<double> voidage;       // eps at cell centres, current step
+  std::vector<double> voidage_old;   // eps at the previous gas step (for d eps / dt)
+  // Momentum exchange from the rods, per cell: the gas feels -K (u_f - u_s) + explicit,
+  // with K the implicit coefficient (kg/m^3/s), u_s the mean rod velocity of the cell, and
+  // explicit a force density (N/m^3) for the parts not written implicitly (e.g. lift).
+  std::vector<double> exchange_coefficient;
+  std::vector<Vec3> solids_velocity;
+  std::vector<Vec3> explicit_source;
+
+  explicit GasFields(const Grid& g = Grid());
+  [[nodiscard]] std::size_t u_index(int i, int j, int k) const {
+    return static_cast<std::size_t>(i + (grid.n[0] + 1) * (j + grid.n[1] * k));
+  }
+  [[nodiscard]] std::size_t v_index(int i, int j, int k) const {
+    return static_cast<std::size_t>(i + grid.n[0] * (j + (grid.n[1] + 1) * k));
+  }
+  [[nodiscard]] std::size_t w_index(int i, int j, int k) const {
+    return static_cast<std::size_t>(i + grid.n[0] * (j + grid.n[1] * k));
+  }
+  // Interstitial gas velocity at the centre of cell (i, j, k), averaged from its faces.
+  [[nodiscard]] Vec3 cell_velocity(int i, int j, int k) const;
+};
+
+}  // namespace rodbed

@@ -1,0 +1,47 @@
+// A uniform Cartesian grid over the bed's box [0, Lx] x [0, Ly] x [0, Lz], with nx x ny x nz
+// cells. Cell (i, j, k) has linear index i + nx (j + ny k).
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "rodbed/core/types.hpp"
+
+namespace rodbed {
+
+struct Grid {
+  std::array<int, 3> n{1, 1, 1};
+  Vec3 length = Vec3::Ones();
+
+  Grid() = default;
+  Grid(std::array<int, 3> cells, const Vec3& size) : n(cells), length(size) {}
+  [[nodiscard]] Vec3 spacing() const { return {length[0] / n[0], length[1] / n[1], length[2] / n[2]}; }
+  [[nodiscard]] double cell_volume() const { const Vec3 h = spacing(); return h[0] * h[1] * h[2]; }
+  [[nodiscard]] std::size_t cells() const {
+    return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
+  }
+  [[nodiscard]] std::size_t index(int i, int j, int k) const {
+    return static_cast<std::size_t>(i + n[0] * (j + n[1] * k));
+  }
+  // Cell that contains point x (clamped to the grid, so points on the boundary belong to it).
+  [[nodiscard]] std::array<int, 3> locate(const Vec3& x) const;
+  [[nodiscard]] Vec3 cell_centre(int i, int j, int k) const {
+    const Vec3 h = spacing();
+    return {(i + 0.5) * h[0], (j + 0.5) * h[1], (k + 0.5) * h[2]};
+  }
+};
+
+inline std::array<int, 3> Grid::locate(const Vec3& x) const {
+  std::array<int, 3> c{};
+  const Vec3 h = spacing();
+  for (int d = 0; d < 3; ++d) {
+    int v = static_cast<int>(x[d] / h[d]);
+    if (x[d] < 0) v = 0;
+    if (v >= n[static_cast<std::size_t>(d)]) v = n[static_cast<std::size_t>(d)] - 1;
+    if (v < 0) v = 0;
+    c[static_cast<std::size_t>(d)] = v;
+  }
+  return c;
+}
+
+}  // namespace rodbed
