@@ -16,7 +16,6 @@ int pending(const char* name) {
 int cmd_pack(const CommonOptions&) { return pending("pack"); }
 int cmd_run(const CommonOptions&, const RunOptions&) { return pending("run"); }
 int cmd_bench(const CommonOptions&, const BenchOptions&) { return pending("bench"); }
-int cmd_sweep(const CommonOptions&, const SweepOptions&) { return pending("sweep"); }
 int cmd_analyse(const CommonOptions&, const AnalyseOptions&) { return pending("analyse"); }
 
 }  // namespace rodbed::app
