@@ -1,0 +1,93 @@
+// The linear spring-dashpot contact law with Coulomb friction and rolling friction (Mahajan et
+// al. 2018 Eq. 9-11 and Table 2, signs and corrections from model-equations.md section 4).
+// Particle-particle and particle-wall contacts both call contact_force(); a wall is a body with
+// zero velocity and zero inverse inertia.
+#pragma once
+
+#include <cmath>
+
+#include "rodbed/core/types.hpp"
+#include "rodbed/dem/contact_params.hpp"
+
+namespace rodbed {
+
+// What the law needs to know about one body at the contact.
+struct ContactBody {
+  Vec3 lever = Vec3::Zero();          // r_c - r (m)
+  Vec3 axis = Vec3::UnitY();          // rod axis (world)
+  double inv_inertia_transverse = 0;  // 1 / I_xx (0 for a wall)
+  double inv_inertia_axial = 0;       // 1 / I_yy
+
+  // Inverse moment of inertia about the unit direction e: e . I^-1 e for a symmetric top.
+  [[nodiscard]] double inv_inertia_along(const Vec3& e) const {
+    const double c = e.dot(axis);
+    return inv_inertia_transverse + (inv_inertia_axial - inv_inertia_transverse) * c * c;
+  }
+};
+
+struct ContactOutput {
+  Vec3 force_i = Vec3::Zero();    // on body i; body j receives -force_i
+  Vec3 rolling_i = Vec3::Zero();  // rolling-friction torque on i
+  Vec3 rolling_j = Vec3::Zero();  // rolling-friction torque on j
+  double normal_force = 0;        // |F_n| (N)
+};
+
+// n: unit normal from i towards j; overlap > 0; v_ij: velocity of j relative to i at the contact
+// point, predicted at the end of the step; omega_ij = omega_i - omega_j; delta_t: the contact's
+// tangential spring (updated in place when UpdateHistory).
+//
+// The dashpots see the predicted end-of-step velocity corrected by the spring's change over the
+// step, v (1 - omega^2 dt^2 / 2): a Taylor step of dv/dt = -omega^2 x. This keeps the restitution
+// of a binary collision within 0.2 % at dt = t_c/20 (1.2 % without it).
+template <bool UpdateHistory>
+inline ContactOutput contact_force(const PairParams& p, bool clip_normal, const Vec3& n,
+                                   double overlap, const Vec3& v_ij, const Vec3& omega_ij,
+                                   const ContactBody& bi, const ContactBody& bj, Vec3& delta_t,
+                                   double dt) {
+  ContactOutput out;
+  // Normal: F_n,i = -k_n delta n + zeta_n v_n (Eq. 10).
+  const double vn = v_ij.dot(n);
+  const double dt2 = 0.5 * dt * dt;
+  double fn = p.k_n * overlap -
+              p.zeta_n * vn * (1.0 - p.omega2_n * dt2);  // repulsive magnitude along -n on i
+  if (clip_normal && fn < 0) fn = 0;
+  const double fn_abs = std::abs(fn);
+  out.normal_force = fn_abs;
+
+  // Tangential spring: rotate the stored displacement into the current tangent plane keeping
+  // its length, then add v_t dt (Eq. 11, model-equations.md 4).
+  const Vec3 v_t = v_ij - vn * n;
+  Vec3 d = delta_t - delta_t.dot(n) * n;
+  const double old2 = delta_t.squaredNorm();
+  const double new2 = d.squaredNorm();
+  if (new2 > 0 && new2 != old2) d *= std::sqrt(old2 / new2);
+  d += v_t * dt;
+  const Vec3 v_td = v_t * (1.0 - p.omega2_t * dt2);  // what the tangential dashpot sees
+  Vec3 ft = p.k_t * d + p.zeta_t * v_td;
+  const double ft2 = ft.squaredNorm();
+  const double limit = p.mu * fn_abs;
+  if (ft2 > limit * limit) {
+    // Coulomb cap; the spring keeps only what the cap allows (no stored excess).
+    ft *= limit / std::sqrt(ft2);
+    d = (ft - p.zeta_t * v_td) / p.k_t;
+  }
+  if constexpr (UpdateHistory) delta_t = d;
+  out.force_i = ft - fn * n;
+
+  // Rolling friction (Table 2 row 5, Wensrich & Katterfeld 2012): a constant torque against the
+  // relative rotation, scaled down so it cannot reverse omega_ij within one step.
+  const double w = omega_ij.norm();
+  if (p.mu_roll > 0 && w > 0 && fn_abs > 0) {
+    const Vec3 e = omega_ij / w;
+    const double li = bi.lever.norm();
+    const double lj = bj.lever.norm();
+    const double base = p.mu_roll * fn_abs;
+    const double dw = dt * base * (li * bi.inv_inertia_along(e) + lj * bj.inv_inertia_along(e));
+    const double scale = dw > w ? w / dw : 1.0;
+    out.rolling_i = -(scale * base * li) * e;
+    out.rolling_j = (scale * base * lj) * e;
+  }
+  return out;
+}
+
+}  // namespace rodbed

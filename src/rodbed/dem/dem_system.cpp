@@ -1,0 +1,274 @@
+#include "rodbed/dem/dem_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <omp.h>
+
+#include "rodbed/core/error.hpp"
+#include "rodbed/dem/contact_law.hpp"
+#include "rodbed/dem/rigid_body.hpp"
+#include "rodbed/dem/thread_chunks.hpp"
+#include "rodbed/shape/closest_points.hpp"
+
+namespace rodbed {
+
+namespace {
+
+Vec3 principal_moments(const RodShape& s) {
+  return {s.transverse_inertia, s.axial_inertia, s.transverse_inertia};  // body axis = y
+}
+
+}  // namespace
+
+DemSystem::DemSystem(const Case& c)
+    : walls_(make_walls(c)), gravity_(c.gravity), skin_(c.neighbour.skin) {
+  for (const auto& p : c.particles)
+    ps_.shapes.push_back(RodShape::make(p.name, p.diameter, p.length, p.density));
+  params_ = make_contact_params(c.contact, ps_.shapes);
+  set_threads(c.threads);
+}
+
+void DemSystem::set_threads(int n) {
+  threads_ = n > 0 ? n : omp_get_max_threads();
+  thread_force_.resize(static_cast<std::size_t>(threads_));
+  thread_torque_.resize(static_cast<std::size_t>(threads_));
+  thread_stats_.resize(static_cast<std::size_t>(threads_));
+}
+
+void DemSystem::rebuild_neighbours() {
+  const auto carry = list_.records();
+  list_.build(ps_, walls_, skin_, threads_, carry);
+}
+
+void DemSystem::ensure_list() {
+  if (!list_.built_for(ps_) || list_.needs_rebuild(ps_, threads_)) rebuild_neighbours();
+}
+
+void DemSystem::import_contacts(const std::vector<ContactRecord>& records) {
+  list_.build(ps_, walls_, skin_, threads_, records);
+}
+
+std::vector<ContactRecord> DemSystem::export_contacts() const {
+  return list_.records();
+}
+
+template <bool UpdateHistory>
+void DemSystem::compute_forces(double dt) {
+  const std::size_t n = ps_.size();
+  const bool clip = params_.clip_normal_force;
+  const std::size_t ns = params_.n_shapes;
+#pragma omp parallel num_threads(threads_)
+  {
+    const int t = omp_get_thread_num();
+    auto& F = thread_force_[static_cast<std::size_t>(t)];
+    auto& T = thread_torque_[static_cast<std::size_t>(t)];
+    F.assign(n, Vec3::Zero());
+    T.assign(n, Vec3::Zero());
+    ThreadStats st;
+#pragma omp barrier
+    const Chunk ch = thread_chunk(n, t, threads_);
+    for (std::size_t i = ch.begin; i < ch.end; ++i) {
+      const std::int32_t shi = ps_.shape[i];
+      const RodShape& si = ps_.shapes[shi];
+      const Vec3& ri = ps_.position[i];
+      const Vec3& pi = ps_.axis[i];
+      const Vec3& vi = ps_.velocity[i];
+      const Vec3& wi = ps_.omega[i];
+      ContactBody bi;
+      bi.axis = pi;
+      bi.inv_inertia_transverse = 1.0 / si.transverse_inertia;
+      bi.inv_inertia_axial = 1.0 / si.axial_inertia;
+      for (std::uint32_t k = list_.begin[i]; k < list_.begin[i + 1]; ++k) {
+        const std::uint32_t j = list_.partner[k];
+        const std::int32_t shj = ps_.shape[j];
+        const RodShape& sj = ps_.shapes[shj];
+        const Vec3 rij = ps_.position[j] - ri;
+        const Vec3& pj = ps_.axis[j];
+        double ti, tj;
+        closest_shaft_parameters(rij, pi, si.half_shaft(), pj, sj.half_shaft(), ti, tj);
+        const Vec3 d = rij + tj * pj - ti * pi;  // s_j - s_i
+        const double dist2 = d.squaredNorm();
+        const double rsum = si.radius + sj.radius;
+        if (dist2 >= rsum * rsum) {
+          if constexpr (UpdateHistory) {
+            list_.history[k].setZero();
+            list_.touching[k] = 0;
+          }
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        const double overlap = rsum - dist;
+        Vec3 nrm;
+        if (dist > 1e-12 * rsum) {
+          nrm = d / dist;
+        } else {  // shafts intersect: any normal to both axes (model-equations.md 3)
+          nrm = pi.cross(pj);
+          if (nrm.squaredNorm() < 1e-20) nrm = pi.unitOrthogonal();
+          nrm.normalize();
+        }
+        const Vec3 si_pt = ri + ti * pi;
+        const Vec3 rc = si_pt + (si.radius - 0.5 * overlap) * nrm;
+        bi.lever = rc - ri;
+        ContactBody bj;
+        bj.lever = rc - ps_.position[j];
+        bj.axis = pj;
+        bj.inv_inertia_transverse = 1.0 / sj.transverse_inertia;
+        bj.inv_inertia_axial = 1.0 / sj.axial_inertia;
+        const Vec3& wj = ps_.omega[j];
+        const Vec3 vij = ps_.velocity[j] + wj.cross(bj.lever) - vi - wi.cross(bi.lever);
+        const PairParams& pp = params_.pair[static_cast<std::size_t>(shi) * ns + shj];
+        const ContactOutput out = contact_force<UpdateHistory>(pp, clip, nrm, overlap, vij, wi - wj,
+                                                               bi, bj, list_.history[k], dt);
+        if constexpr (UpdateHistory) list_.touching[k] = 1;
+        F[i] += out.force_i;
+        F[j] -= out.force_i;
+        T[i] += bi.lever.cross(out.force_i) + out.rolling_i;
+        T[j] += out.rolling_j - bj.lever.cross(out.force_i);
+        ++st.contacts_particle;
+        st.max_overlap = std::max(st.max_overlap, overlap);
+        st.max_overlap_fraction =
+            std::max(st.max_overlap_fraction, overlap / (2.0 * std::min(si.radius, sj.radius)));
+      }
+      // Walls: each cap centre is its own contact (model-equations.md 3).
+      const double h = si.half_shaft();
+      const ContactBody wall_body;  // static, infinitely heavy
+      for (std::uint32_t k = list_.wall_begin[i]; k < list_.wall_begin[i + 1]; ++k) {
+        const Wall& w = walls_[list_.wall[k]];
+        const Vec3 caps[2] = {ri - h * pi, ri + h * pi};
+        double ov[2];
+        for (int e = 0; e < 2; ++e) ov[e] = si.radius - (caps[e] - w.point).dot(w.normal);
+        const int n_caps = (h > 0) ? 2 : 1;  // a sphere has one centre
+        const bool flat = n_caps == 2 && ov[0] > 0 && ov[1] > 0;
+        const PairParams& pw = flat ? params_.wall_flat[shi] : params_.wall[shi];
+        for (int e = 0; e < 2; ++e) {
+          Vec3& hist = list_.wall_history[2 * k + e];
+          if (e >= n_caps || ov[e] <= 0) {
+            if constexpr (UpdateHistory) {
+              hist.setZero();
+              list_.wall_touching[2 * k + e] = 0;
+            }
+            continue;
+          }
+          const Vec3 rc = caps[e] - si.radius * w.normal;
+          bi.lever = rc - ri;
+          const Vec3 vij = -(vi + wi.cross(bi.lever));
+          const ContactOutput out = contact_force<UpdateHistory>(pw, clip, -w.normal, ov[e], vij,
+                                                                 wi, bi, wall_body, hist, dt);
+          if constexpr (UpdateHistory) list_.wall_touching[2 * k + e] = 1;
+          F[i] += out.force_i;
+          T[i] += bi.lever.cross(out.force_i) + out.rolling_i;
+          ++st.contacts_wall;
+          st.max_overlap = std::max(st.max_overlap, ov[e]);
+          st.max_overlap_fraction = std::max(st.max_overlap_fraction, ov[e] / (2.0 * si.radius));
+        }
+      }
+    }
+    thread_stats_[static_cast<std::size_t>(t)] = st;
+#pragma omp barrier
+    // Ordered reduction over the thread buffers: the same sum for the same thread count.
+    const Chunk rc = thread_chunk(n, t, threads_);
+    for (std::size_t i = rc.begin; i < rc.end; ++i) {
+      const RodShape& s = ps_.shapes[ps_.shape[i]];
+      Vec3 f = s.mass * gravity_ + ps_.fluid_force[i];
+      Vec3 tq = ps_.fluid_torque[i];
+      for (int b = 0; b < threads_; ++b) {
+        f += thread_force_[static_cast<std::size_t>(b)][i];
+        tq += thread_torque_[static_cast<std::size_t>(b)][i];
+      }
+      ps_.force[i] = f;
+      ps_.torque[i] = tq;
+    }
+  }
+  if constexpr (UpdateHistory) {
+    ThreadStats all;
+    for (const auto& st : thread_stats_) {
+      all.contacts_particle += st.contacts_particle;
+      all.contacts_wall += st.contacts_wall;
+      all.max_overlap = std::max(all.max_overlap, st.max_overlap);
+      all.max_overlap_fraction = std::max(all.max_overlap_fraction, st.max_overlap_fraction);
+    }
+    last_.contacts_particle = all.contacts_particle;
+    last_.contacts_wall = all.contacts_wall;
+    last_.max_overlap = all.max_overlap;
+    last_.max_overlap_fraction = all.max_overlap_fraction;
+  }
+}
+
+void DemSystem::step(double dt) {
+  const std::size_t n = ps_.size();
+  const std::size_t n_owned = std::min(ps_.n_owned, n);
+  ensure_list();
+  // The first step of a run evaluates the initial forces (later steps reuse those of the
+  // previous step, stored in particles().force/torque).
+  if (step_count_ == 0) compute_forces<false>(dt);
+
+  v_half_.resize(n);
+  l_half_.resize(n);
+  const double half = 0.5 * dt;
+  // First half kick and drift; predict v, omega at t + dt for the velocity-dependent forces.
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    const RodShape& s = ps_.shapes[ps_.shape[i]];
+    const Vec3 inertia = principal_moments(s);
+    const Vec3 a = ps_.force[i] / s.mass;
+    const Vec3 vh = ps_.velocity[i] + half * a;
+    ps_.position[i] += dt * vh;
+    Quat q = ps_.orientation[i];
+    Vec3 lb =
+        inertia.cwiseProduct(q.conjugate() * ps_.omega[i]) + half * (q.conjugate() * ps_.torque[i]);
+    free_rotation(q, lb, inertia, dt);
+    q.normalize();
+    ps_.orientation[i] = q;
+    ps_.axis[i] = q * Vec3::UnitY();
+    v_half_[i] = vh;
+    l_half_[i] = lb;
+    ps_.velocity[i] = vh + half * a;
+    const Vec3 lp = lb + half * (q.conjugate() * ps_.torque[i]);
+    ps_.omega[i] = q * lp.cwiseQuotient(inertia);
+  }
+  if (list_.needs_rebuild(ps_, threads_)) rebuild_neighbours();
+  compute_forces<true>(dt);
+  // Second half kick with the new forces.
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    const RodShape& s = ps_.shapes[ps_.shape[i]];
+    const Vec3 inertia = principal_moments(s);
+    ps_.velocity[i] = v_half_[i] + half * ps_.force[i] / s.mass;
+    const Quat& q = ps_.orientation[i];
+    const Vec3 lb = l_half_[i] + half * (q.conjugate() * ps_.torque[i]);
+    ps_.omega[i] = q * lb.cwiseQuotient(inertia);
+  }
+  time_ += dt;
+  ++step_count_;
+}
+
+DemStats DemSystem::stats() const {
+  DemStats s = last_;
+  s.kinetic_translational = 0;
+  s.kinetic_rotational = 0;
+  const std::size_t n_owned = std::min(ps_.n_owned, ps_.size());
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    const RodShape& sh = ps_.shapes[ps_.shape[i]];
+    s.kinetic_translational += 0.5 * sh.mass * ps_.velocity[i].squaredNorm();
+    const Vec3 wb = ps_.orientation[i].conjugate() * ps_.omega[i];
+    s.kinetic_rotational += 0.5 * wb.dot(principal_moments(sh).cwiseProduct(wb));
+  }
+  return s;
+}
+
+std::vector<int> DemSystem::coordination_numbers() const {
+  const std::size_t n_owned = std::min(ps_.n_owned, ps_.size());
+  std::vector<int> cn(n_owned, 0);
+  if (!list_.built_for(ps_)) return cn;
+  for (std::size_t i = 0; i < ps_.size(); ++i)
+    for (std::uint32_t k = list_.begin[i]; k < list_.begin[i + 1]; ++k) {
+      if (!list_.touching[k]) continue;
+      const std::uint32_t j = list_.partner[k];
+      if (i < n_owned) ++cn[i];
+      if (j < n_owned) ++cn[j];
+    }
+  return cn;
+}
+
+}  // namespace rodbed

@@ -1,0 +1,93 @@
+// The DEM engine: rods (spherocylinders) with linear spring-dashpot contacts, Coulomb and rolling
+// friction, plane walls, a Verlet neighbour list and a second-order integrator (velocity Verlet
+// for translation, a symplectic splitting of Euler's equations for rotation).
+//
+// State that determines the future of a run is all visible: the ParticleStore arrays (including
+// force and torque of the last step, used by the first half kick), the contact records, time and
+// step count. The neighbour list (and the positions at its build) is the only other state; it is
+// rebuilt from the current positions by rebuild_neighbours(), so calling rebuild_neighbours()
+// at the same point of two runs makes them continue identically. At step_count() == 0 the first
+// step computes the forces of the initial state itself instead of trusting `force`.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "rodbed/case/case.hpp"
+#include "rodbed/dem/contact_params.hpp"
+#include "rodbed/dem/contact_record.hpp"
+#include "rodbed/dem/neighbour_list.hpp"
+#include "rodbed/dem/particles.hpp"
+#include "rodbed/dem/walls.hpp"
+
+namespace rodbed {
+
+struct DemStats {
+  std::size_t contacts_particle = 0, contacts_wall = 0;
+  double max_overlap = 0;                                    // m
+  double max_overlap_fraction = 0;                           // of the smaller diameter
+  double kinetic_translational = 0, kinetic_rotational = 0;  // J
+};
+
+class DemSystem {
+ public:
+  // Shapes from c.particles (RodShape::make), walls, contact parameters, gravity, skin, threads.
+  explicit DemSystem(const Case& c);
+
+  ParticleStore& particles() { return ps_; }
+  [[nodiscard]] const ParticleStore& particles() const { return ps_; }
+  [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
+  [[nodiscard]] const ContactParams& contact_params() const { return params_; }
+
+  // One DEM step: gravity + fluid_force/fluid_torque (held fixed) + contacts, then integrate.
+  void step(double dt);
+
+  [[nodiscard]] double time() const { return time_; }
+  void set_time(double t) { time_ = t; }
+  [[nodiscard]] long long step_count() const { return step_count_; }
+  void set_step_count(long long n) { step_count_ = n; }
+
+  [[nodiscard]] DemStats stats() const;  // of the last step
+  // Per owned rod: number of particle contacts with overlap > 0 at the last step.
+  [[nodiscard]] std::vector<int> coordination_numbers() const;
+  [[nodiscard]] std::vector<ContactRecord> export_contacts() const;
+  void import_contacts(const std::vector<ContactRecord>& records);
+  // Rebuild the neighbour list now from the current positions (after rods were added or moved,
+  // before checkpoints and after restarts). History is carried over.
+  void rebuild_neighbours();
+
+  [[nodiscard]] int threads() const { return threads_; }
+  void set_threads(int n);
+  [[nodiscard]] std::size_t neighbour_builds() const { return list_.builds(); }
+  [[nodiscard]] std::size_t pair_list_size() const { return list_.partner.size(); }
+  [[nodiscard]] const Vec3& gravity() const { return gravity_; }
+  void set_gravity(const Vec3& g) { gravity_ = g; }
+
+ private:
+  template <bool UpdateHistory>
+  void compute_forces(double dt);
+  void ensure_list();
+
+  ParticleStore ps_;
+  std::vector<Wall> walls_;
+  ContactParams params_;
+  NeighbourList list_;
+  Vec3 gravity_;
+  double skin_ = 0;
+  int threads_ = 1;
+  double time_ = 0;
+  long long step_count_ = 0;
+
+  // Per-step scratch (fully rewritten every step; carries nothing between steps).
+  std::vector<Vec3> v_half_, l_half_;  // half-step velocity, body-frame angular momentum
+  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  struct ThreadStats {
+    std::size_t contacts_particle = 0, contacts_wall = 0;
+    double max_overlap = 0, max_overlap_fraction = 0;
+  };
+  std::vector<ThreadStats> thread_stats_;
+  DemStats last_;
+};
+
+}  // namespace rodbed

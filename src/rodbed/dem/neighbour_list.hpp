@@ -1,0 +1,55 @@
+// Verlet pair list of rods with a skin, built from a cell list, plus the per-rod list of walls
+// in reach. Contact history (the tangential springs) is stored alongside the lists so the
+// contact loop never looks anything up; at a rebuild it is carried over by global-ID pair.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rodbed/core/types.hpp"
+#include "rodbed/dem/contact_record.hpp"
+#include "rodbed/dem/particles.hpp"
+#include "rodbed/dem/walls.hpp"
+
+namespace rodbed {
+
+class NeighbourList {
+ public:
+  // Rebuilds the lists for the rods in `ps`: pairs whose shaft distance is below R_i + R_j +
+  // skin, walls within R + skin of a cap centre. History is taken from `carry` (records keyed by
+  // global IDs); records without a pair in the new list are dropped.
+  void build(const ParticleStore& ps, const std::vector<Wall>& walls, double skin, int threads,
+             const std::vector<ContactRecord>& carry);
+  // The current history as records (only springs that are non-zero or in contact).
+  [[nodiscard]] std::vector<ContactRecord> records() const;
+  // True when a cap centre moved by more than skin/2 since the build (then a contact could be
+  // missed: a shaft point moves no more than its caps, so a gap changes by at most skin).
+  [[nodiscard]] bool needs_rebuild(const ParticleStore& ps, int threads) const;
+  [[nodiscard]] bool built_for(const ParticleStore& ps) const {
+    return built_ && ps.size() == built_ids_.size();
+  }
+  void invalidate() { built_ = false; }
+
+  // Pair list in CSR form: partners of rod i are partner[begin[i] .. begin[i+1]), all j > i.
+  std::vector<std::uint32_t> begin;
+  std::vector<std::uint32_t> partner;
+  std::vector<Vec3> history;           // delta_t of j relative to i, per pair
+  std::vector<std::uint8_t> touching;  // overlap > 0 at the last step
+  // Wall list in CSR form: walls in reach of rod i are wall[wall_begin[i] .. wall_begin[i+1]);
+  // two history slots per entry (cap at -L/2, cap at +L/2).
+  std::vector<std::uint32_t> wall_begin;
+  std::vector<std::uint32_t> wall;
+  std::vector<Vec3> wall_history;
+  std::vector<std::uint8_t> wall_touching;
+
+  [[nodiscard]] std::size_t builds() const { return builds_; }
+
+ private:
+  bool built_ = false;
+  double skin_ = 0;
+  std::size_t builds_ = 0;
+  std::vector<std::int64_t> built_ids_;     // global IDs at the build (maps history to records)
+  std::vector<Vec3> cap_minus_, cap_plus_;  // cap centres at the build
+};
+
+}  // namespace rodbed

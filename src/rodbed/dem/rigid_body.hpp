@@ -1,0 +1,56 @@
+// Time integration of a free rigid body: a symplectic splitting of the free rotor into exact
+// rotations about the body axes (Dullweber, Leimkuhler & McLachlan 1997), second order, unit
+// quaternion preserved, |L| conserved exactly.
+#pragma once
+
+#include <cmath>
+
+#include "rodbed/core/types.hpp"
+
+namespace rodbed {
+
+// sin and cos of x; a Taylor series for the small angles of a DEM step, the library otherwise.
+inline void sin_cos(double x, double& s, double& c) {
+  if (std::abs(x) < 0.03) {
+    const double x2 = x * x;
+    // errors below x^11/11! and x^10/10!, i.e. < 1e-22 for |x| < 0.03
+    s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
+    c = 1.0 -
+        x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0 * (1.0 - x2 / 90.0))));
+  } else {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
+}
+
+// Free rotation over h about body axis k (0 = x, 1 = y, 2 = z): the body turns by
+// phi = L_k h / I_k about its own axis k, so q <- q (cos phi/2, sin phi/2 e_k) and the body-frame
+// angular momentum turns by -phi about e_k.
+inline void rotate_about_body_axis(int k, double h, Quat& q, Vec3& L, const Vec3& inertia) {
+  const double half = 0.5 * h * L[k] / inertia[k];
+  double s, c;
+  sin_cos(half, s, c);
+  Quat dq(c, 0, 0, 0);
+  dq.vec()[k] = s;
+  q = q * dq;
+  const double cp = c * c - s * s;  // cos phi
+  const double sp = 2.0 * s * c;    // sin phi
+  const int a = (k + 1) % 3;
+  const int b = (k + 2) % 3;
+  const double la = L[a];
+  const double lb = L[b];
+  L[a] = cp * la + sp * lb;
+  L[b] = -sp * la + cp * lb;
+}
+
+// Torque-free motion over dt: X(dt/2) Y(dt/2) Z(dt) Y(dt/2) X(dt/2). L is the body-frame angular
+// momentum, inertia the principal moments (body x, y, z).
+inline void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
+  rotate_about_body_axis(0, 0.5 * dt, q, L, inertia);
+  rotate_about_body_axis(1, 0.5 * dt, q, L, inertia);
+  rotate_about_body_axis(2, dt, q, L, inertia);
+  rotate_about_body_axis(1, 0.5 * dt, q, L, inertia);
+  rotate_about_body_axis(0, 0.5 * dt, q, L, inertia);
+}
+
+}  // namespace rodbed
