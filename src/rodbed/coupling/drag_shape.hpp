@@ -1,0 +1,43 @@
+// The shape quantities the drag, lift and torque correlations need, computed once per rod
+// species (model-equations.md sections 0-1). Every correlation is referred to the
+// volume-equivalent sphere: length d_e, area A_e = pi d_e^2 / 4.
+#pragma once
+
+#include "rodbed/core/constants.hpp"
+#include "rodbed/shape/spherocylinder.hpp"
+
+namespace rodbed {
+
+struct DragShape {
+  double diameter = 0;             // d_p (m)
+  double shaft_length = 0;         // L = L_p - d_p (m)
+  double volume = 0;               // V_p (m^3)
+  double surface_area = 0;         // A_p (m^2)
+  double equivalent_diameter = 0;  // d_e (m)
+  double equivalent_area = 0;      // A_e = pi d_e^2 / 4 (m^2)
+  double sphericity = 0;           // phi = pi d_e^2 / A_p
+
+  static DragShape of(const Spherocylinder& s) {
+    DragShape d;
+    d.diameter = s.diameter();
+    d.shaft_length = s.shaft_length;
+    d.volume = s.volume();
+    d.surface_area = s.surface_area();
+    d.equivalent_diameter = s.equivalent_diameter();
+    d.equivalent_area = 0.25 * kPi * d.equivalent_diameter * d.equivalent_diameter;
+    d.sphericity = s.sphericity();
+    // (-ln phi)^0.2 in Hoelzer-Sommerfeld has an infinite slope at phi = 1: a sphere whose
+    // computed phi is 1 - 1e-16 would get a Newton term 0.08 % off. Snap round-off to 1.
+    if (d.sphericity > 1.0 - 1e-12) d.sphericity = 1.0;
+    return d;
+  }
+  static DragShape of_rod(double radius, double shaft_length) {
+    return of(Spherocylinder{radius, shaft_length});
+  }
+};
+
+// Which logarithm a correlation's exponent uses (the seed prints ln where the originals may
+// mean log10; both are selectable).
+enum class LogBase { ln, log10 };
+
+}  // namespace rodbed
