@@ -1,0 +1,35 @@
+// Everything the gas solver needs, taken from a case (gas.*, domain.size, gravity) so that the
+// solver itself does not depend on the case file layout and tests can set it up directly.
+#pragma once
+
+#include <array>
+
+#include "rodbed/case/case.hpp"
+#include "rodbed/core/types.hpp"
+
+namespace rodbed {
+
+enum class WallCondition { no_slip, free_slip };
+
+struct GasSettings {
+  double density = 1.2;         // rho_f (kg/m^3)
+  double viscosity = 1.568e-5;  // mu_f (Pa s)
+  double inlet_velocity = 2.0;  // superficial U0 = eps u_z at the bottom (m/s)
+  std::array<int, 3> cells{12, 3, 120};
+  Vec3 domain = Vec3(0.1, 0.014, 1.0);  // box [0, Lx] x [0, Ly] x [0, Lz] (m)
+  WallCondition wall_condition = WallCondition::no_slip;
+  double outlet_pressure = 0.0;  // Pa, fixed at the top plane z = Lz
+  int pressure_corrections = 2;  // PISO corrector steps
+  bool gravity_on = true;        // eps rho_f g in the momentum equation
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  double solver_tolerance = 1e-10;  // relative residual of the pressure solve
+  int solver_max_iterations = 500;
+  // The momentum predictor is solved by symmetric Gauss-Seidel sweeps; the system is strongly
+  // diagonally dominant at the gas steps used here, so a few sweeps suffice.
+  double momentum_tolerance = 1e-9;  // relative residual
+  int momentum_max_sweeps = 200;
+
+  static GasSettings from_case(const Case& c);
+};
+
+}  // namespace rodbed

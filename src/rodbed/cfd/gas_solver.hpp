@@ -1,0 +1,90 @@
+// Volume-averaged incompressible gas flow, Model A (Mahajan 2018, Eq. 18-19), advanced with
+// PISO on the uniform staggered grid of GasFields:
+//   d(eps)/dt + div(eps u) = 0
+//   rho eps (du/dt + u.grad u) = -eps grad p + div(eps tau) + eps rho g - K (u - u_s) + f_expl
+// (the momentum equation in its non-conservative form, i.e. Eq. 19 minus u times Eq. 18).
+// Boundaries: inlet at z = 0 with the superficial velocity U0 imposed as a face flux; walls at
+// x = 0, Lx, y = 0, Ly (no slip or free slip); outlet at z = Lz with fixed pressure.
+// The discretisation is described in docs/gas-solver.md.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "rodbed/cfd/gas_fields.hpp"
+#include "rodbed/cfd/gas_settings.hpp"
+#include "rodbed/cfd/pressure_solver.hpp"
+
+namespace rodbed {
+
+struct GasStepReport {
+  int pressure_iterations = 0;   // hypre iterations of the last pressure correction
+  double pressure_residual = 0;  // its final relative residual
+  double continuity_error = 0;   // max |net mass imbalance| of a cell / max cell throughput
+  double max_cfl = 0;            // max over cells of dt (|u|/dx + |v|/dy + |w|/dz)
+  int momentum_sweeps = 0;       // Gauss-Seidel sweeps of the predictor (largest component)
+  double momentum_residual = 0;  // its final relative residual
+};
+
+class GasSolver {
+ public:
+  explicit GasSolver(const GasSettings& s);
+  ~GasSolver();
+  GasSolver(const GasSolver&) = delete;
+  GasSolver& operator=(const GasSolver&) = delete;
+
+  GasFields& fields() { return fields_; }
+  [[nodiscard]] const GasFields& fields() const { return fields_; }
+  [[nodiscard]] const GasSettings& settings() const { return settings_; }
+
+  // Uniform vertical velocity U0/eps on every z face and the hydrostatic pressure of the gas.
+  void initialise_hydrostatic();
+  // One gas step of length dt with the current voidage, voidage_old and exchange terms.
+  // Afterwards the caller copies voidage to voidage_old.
+  void step(double dt);
+  [[nodiscard]] const GasStepReport& last_report() const { return report_; }
+
+  // Mean pressure of the first cell row above the inlet minus the outlet pressure, minus the
+  // gas hydrostatic head between those planes when gravity acts on the gas (Pa).
+  [[nodiscard]] double pressure_drop() const;
+
+  // Interstitial gas velocity, trilinear from the staggered components (walls included).
+  [[nodiscard]] Vec3 velocity_at(const Vec3& x) const;
+  // Trilinear from the cell-centred pressure gradient (Pa/m).
+  [[nodiscard]] Vec3 pressure_gradient_at(const Vec3& x) const;
+  // Trilinear from the cell-centred void fraction.
+  [[nodiscard]] double voidage_at(const Vec3& x) const;
+
+  // Void fraction on a face of component d (arithmetic mean of the two cells; the adjacent
+  // cell on a boundary face). The same value enters the fluxes and the momentum equation.
+  [[nodiscard]] double face_voidage(int d, int i, int j, int k) const;
+  // Volume flux eps u A through face (i, j, k) of component d (m^3/s), positive along +d.
+  [[nodiscard]] double face_volume_flux(int d, int i, int j, int k) const;
+  // Cell-centred pressure gradient (Pa/m) of cell (i, j, k).
+  [[nodiscard]] Vec3 cell_pressure_gradient(int i, int j, int k) const;
+
+ private:
+  struct Momentum;  // coefficients of the momentum equations of the three components
+
+  void assemble_momentum(double dt);
+  void solve_predictor();
+  void correct_pressure(double dt);
+  void update_report(double dt);
+  [[nodiscard]] double face_pressure_difference(int d, int i, int j, int k) const;
+  // The part of div(eps tau) not in the implicit Laplacian, per unit volume, from the current
+  // velocities: div(eps mu (grad u)^T) - grad(2/3 eps mu div u), component d at face f.
+  [[nodiscard]] double explicit_stress(int d, const std::array<int, 3>& f) const;
+  void update_fluxes();
+  void update_normal_stress();  // eps mu (du_d/dx_d - 2/3 div u) per cell, for explicit_stress
+
+  GasSettings settings_;
+  GasFields fields_;
+  Vec3 h_;
+  PressureSolver pressure_solver_;
+  std::unique_ptr<Momentum> momentum_;
+  GasStepReport report_;
+  std::array<std::vector<double>, 3> normal_stress_;
+};
+
+}  // namespace rodbed

@@ -1,0 +1,121 @@
+#include "rodbed/cfd/pressure_solver.hpp"
+
+#include <HYPRE_struct_ls.h>
+#include <mpi.h>
+
+#include <fmt/format.h>
+
+#include "rodbed/core/error.hpp"
+
+namespace rodbed {
+
+// The grid, stencil, matrix and vectors live as long as the solver; the Krylov solver and its
+// multigrid preconditioner are set up again for every solve because the coefficients change.
+struct PressureSolver::Hypre {
+  HYPRE_StructGrid grid = nullptr;
+  HYPRE_StructStencil stencil = nullptr;
+  HYPRE_StructMatrix matrix = nullptr;
+  HYPRE_StructVector b = nullptr;
+  HYPRE_StructVector x = nullptr;
+  std::array<HYPRE_Int, 3> lower{0, 0, 0};
+  std::array<HYPRE_Int, 3> upper{0, 0, 0};
+};
+
+namespace {
+// Stencil entry 0 is the centre, 1..6 the neighbours -x, +x, -y, +y, -z, +z.
+constexpr std::array<std::array<HYPRE_Int, 3>, 7> kOffsets{
+    {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
+}  // namespace
+
+PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations)
+    : cells_(cells),
+      tolerance_(tolerance),
+      max_iterations_(max_iterations),
+      hypre_(std::make_unique<Hypre>()) {
+  // Each rank solves the whole (small) gas grid on its own.
+  const MPI_Comm comm = MPI_COMM_SELF;
+  auto& h = *hypre_;
+  for (int d = 0; d < 3; ++d)
+    h.upper[static_cast<std::size_t>(d)] = cells[static_cast<std::size_t>(d)] - 1;
+  HYPRE_StructGridCreate(comm, 3, &h.grid);
+  HYPRE_StructGridSetExtents(h.grid, h.lower.data(), h.upper.data());
+  HYPRE_StructGridAssemble(h.grid);
+  HYPRE_StructStencilCreate(3, 7, &h.stencil);
+  for (HYPRE_Int e = 0; e < 7; ++e) {
+    auto offset = kOffsets[static_cast<std::size_t>(e)];
+    HYPRE_StructStencilSetElement(h.stencil, e, offset.data());
+  }
+  HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix);
+  HYPRE_StructMatrixInitialize(h.matrix);
+  HYPRE_StructVectorCreate(comm, h.grid, &h.b);
+  HYPRE_StructVectorInitialize(h.b);
+  HYPRE_StructVectorCreate(comm, h.grid, &h.x);
+  HYPRE_StructVectorInitialize(h.x);
+}
+
+PressureSolver::~PressureSolver() {
+  auto& h = *hypre_;
+  HYPRE_StructVectorDestroy(h.x);
+  HYPRE_StructVectorDestroy(h.b);
+  HYPRE_StructMatrixDestroy(h.matrix);
+  HYPRE_StructStencilDestroy(h.stencil);
+  HYPRE_StructGridDestroy(h.grid);
+}
+
+PressureSolveResult PressureSolver::solve(const System& system, std::vector<double>& x) {
+  auto& h = *hypre_;
+  const std::size_t n = system.diag.size();
+  std::vector<double> values(7 * n);
+  for (std::size_t c = 0; c < n; ++c) {
+    values[7 * c] = system.diag[c];
+    for (std::size_t dir = 0; dir < 6; ++dir) values[7 * c + 1 + dir] = -system.off[dir][c];
+  }
+  std::array<HYPRE_Int, 7> entries{0, 1, 2, 3, 4, 5, 6};
+  HYPRE_StructMatrixSetBoxValues(h.matrix, h.lower.data(), h.upper.data(), 7, entries.data(),
+                                 values.data());
+  HYPRE_StructMatrixAssemble(h.matrix);
+  std::vector<double> rhs = system.rhs;  // hypre takes non-const pointers
+  HYPRE_StructVectorSetBoxValues(h.b, h.lower.data(), h.upper.data(), rhs.data());
+  HYPRE_StructVectorAssemble(h.b);
+  HYPRE_StructVectorSetBoxValues(h.x, h.lower.data(), h.upper.data(), x.data());
+  HYPRE_StructVectorAssemble(h.x);
+
+  const MPI_Comm comm = MPI_COMM_SELF;
+  HYPRE_StructSolver pcg = nullptr;
+  HYPRE_StructSolver pfmg = nullptr;
+  HYPRE_StructPCGCreate(comm, &pcg);
+  HYPRE_StructPCGSetTol(pcg, tolerance_);
+  HYPRE_StructPCGSetMaxIter(pcg, max_iterations_);
+  HYPRE_StructPCGSetTwoNorm(pcg, 1);
+  HYPRE_StructPCGSetRelChange(pcg, 0);
+  HYPRE_StructPCGSetLogging(pcg, 1);
+  HYPRE_StructPFMGCreate(comm, &pfmg);
+  HYPRE_StructPFMGSetMaxIter(pfmg, 1);
+  HYPRE_StructPFMGSetTol(pfmg, 0.0);
+  HYPRE_StructPFMGSetZeroGuess(pfmg);
+  HYPRE_StructPFMGSetRelaxType(pfmg, 1);  // weighted Jacobi: symmetric, as PCG requires
+  HYPRE_StructPFMGSetNumPreRelax(pfmg, 1);
+  HYPRE_StructPFMGSetNumPostRelax(pfmg, 1);
+  HYPRE_StructPCGSetPrecond(pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg);
+  HYPRE_StructPCGSetup(pcg, h.matrix, h.b, h.x);
+  HYPRE_StructPCGSolve(pcg, h.matrix, h.b, h.x);
+  PressureSolveResult result;
+  HYPRE_Int iterations = 0;
+  HYPRE_StructPCGGetNumIterations(pcg, &iterations);
+  HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg, &result.relative_residual);
+  result.iterations = static_cast<int>(iterations);
+  HYPRE_StructPFMGDestroy(pfmg);
+  HYPRE_StructPCGDestroy(pcg);
+  HYPRE_ClearAllErrors();  // a "not converged" flag is judged below, not by hypre
+
+  HYPRE_StructVectorGetBoxValues(h.x, h.lower.data(), h.upper.data(), x.data());
+  if (!(result.relative_residual <= tolerance_)) {
+    throw RunError(fmt::format(
+        "gas pressure solve did not converge: relative residual {:.3e} after {} iterations "
+        "(gas.solver_tolerance {:.1e}, gas.solver_max_iterations {})",
+        result.relative_residual, result.iterations, tolerance_, max_iterations_));
+  }
+  return result;
+}
+
+}  // namespace rodbed

@@ -1,0 +1,46 @@
+// Index arithmetic shared by the gas solver's files: faces of component d of the staggered
+// grid form an n + e_d lattice, stored x-fastest exactly as GasFields::u/v/w_index do.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
+namespace rodbed::staggered {
+
+using Index3 = std::array<int, 3>;
+
+inline Index3 face_dims(const Index3& n, int d) {
+  Index3 f = n;
+  f[static_cast<std::size_t>(d)] += 1;
+  return f;
+}
+
+inline std::size_t linear(const Index3& dims, const Index3& ijk) {
+  return static_cast<std::size_t>(ijk[0] + dims[0] * (ijk[1] + dims[1] * ijk[2]));
+}
+
+inline std::size_t count(const Index3& dims) {
+  return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
+         static_cast<std::size_t>(dims[2]);
+}
+
+inline Index3 shifted(Index3 ijk, int d, int by) {
+  ijk[static_cast<std::size_t>(d)] += by;
+  return ijk;
+}
+
+inline Index3 clamped(Index3 ijk, const Index3& n) {
+  for (std::size_t d = 0; d < 3; ++d) ijk[d] = std::clamp(ijk[d], 0, n[d] - 1);
+  return ijk;
+}
+
+// Calls f(ijk) for every point of a dims lattice, x fastest.
+template <class F>
+void for_each(const Index3& dims, F&& f) {
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i) f(Index3{i, j, k});
+}
+
+}  // namespace rodbed::staggered

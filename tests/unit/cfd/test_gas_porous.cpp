@@ -1,0 +1,72 @@
+// A fixed porous region with given void fraction and implicit drag coefficient K, at rest
+// particles (u_s = 0). Model A momentum in steady uniform flow: 0 = -eps dp/dz - K u with the
+// interstitial velocity u = U0 / eps, so dp/dz = -K U0 / eps^2 (+ rho g_z with gravity).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rodbed/cfd/gas_solver.hpp"
+
+namespace rodbed {
+namespace {
+
+GasSettings column(bool gravity) {
+  GasSettings s;
+  s.cells = {3, 2, 30};
+  s.domain = Vec3(0.03, 0.02, 0.3);
+  s.inlet_velocity = 1.0;
+  s.wall_condition = WallCondition::free_slip;  // no wall friction: the flow stays uniform
+  s.gravity_on = gravity;
+  s.outlet_pressure = 101325.0;
+  return s;
+}
+
+TEST(GasPorous, WholeColumnPressureDropMatchesDarcyModelA) {
+  for (const bool gravity : {false, true}) {
+    const GasSettings s = column(gravity);
+    GasSolver solver(s);
+    const double eps = 0.45;
+    const double k_drag = 4000.0;  // kg/m^3/s, an Ergun-sized coefficient
+    auto& f = solver.fields();
+    std::fill(f.voidage.begin(), f.voidage.end(), eps);
+    f.voidage_old = f.voidage;
+    std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), k_drag);
+    solver.initialise_hydrostatic();
+    for (int n = 0; n < 20; ++n) solver.step(1e-4);
+    // p_0 - p_out over the height Lz - dz/2 between the first cell centres and the outlet
+    const double dz = s.domain[2] / s.cells[2];
+    const double expected = k_drag * s.inlet_velocity / (eps * eps) * (s.domain[2] - 0.5 * dz);
+    EXPECT_NEAR(solver.pressure_drop(), expected, 5e-3 * expected) << "gravity " << gravity;
+    // interstitial velocity U0 / eps everywhere
+    EXPECT_NEAR(solver.velocity_at(Vec3(0.015, 0.01, 0.15))[2], s.inlet_velocity / eps,
+                1e-9 * s.inlet_velocity / eps);
+  }
+}
+
+TEST(GasPorous, GradientInsideAPorousRegionMatchesModelA) {
+  const GasSettings s = column(false);
+  GasSolver solver(s);
+  const double eps = 0.45;
+  const double k_drag = 6000.0;
+  auto& f = solver.fields();
+  const int k_lo = 8, k_hi = 22;  // porous cells k_lo..k_hi-1 between clear gas
+  for (int k = k_lo; k < k_hi; ++k)
+    for (int j = 0; j < s.cells[1]; ++j)
+      for (int i = 0; i < s.cells[0]; ++i) {
+        f.voidage[f.grid.index(i, j, k)] = eps;
+        f.exchange_coefficient[f.grid.index(i, j, k)] = k_drag;
+      }
+  f.voidage_old = f.voidage;
+  solver.initialise_hydrostatic();
+  for (int n = 0; n < 200; ++n) solver.step(1e-4);
+  const double dz = s.domain[2] / s.cells[2];
+  // between cell centres well inside the region
+  const int ka = k_lo + 2, kb = k_hi - 3;
+  const double dp = f.pressure[f.grid.index(1, 1, ka)] - f.pressure[f.grid.index(1, 1, kb)];
+  const double expected = k_drag * s.inlet_velocity / (eps * eps) * (kb - ka) * dz;
+  EXPECT_NEAR(dp, expected, 5e-3 * expected);
+  EXPECT_LT(solver.last_report().continuity_error, 1e-8);
+}
+
+}  // namespace
+}  // namespace rodbed
