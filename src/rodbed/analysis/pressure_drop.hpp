@@ -1,0 +1,13 @@
+// The bed pressure drop read from the gas pressure field (model-equations.md section 14).
+#pragma once
+
+#include "rodbed/cfd/gas_fields.hpp"
+
+namespace rodbed::analysis {
+
+// Cross-section mean pressure of the lowest cell layer minus that of the highest one, less the
+// gas's own hydrostatic head between those cell centres when the gas equation carries gravity:
+// dP = <p>_bottom - <p>_top - rho_f g (z_top - z_bottom), with g = |gravity_z| (0 without).
+double bed_pressure_drop(const GasFields& gas, double gas_density, double gravity_magnitude);
+
+}  // namespace rodbed::analysis

@@ -1,0 +1,58 @@
+#include "rodbed/analysis/window_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rodbed/core/error.hpp"
+
+namespace rodbed::analysis {
+
+WindowStats window_stats(std::span<const double> time, std::span<const double> value, double t0,
+                         double t1) {
+  if (time.size() != value.size()) {
+    throw InputError("window statistics: time and value columns differ in length");
+  }
+  WindowStats s;
+  double sum = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] < t0 || time[i] > t1 || !std::isfinite(value[i])) continue;
+    if (s.samples == 0) s.min = s.max = value[i];
+    s.min = std::min(s.min, value[i]);
+    s.max = std::max(s.max, value[i]);
+    sum += value[i];
+    ++s.samples;
+  }
+  if (s.samples == 0) return s;
+  s.mean = sum / static_cast<double>(s.samples);
+  double squares = 0;  // second pass about the mean: no cancellation for small fluctuations
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] < t0 || time[i] > t1 || !std::isfinite(value[i])) continue;
+    squares += (value[i] - s.mean) * (value[i] - s.mean);
+  }
+  s.std_dev = std::sqrt(squares / static_cast<double>(s.samples));
+  return s;
+}
+
+std::string regime_name(Regime r) {
+  switch (r) {
+    case Regime::packed:
+      return "packed";
+    case Regime::fluidised:
+      return "fluidised";
+    case Regime::bubbling:
+      return "bubbling";
+  }
+  return "unknown";
+}
+
+Regime classify_regime(double pressure_drop_mean, double pressure_drop_std, double bed_weight_pa,
+                       const RegimeThresholds& thresholds) {
+  if (!(bed_weight_pa > 0)) throw InputError("regime: the bed weight must be positive");
+  const double ratio = pressure_drop_mean / bed_weight_pa;
+  const double fluctuation = pressure_drop_std / bed_weight_pa;
+  if (ratio < thresholds.supported_ratio) return Regime::packed;
+  if (fluctuation >= thresholds.bubbling_fluctuation) return Regime::bubbling;
+  return Regime::fluidised;
+}
+
+}  // namespace rodbed::analysis

@@ -1,0 +1,65 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "rodbed/analysis/pressure_drop.hpp"
+#include "rodbed/analysis/window_stats.hpp"
+#include "rodbed/core/constants.hpp"
+
+namespace rodbed::analysis {
+namespace {
+
+TEST(WindowStats, SineOverWholePeriodsHasItsMeanAndRms) {
+  // 766 + 40 sin(2 pi t / 0.1) sampled every 1 ms; the window 5..15 s holds 100 periods.
+  std::vector<double> t, x;
+  for (int i = 0; i <= 20000; ++i) {
+    t.push_back(i * 1e-3);
+    x.push_back(766.0 + 40.0 * std::sin(2 * kPi * t.back() / 0.1) + (t.back() < 5.0 ? 1e4 : 0.0));
+  }
+  const WindowStats s = window_stats(t, x, 5.0, 15.0 - 0.5e-3);
+  EXPECT_EQ(s.samples, 10000u);
+  EXPECT_NEAR(s.mean, 766.0, 1e-9);
+  EXPECT_NEAR(s.std_dev, 40.0 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(s.max, 806.0, 1e-6);
+  EXPECT_NEAR(s.min, 726.0, 1e-6);
+  EXPECT_EQ(window_stats(t, x, 30.0, 40.0).samples, 0u);
+}
+
+TEST(WindowStats, NonFiniteSamplesAreSkipped) {
+  const std::vector<double> t{0, 1, 2, 3};
+  const std::vector<double> x{1.0, NAN, 3.0, INFINITY};
+  const WindowStats s = window_stats(t, x, 0, 3);
+  EXPECT_EQ(s.samples, 2u);
+  EXPECT_DOUBLE_EQ(s.mean, 2.0);
+  EXPECT_DOUBLE_EQ(s.std_dev, 1.0);
+}
+
+TEST(Regime, PressureDropAgainstBedWeight) {
+  const double w = 766.7;  // small bed (validation-targets.md 3.8)
+  EXPECT_EQ(classify_regime(300.0, 0.5, w), Regime::packed);     // Ergun range, quiet
+  EXPECT_EQ(classify_regime(760.0, 3.0, w), Regime::fluidised);  // carried, quiet
+  EXPECT_EQ(classify_regime(755.0, 80.0, w), Regime::bubbling);  // carried, swinging
+  EXPECT_EQ(classify_regime(0.5 * w, 80.0, w), Regime::packed);  // not carried
+  EXPECT_EQ(regime_name(Regime::bubbling), "bubbling");
+}
+
+TEST(PressureDrop, BedPartRemainsAfterTheHydrostaticHeadIsRemoved) {
+  // p = rho_f g (L_z - z) everywhere plus dP_bed in every layer but the top one.
+  const Grid g({4, 2, 10}, Vec3(0.1, 0.014, 1.0));
+  GasFields gas(g);
+  const double rho = 1.2, grav = 9.81, bed = 700.0;
+  for (int k = 0; k < 10; ++k) {
+    for (int j = 0; j < 2; ++j) {
+      for (int i = 0; i < 4; ++i) {
+        const double z = g.cell_centre(i, j, k).z();
+        gas.pressure[g.index(i, j, k)] = rho * grav * (1.0 - z) + (k < 9 ? bed : 0.0) + 0.1 * i;
+      }
+    }
+  }
+  EXPECT_NEAR(bed_pressure_drop(gas, rho, grav), bed, 1e-9);
+  // Without gas gravity the head is not removed.
+  EXPECT_NEAR(bed_pressure_drop(gas, rho, 0.0), bed + rho * grav * 0.9, 1e-9);
+}
+
+}  // namespace
+}  // namespace rodbed::analysis
