@@ -1,0 +1,193 @@
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "rodbed/core/error.hpp"
+#include "rodbed/io/checkpoint.hpp"
+#include "rodbed/io/hdf5_handles.hpp"
+
+namespace rodbed {
+
+namespace {
+
+std::vector<Vec3> vectors_of(const std::vector<double>& rows) {
+  std::vector<Vec3> out(rows.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = {rows[3 * i], rows[3 * i + 1], rows[3 * i + 2]};
+  return out;
+}
+
+void require_rows(const std::string& path, std::size_t have, std::size_t want, const char* what) {
+  if (have != want) {
+    throw RunError(fmt::format("checkpoint {} is damaged: {} has {} entries, expected {}", path,
+                               what, have, want));
+  }
+}
+
+// Refuses files that are not rodbed checkpoints of this format, naming the file.
+h5::File open_checkpoint(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path, "", "checkpoint file does not exist");
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(path, "", "not an HDF5 file (so not a rodbed checkpoint)");
+  h5::File f = h5::open_file_read(path);
+  if (!h5::exists(f, "/format") || h5::read_string(f, "/format") != kCheckpointFormat) {
+    throw InputError(path, "", "an HDF5 file but not a rodbed checkpoint");
+  }
+  const std::int64_t version = h5::read_scalar_int64(f, "/format_version");
+  if (version != kCheckpointFormatVersion) {
+    throw InputError(path, "",
+                     fmt::format("checkpoint format version {}, this rodbed reads version {}",
+                                 version, kCheckpointFormatVersion));
+  }
+  return f;
+}
+
+CheckpointMeta read_meta(const h5::File& f) {
+  CheckpointMeta m;
+  m.time = h5::read_scalar_double(f, "/meta/time");
+  m.dem_steps = h5::read_scalar_int64(f, "/meta/dem_steps");
+  m.gas_steps = h5::read_scalar_int64(f, "/meta/gas_steps");
+  m.rng_state = h5::read_string(f, "/meta/rng_state");
+  m.case_yaml = h5::read_string(f, "/meta/case_yaml");
+  m.rodbed_version = h5::read_string(f, "/meta/rodbed_version");
+  for (const auto& k : h5::member_names(f, "/meta/real"))
+    m.extra_real[k] = h5::read_scalar_double(f, "/meta/real/" + k);
+  for (const auto& k : h5::member_names(f, "/meta/integer")) {
+    m.extra_integer[k] = h5::read_scalar_int64(f, "/meta/integer/" + k);
+  }
+  for (const auto& k : h5::member_names(f, "/meta/text"))
+    m.extra_text[k] = h5::read_string(f, "/meta/text/" + k);
+  return m;
+}
+
+std::vector<RodShape> read_shapes(const h5::File& f) {
+  const auto names = h5::read_strings(f, "/shapes/name");
+  const auto radius = h5::read_doubles(f, "/shapes/radius");
+  const auto shaft = h5::read_doubles(f, "/shapes/shaft_length");
+  const auto density = h5::read_doubles(f, "/shapes/density");
+  const auto volume = h5::read_doubles(f, "/shapes/volume");
+  const auto mass = h5::read_doubles(f, "/shapes/mass");
+  const auto axial = h5::read_doubles(f, "/shapes/axial_inertia");
+  const auto transverse = h5::read_doubles(f, "/shapes/transverse_inertia");
+  const std::size_t n = names.size();
+  for (const auto* v : {&radius, &shaft, &density, &volume, &mass, &axial, &transverse}) {
+    require_rows(f.name, v->size(), n, "a /shapes column");
+  }
+  std::vector<RodShape> shapes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    shapes[i].name = names[i];
+    shapes[i].radius = radius[i];
+    shapes[i].shaft_length = shaft[i];
+    shapes[i].density = density[i];
+    shapes[i].volume = volume[i];
+    shapes[i].mass = mass[i];
+    shapes[i].axial_inertia = axial[i];
+    shapes[i].transverse_inertia = transverse[i];
+  }
+  return shapes;
+}
+
+void read_particles(const h5::File& f, ParticleStore& p) {
+  p.id = h5::read_int64(f, "/particles/id");
+  const std::size_t n = p.id.size();
+  p.shape = h5::read_int32(f, "/particles/shape");
+  p.position = vectors_of(h5::read_doubles(f, "/particles/position", 3));
+  const auto q = h5::read_doubles(f, "/particles/orientation", 4);
+  p.orientation.resize(q.size() / 4);
+  for (std::size_t i = 0; i < p.orientation.size(); ++i) {
+    // Stored w,x,y,z; Eigen's constructor takes (w, x, y, z) too. Not normalised: bit-exact.
+    p.orientation[i] = Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+  }
+  p.axis = vectors_of(h5::read_doubles(f, "/particles/axis", 3));
+  p.velocity = vectors_of(h5::read_doubles(f, "/particles/velocity", 3));
+  p.omega = vectors_of(h5::read_doubles(f, "/particles/omega", 3));
+  p.force = vectors_of(h5::read_doubles(f, "/particles/force", 3));
+  p.torque = vectors_of(h5::read_doubles(f, "/particles/torque", 3));
+  p.fluid_force = vectors_of(h5::read_doubles(f, "/particles/fluid_force", 3));
+  p.fluid_torque = vectors_of(h5::read_doubles(f, "/particles/fluid_torque", 3));
+  require_rows(f.name, p.shape.size(), n, "/particles/shape");
+  require_rows(f.name, p.position.size(), n, "/particles/position");
+  require_rows(f.name, p.orientation.size(), n, "/particles/orientation");
+  require_rows(f.name, p.axis.size(), n, "/particles/axis");
+  require_rows(f.name, p.velocity.size(), n, "/particles/velocity");
+  require_rows(f.name, p.omega.size(), n, "/particles/omega");
+  require_rows(f.name, p.force.size(), n, "/particles/force");
+  require_rows(f.name, p.torque.size(), n, "/particles/torque");
+  require_rows(f.name, p.fluid_force.size(), n, "/particles/fluid_force");
+  require_rows(f.name, p.fluid_torque.size(), n, "/particles/fluid_torque");
+  const std::int64_t owned = h5::read_scalar_int64(f, "/particles/n_owned");
+  if (owned < 0 || static_cast<std::size_t>(owned) > n) {
+    throw RunError(
+        fmt::format("checkpoint {} is damaged: n_owned {} of {} rods", f.name, owned, n));
+  }
+  p.n_owned = static_cast<std::size_t>(owned);
+  for (const std::int32_t s : p.shape) {
+    if (s < 0 || static_cast<std::size_t>(s) >= p.shapes.size()) {
+      throw RunError(fmt::format("checkpoint {} is damaged: shape index {} of {} shapes", f.name, s,
+                                 p.shapes.size()));
+    }
+  }
+}
+
+std::vector<ContactRecord> read_contacts(const h5::File& f) {
+  const auto id_i = h5::read_int64(f, "/contacts/id_i");
+  const auto id_j = h5::read_int64(f, "/contacts/id_j");
+  const auto wall = h5::read_int32(f, "/contacts/wall");
+  const auto end = h5::read_int32(f, "/contacts/end");
+  const auto delta = vectors_of(h5::read_doubles(f, "/contacts/tangential_displacement", 3));
+  const std::size_t n = id_i.size();
+  require_rows(f.name, id_j.size(), n, "/contacts/id_j");
+  require_rows(f.name, wall.size(), n, "/contacts/wall");
+  require_rows(f.name, end.size(), n, "/contacts/end");
+  require_rows(f.name, delta.size(), n, "/contacts/tangential_displacement");
+  std::vector<ContactRecord> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = {id_i[i], id_j[i], wall[i], end[i], delta[i]};
+  return out;
+}
+
+GasFields read_gas(const h5::File& f) {
+  const auto cells = h5::read_int32(f, "/gas/cells");
+  const auto length = h5::read_doubles(f, "/gas/length");
+  require_rows(f.name, cells.size(), 3, "/gas/cells");
+  require_rows(f.name, length.size(), 3, "/gas/length");
+  if (cells[0] < 1 || cells[1] < 1 || cells[2] < 1) {
+    throw RunError("checkpoint " + f.name + " is damaged: /gas/cells is not positive");
+  }
+  GasFields g(Grid({cells[0], cells[1], cells[2]}, Vec3(length[0], length[1], length[2])));
+  const std::size_t nu = g.u.size(), nv = g.v.size(), nw = g.w.size(), nc = g.grid.cells();
+  g.u = h5::read_doubles(f, "/gas/u");
+  g.v = h5::read_doubles(f, "/gas/v");
+  g.w = h5::read_doubles(f, "/gas/w");
+  g.pressure = h5::read_doubles(f, "/gas/pressure");
+  g.voidage = h5::read_doubles(f, "/gas/voidage");
+  g.voidage_old = h5::read_doubles(f, "/gas/voidage_old");
+  g.exchange_coefficient = h5::read_doubles(f, "/gas/exchange_coefficient");
+  g.solids_velocity = vectors_of(h5::read_doubles(f, "/gas/solids_velocity", 3));
+  g.explicit_source = vectors_of(h5::read_doubles(f, "/gas/explicit_source", 3));
+  require_rows(f.name, g.u.size(), nu, "/gas/u");
+  require_rows(f.name, g.v.size(), nv, "/gas/v");
+  require_rows(f.name, g.w.size(), nw, "/gas/w");
+  require_rows(f.name, g.pressure.size(), nc, "/gas/pressure");
+  require_rows(f.name, g.voidage.size(), nc, "/gas/voidage");
+  require_rows(f.name, g.voidage_old.size(), nc, "/gas/voidage_old");
+  require_rows(f.name, g.exchange_coefficient.size(), nc, "/gas/exchange_coefficient");
+  require_rows(f.name, g.solids_velocity.size(), nc, "/gas/solids_velocity");
+  require_rows(f.name, g.explicit_source.size(), nc, "/gas/explicit_source");
+  return g;
+}
+
+}  // namespace
+
+Checkpoint read_checkpoint(const std::string& path) {
+  const h5::QuietErrors quiet;
+  const h5::File f = open_checkpoint(path);
+  Checkpoint c;
+  c.meta = read_meta(f);
+  c.particles.shapes = read_shapes(f);
+  read_particles(f, c.particles);
+  c.contacts = read_contacts(f);
+  if (h5::exists(f, "/gas")) c.gas = read_gas(f);
+  return c;
+}
+
+}  // namespace rodbed
