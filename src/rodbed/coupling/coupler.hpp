@@ -1,0 +1,87 @@
+// The CFD-DEM loop (Mahajan et al. 2018, section 2 and 5; model-equations.md section 8,
+// Model A). One step():
+//   1. void fraction and mean rod velocity per cell from the 16 satellites of every rod;
+//   2. per rod: gas velocity and voidage averaged over its satellites (trilinear from the
+//      gas fields), slip, incidence angle, Re_s, drag (+ lift, pitching torque);
+//      per cell: K_sl = |sum F_d| / (V_cell |u_f - u_s|) (capped), the rest explicit;
+//   3. one gas step;
+//   4. the drag is brought to the new gas velocity of each cell through K_sl, so that the
+//      particles receive exactly the momentum the gas lost; -V_p grad p is added (new pressure);
+//   5. gas_step / dem_step DEM sub-steps with these fluid forces and torques held fixed.
+// Model A: the gas feels the reaction of drag and lift only, not of -V_p grad p.
+#pragma once
+
+#include <vector>
+
+#include "rodbed/case/case.hpp"
+#include "rodbed/cfd/gas_solver.hpp"
+#include "rodbed/coupling/drag_shape.hpp"
+#include "rodbed/coupling/rod_fluid_force.hpp"
+#include "rodbed/coupling/void_fraction.hpp"
+#include "rodbed/dem/dem_system.hpp"
+
+namespace rodbed {
+
+struct CouplingReport {
+  double time = 0;                              // s, after the step
+  Vec3 force_on_particles = Vec3::Zero();       // drag + lift given to the rods (N)
+  Vec3 force_on_gas = Vec3::Zero();             // exchange handed to the gas, sum over cells (N)
+  Vec3 drag = Vec3::Zero();                     // drag as evaluated before the gas step (N)
+  Vec3 lift = Vec3::Zero();                     // N
+  Vec3 pressure_gradient_force = Vec3::Zero();  // sum of -V_p grad p (N)
+  double solids_volume_grid = 0;                // sum of the cells' solids volume (m^3)
+  double solids_volume_rods = 0;                // sum of the rods' volumes (m^3)
+  double min_voidage = 1;
+  std::size_t capped_cells = 0;  // cells where K_sl hit coupling.max_exchange_coefficient
+  GasStepReport gas;
+};
+
+class Coupler {
+ public:
+  Coupler(const Case& c, DemSystem& dem, GasSolver& gas);
+
+  // Deposits the current rods and sets voidage_old = voidage (no d eps/dt at the first step);
+  // call after the rods are placed, before GasSolver::initialise_hydrostatic() (which uses the
+  // void fraction). The constructor calls it once.
+  void update_void_fraction();
+
+  // One gas step, then gas_step / dem_step DEM sub-steps with the fluid forces held fixed.
+  void step();
+  [[nodiscard]] double time() const { return dem_.time(); }
+  [[nodiscard]] CouplingReport last_report() const { return report_; }
+  [[nodiscard]] int dem_substeps() const { return substeps_; }
+  [[nodiscard]] const VoidFraction& void_fraction() const { return voidage_; }
+  [[nodiscard]] const RodFluidModel& model() const { return model_; }
+
+  // Steps 1-4 only (no DEM sub-steps): evaluates and stores the fluid forces of the rods for
+  // the present state; step() = exchange() + sub-steps. Exposed for frozen-bed tests.
+  void exchange();
+
+ private:
+  void compute_rod_forces();
+  void apply_after_gas_step(const std::vector<Vec3>& cell_velocity_before);
+
+  DemSystem& dem_;
+  GasSolver& gas_;
+  RodFluidModel model_;
+  VoidFraction voidage_;
+  std::vector<DragShape> shapes_;
+  bool coupled_ = true;
+  bool gas_on_ = true;
+  bool pressure_force_ = true;
+  bool gas_gravity_ = true;
+  double max_k_ = 1e6;
+  double gas_dt_ = 1e-4, dem_dt_ = 5e-6;
+  int substeps_ = 20;
+  Vec3 gravity_;
+  double gas_density_ = 1.2;
+
+  // Per rod (owned), from compute_rod_forces().
+  std::vector<RodFluidForce> rod_;
+  // Per cell.
+  std::vector<Vec3> cell_drag_, cell_lift_;
+  std::vector<double> cell_beta_;  // sum of the satellites' shares of drag_per_slip (kg/s)
+  CouplingReport report_;
+};
+
+}  // namespace rodbed

@@ -1,0 +1,45 @@
+// Void fraction and mean rod velocity per gas cell from the satellite points (Mahajan et al.
+// 2018, section 5.3; model-equations.md section 10). Every satellite adds V_p / 16 to the cell
+// that contains it; a satellite outside the grid box is counted in the nearest cell, so the
+// solids volume on the grid always equals the total rod volume. The per-satellite cells are
+// kept, because the drag reaction goes back to the gas with the same weights.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rodbed/cfd/gas_fields.hpp"
+#include "rodbed/coupling/satellite_points.hpp"
+#include "rodbed/dem/particles.hpp"
+
+namespace rodbed {
+
+class VoidFraction {
+ public:
+  explicit VoidFraction(const std::vector<RodShape>& shapes);
+
+  // Fills fields.voidage = 1 - solids / V_cell and fields.solids_velocity (volume-weighted
+  // centre-of-mass velocity of the rods in the cell; zero in empty cells) from the owned rods.
+  void deposit(const ParticleStore& ps, GasFields& fields);
+
+  [[nodiscard]] const SatellitePattern& pattern(std::size_t shape) const {
+    return patterns_[shape];
+  }
+  // World positions and cell indices of the satellites of owned rod i (after deposit()).
+  [[nodiscard]] const Vec3& position(std::size_t i, int k) const { return pos_[slot(i, k)]; }
+  [[nodiscard]] std::uint32_t cell(std::size_t i, int k) const { return cell_[slot(i, k)]; }
+  [[nodiscard]] const std::vector<double>& solids_volume() const { return solids_; }  // per cell
+  [[nodiscard]] double total_solids_volume() const;  // sum over cells (m^3)
+
+ private:
+  static std::size_t slot(std::size_t i, int k) {
+    return i * kSatellites + static_cast<std::size_t>(k);
+  }
+  std::vector<SatellitePattern> patterns_;
+  std::vector<Vec3> pos_;
+  std::vector<std::uint32_t> cell_;
+  std::vector<double> solids_;
+  std::vector<Vec3> momentum_;  // sum of V v per cell
+};
+
+}  // namespace rodbed
