@@ -11,27 +11,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rodbed/cfd/staggered_layout.hpp"
+#include "rodbed/cfd/momentum_system.hpp"
 #include "rodbed/core/error.hpp"
 
 namespace rodbed {
 
+using detail::FaceSystem;
 using staggered::Index3;
-
-// Momentum equation of face f of one component:
-//   ap[f] u_f = sum_dir a[dir][f] u_nb(dir) + b[f] - eps_f V (p_+ - p_-) / h
-// Neighbour dir is -x, +x, -y, +y, -z, +z; a is zero where the neighbour lies outside the
-// face lattice (boundary rules are folded into ap and b). Fixed faces have unknown[f] == 0.
-struct GasSolver::Momentum {
-  struct Component {
-    Index3 dims{};
-    std::vector<double> ap, b, eps;
-    std::array<std::vector<double>, 6> a;
-    std::vector<char> unknown;
-  };
-  std::array<Component, 3> comp;
-  std::array<std::vector<double>, 3> flux;  // eps u A of the previous step on every face
-};
 
 namespace {
 
@@ -46,6 +32,29 @@ std::size_t ud(int d) {
   return static_cast<std::size_t>(d);
 }
 
+// sum_dir a[dir] u_nb of face fi.
+inline double neighbour_sum(const FaceSystem& c, const std::vector<double>& u, std::size_t fi) {
+  double sum = 0;
+  for (std::size_t e = 0; e < 3; ++e) {
+    const double am = c.a[2 * e][fi];
+    const double ap = c.a[2 * e + 1][fi];
+    if (am != 0.0) sum += am * u[fi - c.stride[e]];
+    if (ap != 0.0) sum += ap * u[fi + c.stride[e]];
+  }
+  return sum;
+}
+
+// Face value of a cell quantity: arithmetic mean of the two cells, the adjacent cell on a
+// boundary face (the rule face_voidage uses).
+template <class Get>
+double face_mean(const FaceSystem& c, std::size_t fi, Get get) {
+  const std::ptrdiff_t lo = c.cell_lo[fi];
+  const std::ptrdiff_t hi = c.cell_hi[fi];
+  if (lo < 0) return get(static_cast<std::size_t>(hi));
+  if (hi < 0) return get(static_cast<std::size_t>(lo));
+  return 0.5 * (get(static_cast<std::size_t>(lo)) + get(static_cast<std::size_t>(hi)));
+}
+
 }  // namespace
 
 GasSolver::GasSolver(const GasSettings& s)
@@ -53,50 +62,58 @@ GasSolver::GasSolver(const GasSettings& s)
       fields_(Grid(s.cells, s.domain)),
       h_(fields_.grid.spacing()),
       pressure_solver_(s.cells, s.solver_tolerance, s.solver_max_iterations),
-      momentum_(std::make_unique<Momentum>()) {
+      momentum_(std::make_unique<detail::MomentumSystem>()) {
   if (s.pressure_corrections < 1) throw InputError("gas.pressure_corrections must be at least 1");
   const Index3 n = fields_.grid.n;
   for (int d = 0; d < 3; ++d) {
     auto& c = momentum_->comp[ud(d)];
     c.dims = staggered::face_dims(n, d);
+    c.stride = detail::strides(c.dims);
     const std::size_t m = staggered::count(c.dims);
     c.ap.assign(m, 1.0);
     c.b.assign(m, 0.0);
     c.eps.assign(m, 1.0);
     for (auto& a : c.a) a.assign(m, 0.0);
     c.unknown.assign(m, 0);
+    c.cell_lo.assign(m, -1);
+    c.cell_hi.assign(m, -1);
     staggered::for_each(c.dims, [&](const Index3& f) {
+      const std::size_t fi = staggered::linear(c.dims, f);
       const int i = f[ud(d)];
       // Walls fix the normal velocity on x and y boundary faces, the inlet the bottom face;
       // the outlet face (z = Lz) carries an unknown velocity.
       const bool fixed = i == 0 || (d < 2 && i == n[ud(d)]);
-      c.unknown[staggered::linear(c.dims, f)] = fixed ? 0 : 1;
+      c.unknown[fi] = fixed ? 0 : 1;
+      if (i > 0)
+        c.cell_lo[fi] =
+            static_cast<std::ptrdiff_t>(staggered::linear(n, staggered::shifted(f, d, -1)));
+      if (i < n[ud(d)]) c.cell_hi[fi] = static_cast<std::ptrdiff_t>(staggered::linear(n, f));
     });
     momentum_->flux[ud(d)].assign(m, 0.0);
+    hat_[ud(d)].assign(m, 0.0);
+    r_[ud(d)].assign(m, 0.0);
   }
-  fields_.pressure.assign(fields_.grid.cells(), s.outlet_pressure);
+  const std::size_t cells = fields_.grid.cells();
+  pressure_system_.diag.assign(cells, 0.0);
+  for (auto& o : pressure_system_.off) o.assign(cells, 0.0);
+  pressure_system_.rhs.assign(cells, 0.0);
+  fields_.pressure.assign(cells, s.outlet_pressure);
 }
 
 GasSolver::~GasSolver() = default;
 
 double GasSolver::face_voidage(int d, int i, int j, int k) const {
-  const Index3 n = fields_.grid.n;
-  const Index3 f{i, j, k};
-  const int m = f[ud(d)];
-  const auto eps = [&](const Index3& c) { return fields_.voidage[staggered::linear(n, c)]; };
-  if (m == 0) return eps(f);
-  if (m == n[ud(d)]) return eps(staggered::shifted(f, d, -1));
-  return 0.5 * (eps(f) + eps(staggered::shifted(f, d, -1)));
+  const auto& c = momentum_->comp[ud(d)];
+  return face_mean(c, staggered::linear(c.dims, {i, j, k}),
+                   [&](std::size_t q) { return fields_.voidage[q]; });
 }
 
 double GasSolver::face_volume_flux(int d, int i, int j, int k) const {
-  const Index3 f{i, j, k};
-  const Vec3 h = h_;
-  const double area = h[0] * h[1] * h[2] / h[d];
+  const double area = h_[0] * h_[1] * h_[2] / h_[d];
   if (d == 2 && k == 0) return settings_.inlet_velocity * area;
-  const auto& vel = component(fields_, d);
-  const double uf = vel[staggered::linear(staggered::face_dims(fields_.grid.n, d), f)];
-  return face_voidage(d, i, j, k) * uf * area;
+  const auto& c = momentum_->comp[ud(d)];
+  const std::size_t fi = staggered::linear(c.dims, {i, j, k});
+  return face_voidage(d, i, j, k) * component(fields_, d)[fi] * area;
 }
 
 void GasSolver::initialise_hydrostatic() {
@@ -117,15 +134,18 @@ void GasSolver::initialise_hydrostatic() {
   });
 }
 
-// Face-centred value of a cell quantity: arithmetic mean of the two cells (the adjacent cell
-// on a boundary face), the rule face_voidage uses.
-template <class Get>
-static double face_mean(const Index3& n, int d, const Index3& f, Get get) {
-  const int m = f[ud(d)];
-  if (m == 0) return get(staggered::linear(n, f));
-  const std::size_t lo = staggered::linear(n, staggered::shifted(f, d, -1));
-  if (m == n[ud(d)]) return get(lo);
-  return 0.5 * (get(lo) + get(staggered::linear(n, f)));
+void GasSolver::update_fluxes() {
+  const double vol = fields_.grid.cell_volume();
+  for (int d = 0; d < 3; ++d) {
+    const auto& c = momentum_->comp[ud(d)];
+    const auto& u = component(fields_, d);
+    auto& flux = momentum_->flux[ud(d)];
+    const double area = vol / h_[d];
+    for (std::size_t fi = 0; fi < flux.size(); ++fi)
+      flux[fi] = face_mean(c, fi, [&](std::size_t q) { return fields_.voidage[q]; }) * u[fi] * area;
+    if (d == 2)  // the inlet flux is imposed exactly
+      for (std::size_t fi = 0; fi < c.stride[2]; ++fi) flux[fi] = settings_.inlet_velocity * area;
+  }
 }
 
 void GasSolver::assemble_momentum(double dt) {
@@ -134,18 +154,18 @@ void GasSolver::assemble_momentum(double dt) {
   const double mu = settings_.viscosity;
   const double vol = fields_.grid.cell_volume();
   const bool no_slip = settings_.wall_condition == WallCondition::no_slip;
-  auto& flux = momentum_->flux;
-  update_normal_stress();
-  const auto eps_cell = [&](const Index3& c) {
-    return fields_.voidage[staggered::linear(n, staggered::clamped(c, n))];
-  };
+  auto& sys = *momentum_;
+  detail::update_stress_terms(fields_, h_, mu, sys);
+  const auto& eps = fields_.voidage;
 
   for (int d = 0; d < 3; ++d) {
-    auto& c = momentum_->comp[ud(d)];
+    auto& c = sys.comp[ud(d)];
     const auto& vel = component(fields_, d);
+    const auto& flux_d = sys.flux[ud(d)];
+    const double g = settings_.gravity_on ? settings_.gravity[d] : 0.0;
     staggered::for_each(c.dims, [&](const Index3& f) {
       const std::size_t fi = staggered::linear(c.dims, f);
-      const double eps_f = face_voidage(d, f[0], f[1], f[2]);
+      const double eps_f = face_mean(c, fi, [&](std::size_t q) { return eps[q]; });
       c.eps[fi] = eps_f;
       for (auto& a : c.a) a[fi] = 0.0;
       if (!c.unknown[fi]) {
@@ -153,150 +173,138 @@ void GasSolver::assemble_momentum(double dt) {
         c.b[fi] = vel[fi];
         return;
       }
-      // time term (backward Euler), drag K (implicit), u_s K, explicit force, gravity
+      const int m = f[ud(d)];
+      const bool outlet_face = m == n[ud(d)];
+      const auto lo = static_cast<std::size_t>(c.cell_lo[fi]);
+      // time term (backward Euler), drag K (implicit) with K u_s, explicit force, gravity
       const double k_f =
-          face_mean(n, d, f, [&](std::size_t q) { return fields_.exchange_coefficient[q]; });
+          face_mean(c, fi, [&](std::size_t q) { return fields_.exchange_coefficient[q]; });
       const double us_f =
-          face_mean(n, d, f, [&](std::size_t q) { return fields_.solids_velocity[q][d]; });
+          face_mean(c, fi, [&](std::size_t q) { return fields_.solids_velocity[q][d]; });
       const double src_f =
-          face_mean(n, d, f, [&](std::size_t q) { return fields_.explicit_source[q][d]; });
-      const double g = settings_.gravity_on ? settings_.gravity[d] : 0.0;
+          face_mean(c, fi, [&](std::size_t q) { return fields_.explicit_source[q][d]; });
       double ap = rho * eps_f * vol / dt + k_f * vol;
-      double b = rho * eps_f * vol / dt * vel[fi] + k_f * vol * us_f +
-                 vol * (src_f + eps_f * rho * g) + vol * explicit_stress(d, f);
+      double b =
+          rho * eps_f * vol / dt * vel[fi] + k_f * vol * us_f + vol * (src_f + eps_f * rho * g);
+      // explicit stress: normal part between the two cell centres (top cell repeated above
+      // the outlet, i.e. zero gradient there)
+      const std::size_t hi_cell = outlet_face ? lo : static_cast<std::size_t>(c.cell_hi[fi]);
+      double stress = (sys.normal_stress[ud(d)][hi_cell] - sys.normal_stress[ud(d)][lo]) / h_[d];
 
-      for (int e = 0; e < 3; ++e) {
-        const double he = h_[e];
-        for (int s = -1; s <= 1; s += 2) {
-          const std::size_t dir = static_cast<std::size_t>(2 * e + (s > 0 ? 1 : 0));
-          double diff = 0;   // mu eps A / h of the control-volume face
-          double mflux = 0;  // rho eps u A through it, positive along +e
-          if (e == d) {
-            const int cc = f[ud(d)] + (s > 0 ? 0 : -1);  // cell between the two faces
-            if (cc >= n[ud(d)]) continue;                // above the outlet: zero gradient, outflow
-            const Index3 cell = staggered::shifted(f, d, cc - f[ud(d)]);
-            diff = mu * eps_cell(cell) * vol / (he * he);
-            const Index3 lo = staggered::shifted(f, d, cc - f[ud(d)]);
-            const Index3 hi = staggered::shifted(lo, d, 1);
-            mflux = 0.5 * rho *
-                    (flux[ud(d)][staggered::linear(c.dims, lo)] +
-                     flux[ud(d)][staggered::linear(c.dims, hi)]);
-          } else {
-            const Index3 nb_cell = staggered::shifted(f, e, s);
-            // eps on the edge: mean of the (up to) four cells around it
-            const Index3 a0 = staggered::shifted(f, d, -1);
-            const double eps_edge = 0.25 * (eps_cell(f) + eps_cell(a0) + eps_cell(nb_cell) +
-                                            eps_cell(staggered::shifted(a0, e, s)));
-            diff = mu * eps_edge * vol / (he * he);
-            // flux through the edge: mean of the e-face fluxes of the cells on either side
-            const Index3 edims = staggered::face_dims(n, e);
-            Index3 ef = f;
-            ef[ud(e)] += (s > 0 ? 1 : 0);
-            double sum = 0;
-            int cnt = 0;
-            for (int side = -1; side <= 0; ++side) {
-              const int m = f[ud(d)] + side;
-              if (m < 0 || m >= n[ud(d)]) continue;
-              sum += flux[ud(e)][staggered::linear(edims, staggered::shifted(ef, d, side))];
-              ++cnt;
-            }
-            mflux = cnt > 0 ? rho * sum / cnt : 0.0;
-            const int nb = nb_cell[ud(e)];
-            if (nb < 0 || nb >= n[ud(e)]) {
-              const bool inflow = s * mflux < 0;
-              if (e < 2) {
-                if (no_slip) ap += 2 * diff;  // u = 0 on the wall: ghost value -u
-              } else if (s < 0) {
-                ap += 2 * diff;  // inlet: no tangential gas velocity
-                if (inflow) ap += std::abs(mflux);
-              } else if (inflow) {
-                ap += std::abs(mflux);  // outlet: inflow blocked, carries no momentum
-              }
-              continue;
-            }
-          }
-          ap += diff;
-          c.a[dir][fi] += diff;
-          if (s * mflux < 0) {  // inflow through this face: upwind value of the neighbour
-            ap += std::abs(mflux);
-            c.a[dir][fi] += std::abs(mflux);
-          }
+      // along d: the control-volume faces are the cell centres on either side
+      {
+        const double he2 = h_[d] * h_[d];
+        const std::size_t sd = c.stride[ud(d)];
+        // -d side: cell lo, between faces fi - sd and fi
+        {
+          const double diff = mu * eps[lo] * vol / he2;
+          const double mflux = 0.5 * rho * (flux_d[fi - sd] + flux_d[fi]);
+          double a = diff + (mflux > 0 ? mflux : 0.0);  // inflow from below: upwind value
+          ap += a;
+          c.a[2 * ud(d)][fi] = a;
+        }
+        if (!outlet_face) {  // above the outlet: zero gradient and outflow, no term
+          const std::size_t hi = static_cast<std::size_t>(c.cell_hi[fi]);
+          const double diff = mu * eps[hi] * vol / he2;
+          const double mflux = 0.5 * rho * (flux_d[fi] + flux_d[fi + sd]);
+          double a = diff + (mflux < 0 ? -mflux : 0.0);
+          ap += a;
+          c.a[2 * ud(d) + 1][fi] = a;
         }
       }
+      // across: the control-volume faces lie on the grid edges of the pair (d, e)
+      for (int e = 0; e < 3; ++e) {
+        if (e == d) continue;
+        const auto se = ud(e);
+        const double he = h_[e];
+        const auto pair = static_cast<std::size_t>(detail::edge_pair(d, e));
+        const Index3& edims = sys.edge_dims[pair];
+        const auto& fe = sys.comp[se];
+        const auto& flux_e = sys.flux[se];
+        const auto& shear = sys.shear[ud(d)][se];
+        double shear_side[2] = {0, 0};
+        for (int side = 0; side <= 1; ++side) {
+          const int s = side == 0 ? -1 : 1;
+          Index3 edge = f;
+          edge[se] += side;
+          const std::size_t ei = staggered::linear(edims, edge);
+          shear_side[side] = shear[ei];
+          const double diff = mu * sys.edge_eps[pair][ei] * vol / (he * he);
+          // flux through the edge: mean of the e-face fluxes of the cells on either side
+          const std::size_t ef_hi = staggered::linear(fe.dims, edge);  // e-face, d-cell m
+          const std::size_t ef_lo = ef_hi - fe.stride[ud(d)];          // d-cell m - 1
+          const double mflux =
+              outlet_face ? rho * flux_e[ef_lo] : 0.5 * rho * (flux_e[ef_lo] + flux_e[ef_hi]);
+          const bool inflow = s * mflux < 0;
+          const int nb = f[se] + s;
+          if (nb < 0 || nb >= n[se]) {  // boundary across e
+            if (e < 2) {
+              if (no_slip) ap += 2 * diff;  // u = 0 on the wall: ghost value -u
+            } else if (s < 0) {
+              ap += 2 * diff;  // inlet: no tangential gas velocity
+              if (inflow) ap += std::abs(mflux);
+            } else if (inflow) {
+              ap += std::abs(mflux);  // outlet: inflow blocked, carries no momentum
+            }
+            continue;
+          }
+          const double a = diff + (inflow ? std::abs(mflux) : 0.0);
+          ap += a;
+          c.a[2 * se + ud(side)][fi] = a;
+        }
+        if (!outlet_face) stress += (shear_side[1] - shear_side[0]) / he;
+      }
       c.ap[fi] = ap;
-      c.b[fi] = b;
+      c.b[fi] = b + vol * stress;
     });
   }
 }
 
 // p_+ - p_- across face f of component d; the outlet face sees p_out at distance h/2.
 double GasSolver::face_pressure_difference(int d, int i, int j, int k) const {
-  const Index3 n = fields_.grid.n;
-  const Index3 f{i, j, k};
-  const double pm = fields_.pressure[staggered::linear(n, staggered::shifted(f, d, -1))];
-  if (f[ud(d)] == n[ud(d)]) return 2.0 * (settings_.outlet_pressure - pm);
-  return fields_.pressure[staggered::linear(n, f)] - pm;
-}
-
-void GasSolver::update_fluxes() {
-  const Index3 n = fields_.grid.n;
-  for (int d = 0; d < 3; ++d) {
-    const Index3 dims = staggered::face_dims(n, d);
-    staggered::for_each(dims, [&](const Index3& f) {
-      momentum_->flux[ud(d)][staggered::linear(dims, f)] = face_volume_flux(d, f[0], f[1], f[2]);
-    });
-  }
+  const auto& c = momentum_->comp[ud(d)];
+  const std::size_t fi = staggered::linear(c.dims, {i, j, k});
+  const double pm = fields_.pressure[static_cast<std::size_t>(c.cell_lo[fi])];
+  if (c.cell_hi[fi] < 0) return 2.0 * (settings_.outlet_pressure - pm);
+  return fields_.pressure[static_cast<std::size_t>(c.cell_hi[fi])] - pm;
 }
 
 namespace {
 
-// sum_dir a[dir] u_nb of face fi; strides of the face lattice along x, y, z.
-template <class C>
-double neighbour_sum(const C& c, const std::vector<double>& u, std::size_t fi,
-                     const std::array<std::size_t, 3>& stride) {
-  double sum = 0;
-  for (std::size_t e = 0; e < 3; ++e) {
-    const double am = c.a[2 * e][fi];
-    const double ap = c.a[2 * e + 1][fi];
-    if (am != 0.0) sum += am * u[fi - stride[e]];
-    if (ap != 0.0) sum += ap * u[fi + stride[e]];
-  }
-  return sum;
-}
-
-template <class C>
-std::array<std::size_t, 3> strides(const C& c) {
-  const auto nx = static_cast<std::size_t>(c.dims[0]);
-  const auto ny = static_cast<std::size_t>(c.dims[1]);
-  return {1, nx, nx * ny};
+// p_+ - p_- across unknown face fi.
+inline double pressure_difference(const FaceSystem& c, std::size_t fi, const std::vector<double>& p,
+                                  double p_out) {
+  const double pm = p[static_cast<std::size_t>(c.cell_lo[fi])];
+  if (c.cell_hi[fi] < 0) return 2.0 * (p_out - pm);
+  return p[static_cast<std::size_t>(c.cell_hi[fi])] - pm;
 }
 
 }  // namespace
 
 void GasSolver::solve_predictor() {
   const double vol = fields_.grid.cell_volume();
+  const double p_out = settings_.outlet_pressure;
   report_.momentum_sweeps = 0;
   report_.momentum_residual = 0;
   for (int d = 0; d < 3; ++d) {
     auto& c = momentum_->comp[ud(d)];
     auto& u = component(fields_, d);
-    const auto stride = strides(c);
-    // right-hand side with the old pressure
-    std::vector<double> rhs(c.b.size(), 0.0);
-    double rhs_norm = 0;
-    staggered::for_each(c.dims, [&](const Index3& f) {
-      const std::size_t fi = staggered::linear(c.dims, f);
-      if (!c.unknown[fi]) return;
-      rhs[fi] = c.b[fi] - c.eps[fi] * vol / h_[d] * face_pressure_difference(d, f[0], f[1], f[2]);
-      rhs_norm += rhs[fi] * rhs[fi];
-    });
-    rhs_norm = std::sqrt(rhs_norm);
     const std::size_t m = c.b.size();
+    // right-hand side with the old pressure (kept in hat_ as scratch)
+    auto& rhs = hat_[ud(d)];
+    double rhs_norm = 0;
+    for (std::size_t fi = 0; fi < m; ++fi) {
+      if (!c.unknown[fi]) continue;
+      rhs[fi] =
+          c.b[fi] - c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
+      rhs_norm += rhs[fi] * rhs[fi];
+    }
+    rhs_norm = std::sqrt(rhs_norm);
     const auto residual = [&]() {
       double r2 = 0;
       for (std::size_t fi = 0; fi < m; ++fi) {
         if (!c.unknown[fi]) continue;
-        const double r = rhs[fi] + neighbour_sum(c, u, fi, stride) - c.ap[fi] * u[fi];
+        const double r = rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi];
         r2 += r * r;
       }
       return rhs_norm > 0 ? std::sqrt(r2) / rhs_norm : std::sqrt(r2);
@@ -305,9 +313,9 @@ void GasSolver::solve_predictor() {
     int sweeps = 0;
     while (rel > settings_.momentum_tolerance && sweeps < settings_.momentum_max_sweeps) {
       for (std::size_t fi = 0; fi < m; ++fi)  // forward sweep
-        if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi, stride)) / c.ap[fi];
+        if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
       for (std::size_t fi = m; fi-- > 0;)  // backward sweep
-        if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi, stride)) / c.ap[fi];
+        if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
       sweeps += 2;
       rel = residual();
     }
@@ -316,29 +324,25 @@ void GasSolver::solve_predictor() {
   }
 }
 
-void GasSolver::correct_pressure(double dt) {
+void GasSolver::correct_pressure(double dt, bool new_matrix) {
   const Index3 n = fields_.grid.n;
   const double vol = fields_.grid.cell_volume();
-  const std::size_t cells = fields_.grid.cells();
+  const double p_out = settings_.outlet_pressure;
   // u_f = hat_f - r_f (p_+ - p_-) / h with hat = (H(u) + b) / a_P and r = eps V / a_P
-  std::array<std::vector<double>, 3> hat, r;
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     const auto& u = component(fields_, d);
-    const auto stride = strides(c);
-    hat[ud(d)].assign(c.b.size(), 0.0);
-    r[ud(d)].assign(c.b.size(), 0.0);
+    auto& hat = hat_[ud(d)];
+    auto& r = r_[ud(d)];
     for (std::size_t fi = 0; fi < c.b.size(); ++fi) {
       if (!c.unknown[fi]) continue;
-      hat[ud(d)][fi] = (c.b[fi] + neighbour_sum(c, u, fi, stride)) / c.ap[fi];
-      r[ud(d)][fi] = c.eps[fi] * vol / c.ap[fi];
+      hat[fi] = (c.b[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
+      r[fi] = c.eps[fi] * vol / c.ap[fi];
     }
   }
-  // Continuity of cell c: sum of outward eps u A + V (eps - eps_old) / dt = 0.
-  PressureSolver::System sys;
-  sys.diag.assign(cells, 0.0);
-  for (auto& o : sys.off) o.assign(cells, 0.0);
-  sys.rhs.assign(cells, 0.0);
+  // Continuity of cell c: sum of outward eps u A + V (eps - eps_old) / dt = 0. The matrix
+  // (eps^2 A V / (a_P h) per face) is the same for every corrector of a step.
+  auto& sys = pressure_system_;
   staggered::for_each(n, [&](const Index3& cell) {
     const std::size_t ci = staggered::linear(n, cell);
     double diag = 0;
@@ -346,20 +350,21 @@ void GasSolver::correct_pressure(double dt) {
     for (int d = 0; d < 3; ++d) {
       const auto& c = momentum_->comp[ud(d)];
       const double area = vol / h_[d];
+      const std::size_t f_lo = staggered::linear(c.dims, cell);
       for (int side = 0; side <= 1; ++side) {
-        const Index3 f = staggered::shifted(cell, d, side);
-        const std::size_t fi = staggered::linear(c.dims, f);
+        const std::size_t fi = side == 0 ? f_lo : f_lo + c.stride[ud(d)];
         const double sigma = side == 1 ? 1.0 : -1.0;  // outward
         if (!c.unknown[fi]) {
-          rhs -= sigma * face_volume_flux(d, f[0], f[1], f[2]);
+          rhs -= sigma * momentum_->flux[ud(d)][fi];  // walls: 0; inlet: U0 A
           continue;
         }
         const double eps_f = c.eps[fi];
-        const double coef = eps_f * area * r[ud(d)][fi] / h_[d];
-        rhs -= sigma * eps_f * area * hat[ud(d)][fi];
-        if (side == 1 && f[ud(d)] == n[ud(d)]) {  // outlet: p_+ = 2 p_out - p_c
+        const double coef = eps_f * area * r_[ud(d)][fi] / h_[d];
+        rhs -= sigma * eps_f * area * hat_[ud(d)][fi];
+        if (c.cell_hi[fi] < 0) {  // outlet: p_+ = 2 p_out - p_c
           diag += 2.0 * coef;
-          rhs += 2.0 * coef * settings_.outlet_pressure;
+          rhs += 2.0 * coef * p_out;
+          sys.off[ud(2 * d + side)][ci] = 0.0;
           continue;
         }
         diag += coef;
@@ -369,17 +374,19 @@ void GasSolver::correct_pressure(double dt) {
     sys.diag[ci] = diag;
     sys.rhs[ci] = rhs;
   });
-  const PressureSolveResult res = pressure_solver_.solve(sys, fields_.pressure);
+  if (new_matrix) pressure_solver_.set_matrix(sys);
+  const PressureSolveResult res = pressure_solver_.solve(sys.rhs, fields_.pressure);
   report_.pressure_iterations = res.iterations;
   report_.pressure_residual = res.relative_residual;
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     auto& u = component(fields_, d);
-    staggered::for_each(c.dims, [&](const Index3& f) {
-      const std::size_t fi = staggered::linear(c.dims, f);
-      if (!c.unknown[fi]) return;
-      u[fi] = hat[ud(d)][fi] - r[ud(d)][fi] / h_[d] * face_pressure_difference(d, f[0], f[1], f[2]);
-    });
+    const auto& hat = hat_[ud(d)];
+    const auto& r = r_[ud(d)];
+    for (std::size_t fi = 0; fi < c.b.size(); ++fi) {
+      if (!c.unknown[fi]) continue;
+      u[fi] = hat[fi] - r[fi] / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
+    }
   }
 }
 
@@ -395,7 +402,7 @@ void GasSolver::step(double dt) {
   update_fluxes();
   assemble_momentum(dt);
   solve_predictor();
-  for (int corr = 0; corr < settings_.pressure_corrections; ++corr) correct_pressure(dt);
+  for (int corr = 0; corr < settings_.pressure_corrections; ++corr) correct_pressure(dt, corr == 0);
   update_fluxes();
   update_report(dt);
 }
@@ -412,21 +419,21 @@ void GasSolver::update_report(double dt) {
     const double storage = vol * (fields_.voidage[ci] - fields_.voidage_old[ci]) / dt;
     double net = storage;
     double throughput = std::abs(storage);
-    double c = 0;
+    double courant = 0;
     for (int d = 0; d < 3; ++d) {
+      const auto& c = momentum_->comp[ud(d)];
       const auto& flux = momentum_->flux[ud(d)];
-      const Index3 dims = staggered::face_dims(n, d);
       const auto& u = component(fields_, d);
-      const std::size_t lo = staggered::linear(dims, cell);
-      const std::size_t hi = staggered::linear(dims, staggered::shifted(cell, d, 1));
+      const std::size_t lo = staggered::linear(c.dims, cell);
+      const std::size_t hi = lo + c.stride[ud(d)];
       net += flux[hi] - flux[lo];
       throughput += std::abs(flux[hi]) + std::abs(flux[lo]);
-      c += dt * std::max(std::abs(u[lo]), std::abs(u[hi])) / h_[d];
+      courant += dt * std::max(std::abs(u[lo]), std::abs(u[hi])) / h_[d];
       if (!std::isfinite(u[lo]) || !std::isfinite(u[hi])) finite = false;
     }
     worst = std::max(worst, std::abs(net));
     scale = std::max(scale, throughput);
-    cfl = std::max(cfl, c);
+    cfl = std::max(cfl, courant);
   });
   if (!finite) throw RunError("gas velocity is not finite after the gas step");
   report_.continuity_error = scale > 0 ? worst / scale : worst;

@@ -18,6 +18,10 @@
 
 namespace rodbed {
 
+namespace detail {
+struct MomentumSystem;
+}
+
 struct GasStepReport {
   int pressure_iterations = 0;   // hypre iterations of the last pressure correction
   double pressure_residual = 0;  // its final relative residual
@@ -65,26 +69,21 @@ class GasSolver {
   [[nodiscard]] Vec3 cell_pressure_gradient(int i, int j, int k) const;
 
  private:
-  struct Momentum;  // coefficients of the momentum equations of the three components
-
   void assemble_momentum(double dt);
   void solve_predictor();
-  void correct_pressure(double dt);
+  void correct_pressure(double dt, bool new_matrix);
   void update_report(double dt);
   [[nodiscard]] double face_pressure_difference(int d, int i, int j, int k) const;
-  // The part of div(eps tau) not in the implicit Laplacian, per unit volume, from the current
-  // velocities: div(eps mu (grad u)^T) - grad(2/3 eps mu div u), component d at face f.
-  [[nodiscard]] double explicit_stress(int d, const std::array<int, 3>& f) const;
   void update_fluxes();
-  void update_normal_stress();  // eps mu (du_d/dx_d - 2/3 div u) per cell, for explicit_stress
 
   GasSettings settings_;
   GasFields fields_;
   Vec3 h_;
   PressureSolver pressure_solver_;
-  std::unique_ptr<Momentum> momentum_;
+  std::unique_ptr<detail::MomentumSystem> momentum_;
   GasStepReport report_;
-  std::array<std::vector<double>, 3> normal_stress_;
+  PressureSolver::System pressure_system_;  // kept to avoid reallocating every correction
+  std::array<std::vector<double>, 3> hat_, r_;
 };
 
 }  // namespace rodbed

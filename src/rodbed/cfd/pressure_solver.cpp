@@ -3,6 +3,8 @@
 #include <HYPRE_struct_ls.h>
 #include <mpi.h>
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "rodbed/core/error.hpp"
@@ -19,6 +21,9 @@ struct PressureSolver::Hypre {
   HYPRE_StructVector x = nullptr;
   std::array<HYPRE_Int, 3> lower{0, 0, 0};
   std::array<HYPRE_Int, 3> upper{0, 0, 0};
+  HYPRE_StructSolver pcg = nullptr;
+  HYPRE_StructSolver pfmg = nullptr;
+  std::vector<double> values, rhs;
 };
 
 namespace {
@@ -55,6 +60,8 @@ PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int m
 
 PressureSolver::~PressureSolver() {
   auto& h = *hypre_;
+  if (h.pcg != nullptr) HYPRE_StructPCGDestroy(h.pcg);
+  if (h.pfmg != nullptr) HYPRE_StructPFMGDestroy(h.pfmg);
   HYPRE_StructVectorDestroy(h.x);
   HYPRE_StructVectorDestroy(h.b);
   HYPRE_StructMatrixDestroy(h.matrix);
@@ -62,58 +69,74 @@ PressureSolver::~PressureSolver() {
   HYPRE_StructGridDestroy(h.grid);
 }
 
-PressureSolveResult PressureSolver::solve(const System& system, std::vector<double>& x) {
+void PressureSolver::set_matrix(const System& system) {
   auto& h = *hypre_;
   const std::size_t n = system.diag.size();
-  std::vector<double> values(7 * n);
+  h.values.resize(7 * n);
   for (std::size_t c = 0; c < n; ++c) {
-    values[7 * c] = system.diag[c];
-    for (std::size_t dir = 0; dir < 6; ++dir) values[7 * c + 1 + dir] = -system.off[dir][c];
+    if (!std::isfinite(system.diag[c]) || !(system.diag[c] > 0))
+      throw RunError(
+          fmt::format("gas pressure equation: non-positive or non-finite diagonal "
+                      "{} in cell {}",
+                      system.diag[c], c));
+    h.values[7 * c] = system.diag[c];
+    for (std::size_t dir = 0; dir < 6; ++dir) h.values[7 * c + 1 + dir] = -system.off[dir][c];
   }
   std::array<HYPRE_Int, 7> entries{0, 1, 2, 3, 4, 5, 6};
   HYPRE_StructMatrixSetBoxValues(h.matrix, h.lower.data(), h.upper.data(), 7, entries.data(),
-                                 values.data());
+                                 h.values.data());
   HYPRE_StructMatrixAssemble(h.matrix);
-  std::vector<double> rhs = system.rhs;  // hypre takes non-const pointers
-  HYPRE_StructVectorSetBoxValues(h.b, h.lower.data(), h.upper.data(), rhs.data());
+
+  if (h.pcg != nullptr) HYPRE_StructPCGDestroy(h.pcg);
+  if (h.pfmg != nullptr) HYPRE_StructPFMGDestroy(h.pfmg);
+  const MPI_Comm comm = MPI_COMM_SELF;
+  HYPRE_StructPCGCreate(comm, &h.pcg);
+  HYPRE_StructPCGSetTol(h.pcg, tolerance_);
+  HYPRE_StructPCGSetMaxIter(h.pcg, max_iterations_);
+  HYPRE_StructPCGSetTwoNorm(h.pcg, 1);
+  HYPRE_StructPCGSetRelChange(h.pcg, 0);
+  HYPRE_StructPCGSetLogging(h.pcg, 1);
+  HYPRE_StructPFMGCreate(comm, &h.pfmg);
+  HYPRE_StructPFMGSetMaxIter(h.pfmg, 1);
+  HYPRE_StructPFMGSetTol(h.pfmg, 0.0);
+  HYPRE_StructPFMGSetZeroGuess(h.pfmg);
+  HYPRE_StructPFMGSetRelaxType(h.pfmg, 1);  // weighted Jacobi: symmetric, as PCG requires
+  HYPRE_StructPFMGSetNumPreRelax(h.pfmg, 1);
+  HYPRE_StructPFMGSetNumPostRelax(h.pfmg, 1);
+  HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, h.pfmg);
+  HYPRE_StructPCGSetup(h.pcg, h.matrix, h.b, h.x);
+}
+
+PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
+  auto& h = *hypre_;
+  if (h.pcg == nullptr) throw RunError("gas pressure solve called before set_matrix");
+  for (std::size_t c = 0; c < rhs.size(); ++c)
+    if (!std::isfinite(rhs[c]) || !std::isfinite(x[c]))
+      throw RunError(
+          fmt::format("gas pressure equation: non-finite right-hand side or initial "
+                      "pressure in cell {}",
+                      c));
+  h.rhs = rhs;  // hypre takes non-const pointers
+  HYPRE_StructVectorSetBoxValues(h.b, h.lower.data(), h.upper.data(), h.rhs.data());
   HYPRE_StructVectorAssemble(h.b);
   HYPRE_StructVectorSetBoxValues(h.x, h.lower.data(), h.upper.data(), x.data());
   HYPRE_StructVectorAssemble(h.x);
-
-  const MPI_Comm comm = MPI_COMM_SELF;
-  HYPRE_StructSolver pcg = nullptr;
-  HYPRE_StructSolver pfmg = nullptr;
-  HYPRE_StructPCGCreate(comm, &pcg);
-  HYPRE_StructPCGSetTol(pcg, tolerance_);
-  HYPRE_StructPCGSetMaxIter(pcg, max_iterations_);
-  HYPRE_StructPCGSetTwoNorm(pcg, 1);
-  HYPRE_StructPCGSetRelChange(pcg, 0);
-  HYPRE_StructPCGSetLogging(pcg, 1);
-  HYPRE_StructPFMGCreate(comm, &pfmg);
-  HYPRE_StructPFMGSetMaxIter(pfmg, 1);
-  HYPRE_StructPFMGSetTol(pfmg, 0.0);
-  HYPRE_StructPFMGSetZeroGuess(pfmg);
-  HYPRE_StructPFMGSetRelaxType(pfmg, 1);  // weighted Jacobi: symmetric, as PCG requires
-  HYPRE_StructPFMGSetNumPreRelax(pfmg, 1);
-  HYPRE_StructPFMGSetNumPostRelax(pfmg, 1);
-  HYPRE_StructPCGSetPrecond(pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg);
-  HYPRE_StructPCGSetup(pcg, h.matrix, h.b, h.x);
-  HYPRE_StructPCGSolve(pcg, h.matrix, h.b, h.x);
+  HYPRE_StructPCGSolve(h.pcg, h.matrix, h.b, h.x);
   PressureSolveResult result;
   HYPRE_Int iterations = 0;
-  HYPRE_StructPCGGetNumIterations(pcg, &iterations);
-  HYPRE_StructPCGGetFinalRelativeResidualNorm(pcg, &result.relative_residual);
+  HYPRE_StructPCGGetNumIterations(h.pcg, &iterations);
+  HYPRE_StructPCGGetFinalRelativeResidualNorm(h.pcg, &result.relative_residual);
   result.iterations = static_cast<int>(iterations);
-  HYPRE_StructPFMGDestroy(pfmg);
-  HYPRE_StructPCGDestroy(pcg);
   HYPRE_ClearAllErrors();  // a "not converged" flag is judged below, not by hypre
-
   HYPRE_StructVectorGetBoxValues(h.x, h.lower.data(), h.upper.data(), x.data());
-  if (!(result.relative_residual <= tolerance_)) {
+  bool finite = true;
+  for (const double v : x) finite = finite && std::isfinite(v);
+  if (!finite || !(result.relative_residual <= tolerance_)) {
     throw RunError(fmt::format(
         "gas pressure solve did not converge: relative residual {:.3e} after {} iterations "
-        "(gas.solver_tolerance {:.1e}, gas.solver_max_iterations {})",
-        result.relative_residual, result.iterations, tolerance_, max_iterations_));
+        "(gas.solver_tolerance {:.1e}, gas.solver_max_iterations {}){}",
+        result.relative_residual, result.iterations, tolerance_, max_iterations_,
+        finite ? "" : "; the pressure is not finite"));
   }
   return result;
 }

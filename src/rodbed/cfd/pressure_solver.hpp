@@ -29,9 +29,13 @@ class PressureSolver {
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
 
-  // Solves the system with x as the initial guess; x is overwritten with the solution.
-  // Throws RunError when the relative residual does not reach the tolerance.
-  PressureSolveResult solve(const System& system, std::vector<double>& x);
+  // Takes the matrix of the system (diag and off; rhs is not used) and sets up the Krylov
+  // solver and its multigrid preconditioner for it.
+  void set_matrix(const System& system);
+  // Solves with the matrix of the last set_matrix for right-hand side rhs, with x as the
+  // initial guess; x is overwritten with the solution. Throws RunError when the relative
+  // residual does not reach the tolerance or the input is not finite.
+  PressureSolveResult solve(const std::vector<double>& rhs, std::vector<double>& x);
 
  private:
   struct Hypre;

@@ -1,0 +1,51 @@
+// Internal to the gas solver: the momentum equations of the three velocity components on
+// the staggered grid, their face topology (fixed once) and the explicit stress terms.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "rodbed/cfd/gas_fields.hpp"
+#include "rodbed/cfd/staggered_layout.hpp"
+
+namespace rodbed::detail {
+
+// Momentum equation of face f of one component:
+//   ap[f] u_f = sum_dir a[dir][f] u_nb(dir) + b[f] - eps_f V (p_+ - p_-) / h
+// Neighbour dir is -x, +x, -y, +y, -z, +z; a is zero where the neighbour lies outside the
+// face lattice (boundary rules are folded into ap and b). Fixed faces have unknown[f] == 0.
+struct FaceSystem {
+  staggered::Index3 dims{};
+  std::array<std::size_t, 3> stride{};
+  std::vector<char> unknown;
+  std::vector<std::ptrdiff_t> cell_lo, cell_hi;  // cells on either side; -1 where none
+  std::vector<double> ap, b, eps;
+  std::array<std::vector<double>, 6> a;
+};
+
+struct MomentumSystem {
+  std::array<FaceSystem, 3> comp;
+  std::array<std::vector<double>, 3> flux;  // eps u A (m^3/s) on every face, previous step
+  // Explicit stress parts (see gas_stress.cpp): per cell eps mu (du_d/dx_d - 2/3 div u);
+  // on the edges of the pair (d, e) the void fraction and eps mu du_e/dx_d.
+  std::array<std::vector<double>, 3> normal_stress;
+  std::array<staggered::Index3, 3> edge_dims{};
+  std::array<std::vector<double>, 3> edge_eps;
+  std::array<std::array<std::vector<double>, 3>, 3> shear;
+};
+
+// Edge lattices are shared by a pair of directions: (x,y) -> 0, (x,z) -> 1, (y,z) -> 2.
+inline int edge_pair(int d, int e) {
+  return d + e - 1;
+}
+
+inline std::array<std::size_t, 3> strides(const staggered::Index3& dims) {
+  const auto nx = static_cast<std::size_t>(dims[0]);
+  const auto ny = static_cast<std::size_t>(dims[1]);
+  return {1, nx, nx * ny};
+}
+
+void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, MomentumSystem& m);
+
+}  // namespace rodbed::detail
