@@ -41,3 +41,9 @@ add_test(NAME cli.help_version_info
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py
                  $<TARGET_FILE:rodbed> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bad_cases cli.help_version_info PROPERTIES LABELS cli)
+
+# Plotting scripts: each tools/plot_*.py and tools/report.py on synthetic tables.
+add_test(NAME tools.plots
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/check_plots.py
+                 ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(tools.plots PROPERTIES LABELS tools)

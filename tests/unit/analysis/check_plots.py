@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""Runs every tools/plot_*.py script and tools/report.py on small synthetic tables in the
+formats `rodbed analyse` writes, and checks that each PNG exists and is a non-empty image.
+
+usage: check_plots.py TOOLS_DIR"""
+
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def write(path, header, rows):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(",".join(header) + "\n")
+        for r in rows:
+            f.write(",".join("" if (isinstance(v, float) and np.isnan(v)) else str(v) for v in r)
+                    + "\n")
+
+
+def make_run(run, u, rng):
+    a = os.path.join(run, "analysis")
+    t = np.arange(0, 2.0, 1e-3)
+    dp = 766 * min(1.0, u / 1.0) + (30 * rng.standard_normal(t.size) if u > 1 else 0)
+    h = 0.106 + (0.01 * rng.standard_normal(t.size) if u > 1 else 0)
+    write(os.path.join(run, "timeseries.csv"), ["time_s", "pressure_drop_pa", "bed_height_m"],
+          zip(t, np.broadcast_to(dp, t.shape), np.broadcast_to(h, t.shape)))
+    regime = "bubbling" if u > 1 else "packed"
+    write(os.path.join(a, "summary.csv"),
+          ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa", "bed_height_mean_m",
+           "bed_height_std_m", "regime", "window_start_s", "window_end_s", "samples",
+           "bed_weight_pa"],
+          [[u, np.mean(dp), np.std(dp), 0.106, 0.01, regime, 1.0, 2.0, 1000, 766.7]])
+    nx, nz = 12, 120
+    rows = []
+    for k in range(nz):
+        for i in range(nx):
+            x, z = (i + 0.5) / nx * 0.1, (k + 0.5) / nz
+            inside = z < 0.12
+            vz = -0.2 * np.cos(2 * np.pi * x / 0.1) if inside else 0.0  # up the centre
+            rows.append([x, z, 0.5 if inside else 0.0, 0.0, 1395 * 0.5 * vz, 0.01, vz,
+                         10 if inside else 0])
+    write(os.path.join(a, "mass_flux.csv"),
+          ["x_m", "z_m", "solids_fraction", "mass_flux_x_kg_m2_s", "mass_flux_z_kg_m2_s",
+           "velocity_x_m_s", "velocity_z_m_s", "rod_samples"], rows)
+    alpha = -87.5 + 5 * np.arange(36)
+    pdf = 1 + np.abs(alpha) / 30
+    pdf /= pdf.sum() * 5
+    write(os.path.join(a, "orientation_pdf.csv"),
+          ["alpha_deg", "pdf_all", "pdf_side", "pdf_centre", "pdf_z_0.000_0.050",
+           "pdf_z_0.050_0.100"], zip(alpha, pdf, pdf, pdf, pdf, pdf))
+    r = (np.arange(24) + 0.5) * 0.5e-3
+    s = np.exp(-r / 1e-3)
+    write(os.path.join(a, "coalignment.csv"),
+          ["r_m", "S_all", "S_side", "S_centre", "pairs_all", "pairs_side", "pairs_centre"],
+          zip(r, s, s, [np.nan] + list(s[1:]), r * 0 + 10, r * 0 + 5, r * 0 + 5))
+    write(os.path.join(a, "coordination_sections.csv"),
+          ["section", "z_low_m", "z_high_m", "frames", "rods_mean", "cn3d", "cn2d", "vz_m_s",
+           "cn2d_frame_std"],
+          [[0, 0, 0.05, 10, 4000, 6.0, 2.0, -0.01, 0.1], [1, 0.05, 0.1, 10, 3000, 4.5, 1.5, 0.05, 0.2]])
+    frames = []
+    for f in range(10):
+        for sec in (0, 1, 2):
+            vz = rng.normal(0, 0.2)
+            frames.append([f * 0.05, sec, 0.025 + 0.05 * sec, 100, 5 + 3 * vz, (5 + 3 * vz) / 3, vz])
+    write(os.path.join(a, "coordination_frames.csv"),
+          ["time_s", "section", "z_mid_m", "rods", "cn3d", "cn2d", "vz_m_s"], frames)
+    rods = []
+    for n in range(300):
+        ang = rng.uniform(0, np.pi)
+        rods.append([rng.uniform(0.005, 0.095), rng.uniform(0, 0.014), rng.uniform(0.003, 0.11),
+                     np.cos(ang), 0.0, np.sin(ang), rng.normal(0, 0.3), 6e-3, 1.5e-3])
+    write(os.path.join(a, "snapshot_rods.csv"),
+          ["x_m", "y_m", "z_m", "axis_x", "axis_y", "axis_z", "vz_m_s", "length_m", "diameter_m"],
+          rods)
+    write(os.path.join(a, "snapshot_voidage.csv"), ["x_m", "z_m", "voidage"],
+          [[(i + 0.5) / nx * 0.1, (k + 0.5) / nz, 0.45 if k < 14 else 1.0]
+           for k in range(nz) for i in range(nx)])
+    write(os.path.join(a, "snapshot_info.csv"), ["time_s", "voidage_source", "width_m", "height_m"],
+          [[1.95, "rods", 0.1, 1.0]])
+
+
+def check_png(path):
+    if not os.path.exists(path):
+        raise SystemExit(f"FAIL: {path} was not written")
+    with open(path, "rb") as f:
+        head = f.read(8)
+    if os.path.getsize(path) < 1000 or head != PNG_MAGIC:
+        raise SystemExit(f"FAIL: {path} is not a non-empty PNG")
+    print(f"ok: {os.path.basename(path)} ({os.path.getsize(path)} bytes)")
+
+
+def main():
+    tools = sys.argv[1]
+    rng = np.random.default_rng(3)
+    py = sys.executable
+    with tempfile.TemporaryDirectory() as tmp:
+        sweep = os.path.join(tmp, "sweep")
+        velocities = (0.6, 2.6)
+        for u in velocities:
+            make_run(os.path.join(sweep, f"U_{u:.3f}"), u, rng)
+        run = os.path.join(sweep, f"U_{velocities[-1]:.3f}")
+        scripts = {"plot_timeseries.py": "timeseries.png", "plot_mass_flux.py": "mass_flux.png",
+                   "plot_orientation.py": "orientation_pdf.png",
+                   "plot_coalignment.py": "coalignment.png",
+                   "plot_coordination.py": "coordination.png", "plot_snapshot.py": "snapshot.png"}
+        found = sorted(f for f in os.listdir(tools) if f.startswith("plot_") and f.endswith(".py"))
+        missing = set(found) - set(scripts) - {"plot_sweep.py"}
+        if missing:
+            raise SystemExit(f"FAIL: no check for {sorted(missing)}")
+        for script, png in scripts.items():
+            subprocess.run([py, os.path.join(tools, script), run], check=True)
+            check_png(os.path.join(run, "analysis", png))
+        write(os.path.join(sweep, "sweep.csv"),
+              ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa",
+               "bed_height_mean_m", "bed_height_std_m", "regime"],
+              [[0.6, 450.0, 1.0, 0.106, 0.0001, "packed"], [2.6, 760.0, 60.0, 0.13, 0.01, "bubbling"]])
+        subprocess.run([py, os.path.join(tools, "plot_sweep.py"), os.path.join(sweep, "sweep.csv")],
+                       check=True)
+        check_png(os.path.join(sweep, "sweep.png"))
+        subprocess.run([py, os.path.join(tools, "report.py"), sweep], check=True)
+        with open(os.path.join(sweep, "report.md"), encoding="utf-8") as f:
+            report = f.read()
+        # The synthetic run circulates up the centre (cos profile) and its PDF peaks at lying.
+        for needle in ("![sweep](sweep.png)", "mass_flux.png", "U0 = 2.60 m/s: vertical mass flux",
+                       "PDF peak at", "-> holds"):
+            if needle not in report:
+                raise SystemExit(f"FAIL: report.md lacks {needle!r}")
+        print("ok: report.md")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,248 @@
+#!/usr/bin/python3
+"""Gathers a sweep folder (sweep.csv and the runs U_*/ analysed by `rodbed analyse`) into one
+Markdown page: the sweep plot, each run's figures side by side, and the qualitative statements
+of Mahajan et al. (2018) (validation-targets.md section 2), each with the check that can be made
+from the tables and its outcome.
+
+usage: report.py SWEEP_DIR [--out REPORT_MD]"""
+
+import argparse
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+from plotkit import read_table
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+FIGURES = ("timeseries.png", "snapshot.png", "mass_flux.png", "orientation_pdf.png",
+           "coalignment.png", "coordination.png")
+
+# Statements of the seed paper, numbered as in validation-targets.md section 2.
+STATEMENTS = {
+    1: "Two regimes: packed bed below U_mf, bubbling well above it, with gas pockets rising "
+       "through the centre (time-averaged voidage in the bed higher in the central third than "
+       "next to the side walls at the highest velocities).",
+    2: "No channelling regime appears in the simulations (judged from the snapshots).",
+    3: "Circulation: time-averaged vertical solids mass flux (Eq. 32) positive in the centre "
+       "and negative along the side walls at the highest velocity.",
+    4: "Simulated rods are more mobile than in the experiments (no experimental numbers are "
+       "available; not checkable here).",
+    5: "Without hydrodynamic torque, the orientation PDF of front-wall rods peaks at +-90 deg "
+       "(lying) at all flow rates.",
+    6: "The orientation autocorrelation decays within a distance much smaller than one rod "
+       "length.",
+    7: "Higher in the bed, rods move up in dense groups and rain down in dilute regions: the "
+       "coordination number is higher for upward- than for downward-moving rods.",
+    8: "Fluidised plateau: the pressure drop carries the bed weight per area (+-3 %, "
+       "validation-targets.md 3.8); the comparison with experiment needs the measured curves.",
+}
+
+
+def runs_of(sweep_dir):
+    """(velocity, run folder) of every analysed run, by velocity."""
+    runs = []
+    if os.path.isdir(os.path.join(sweep_dir, "analysis")):
+        candidates = [sweep_dir]
+    else:
+        candidates = [os.path.join(sweep_dir, d) for d in sorted(os.listdir(sweep_dir))]
+    for d in candidates:
+        s = os.path.join(d, "analysis", "summary.csv")
+        if os.path.exists(s):
+            runs.append((float(read_table(s)["velocity_m_s"][0]), d))
+    return sorted(runs)
+
+
+def table_or_none(run, name):
+    p = os.path.join(run, "analysis", name)
+    return read_table(p) if os.path.exists(p) else None
+
+
+def bed_top(run):
+    s = table_or_none(run, "summary.csv")
+    h = s["bed_height_mean_m"][0] if s is not None else np.nan
+    return h if np.isfinite(h) and h > 0 else np.inf
+
+
+def thirds(table, column, run):
+    """Mean of a mass_flux.csv column in the central third and the two outer columns of cells,
+    over the bed region (below the mean bed height)."""
+    x, z = table["x_m"], table["z_m"]
+    width = np.max(x) + np.min(x)
+    bed = z < bed_top(run)
+    centre = bed & (np.abs(x - 0.5 * width) < width / 6)
+    outer = bed & ((x == np.min(x)) | (x == np.max(x)))
+    return np.nanmean(table[column][centre]), np.nanmean(table[column][outer])
+
+
+def check_voidage(runs):
+    lines = []
+    for u, run in runs[-2:]:
+        m = table_or_none(run, "mass_flux.csv")
+        if m is None:
+            continue
+        c, o = thirds(m, "solids_fraction", run)
+        lines.append(f"U0 = {u:.2f} m/s: mean voidage centre {1 - c:.3f}, side walls {1 - o:.3f}"
+                     f" -> {'holds' if 1 - c > 1 - o else 'does not hold'}")
+    return lines
+
+
+def check_circulation(runs):
+    if not runs:
+        return []
+    u, run = runs[-1]
+    m = table_or_none(run, "mass_flux.csv")
+    if m is None:
+        return []
+    c, o = thirds(m, "mass_flux_z_kg_m2_s", run)
+    ok = c > 0 > o
+    return [f"U0 = {u:.2f} m/s: vertical mass flux centre {c:.3g}, side walls {o:.3g} kg/m2/s "
+            f"-> {'holds' if ok else 'does not hold'}"]
+
+
+def check_orientation(runs):
+    lines = []
+    for u, run in runs:
+        t = table_or_none(run, "orientation_pdf.csv")
+        if t is None or "pdf_all" not in t or not np.any(t["pdf_all"] > 0):
+            continue
+        peak = t["alpha_deg"][int(np.argmax(t["pdf_all"]))]
+        lines.append(f"U0 = {u:.2f} m/s: PDF peak at {peak:+.1f} deg -> "
+                     f"{'holds' if abs(peak) >= 75 else 'does not hold'}")
+    return lines
+
+
+def rod_length(run):
+    r = table_or_none(run, "snapshot_rods.csv")
+    return float(np.nanmedian(r["length_m"])) if r is not None and len(r["length_m"]) else None
+
+
+def check_coalignment(runs):
+    lines = []
+    for u, run in runs[-1:]:
+        t = table_or_none(run, "coalignment.csv")
+        length = rod_length(run)
+        if t is None or length is None:
+            continue
+        r, s = t["r_m"], t["S_all"]
+        ok = np.isfinite(s)
+        if not ok.any():
+            continue
+        far = s[ok & (r > length)]
+        baseline = np.nanmean(far) if far.size else 0.0
+        # Distance where S has lost half its excess over the far-field value.
+        start = s[ok][0]
+        half = baseline + 0.5 * (start - baseline)
+        below = r[ok][s[ok] <= half]
+        d = below[0] if below.size else np.inf
+        lines.append(f"U0 = {u:.2f} m/s: S falls half-way to its far value {baseline:.2f} at "
+                     f"r = {1e3 * d:.2f} mm, rod length {1e3 * length:.1f} mm -> "
+                     f"{'holds' if d < 0.5 * length else 'does not hold'}")
+    return lines
+
+
+def check_coordination(runs):
+    lines = []
+    for u, run in runs[-1:]:
+        f = table_or_none(run, "coordination_frames.csv")
+        if f is None:
+            continue
+        upper = f["section"] >= 1
+        up = f["cn2d"][upper & (f["vz_m_s"] > 0)]
+        down = f["cn2d"][upper & (f["vz_m_s"] < 0)]
+        if up.size == 0 or down.size == 0:
+            lines.append(f"U0 = {u:.2f} m/s: not enough moving sections above the lowest one")
+            continue
+        lines.append(f"U0 = {u:.2f} m/s, sections above the lowest: mean 2D CN rising "
+                     f"{np.mean(up):.2f}, falling {np.mean(down):.2f} -> "
+                     f"{'holds' if np.mean(up) > np.mean(down) else 'does not hold'}")
+    return lines
+
+
+def check_plateau(sweep_csv, runs):
+    if not runs:
+        return []
+    weight = float(read_table(os.path.join(runs[0][1], "analysis", "summary.csv"))["bed_weight_pa"][0])
+    lines = []
+    source = read_table(sweep_csv) if os.path.exists(sweep_csv) else None
+    rows = []
+    if source is not None:
+        rows = list(zip(source["velocity_m_s"], source["pressure_drop_mean_pa"], source["regime"]))
+    else:
+        for u, run in runs:
+            s = read_table(os.path.join(run, "analysis", "summary.csv"))
+            rows.append((u, s["pressure_drop_mean_pa"][0], s["regime"][0]))
+    for u, dp, regime in rows:
+        if str(regime) in ("fluidised", "bubbling"):
+            dev = dp / weight - 1
+            lines.append(f"U0 = {u:.2f} m/s ({regime}): {dp:.0f} Pa = weight {100 * dev:+.1f} % "
+                         f"-> {'holds' if abs(dev) <= 0.03 else 'does not hold'}")
+    return lines or ["no fluidised velocity in the sweep"]
+
+
+def figure_rows(run):
+    present = [f for f in FIGURES if os.path.exists(os.path.join(run, "analysis", f))]
+    out = []
+    for i in range(0, len(present), 3):
+        chunk = present[i:i + 3]
+        out.append("| " + " | ".join(f"![{f}]({os.path.relpath(os.path.join(run, 'analysis', f), REPORT_DIR)})"
+                                     for f in chunk) + " |")
+        if i == 0:
+            out.insert(0, "| " + " | ".join(" " for _ in chunk) + " |")
+            out.insert(1, "|" + "---|" * len(chunk))
+    return out
+
+
+REPORT_DIR = "."
+
+
+def main():
+    global REPORT_DIR
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("sweep_dir")
+    p.add_argument("--out", help="Markdown file (default SWEEP_DIR/report.md)")
+    a = p.parse_args()
+    out = a.out or os.path.join(a.sweep_dir, "report.md")
+    REPORT_DIR = os.path.dirname(os.path.abspath(out))
+    runs = runs_of(a.sweep_dir)
+    sweep_csv = os.path.join(a.sweep_dir, "sweep.csv")
+    md = [f"# Analysis report: {os.path.basename(os.path.abspath(a.sweep_dir))}", ""]
+    if os.path.exists(sweep_csv):
+        png = os.path.join(a.sweep_dir, "sweep.png")
+        subprocess.run([sys.executable, os.path.join(HERE, "plot_sweep.py"), sweep_csv, "--out", png],
+                       check=True, stdout=subprocess.DEVNULL)
+        md += ["## Velocity sweep", "", f"![sweep]({os.path.relpath(png, REPORT_DIR)})", ""]
+        t = read_table(sweep_csv)
+        md += ["| U0 (m/s) | dP mean (Pa) | dP std (Pa) | h mean (mm) | h std (mm) | regime |",
+               "|---|---|---|---|---|---|"]
+        for i in np.argsort(t["velocity_m_s"]):
+            md.append(f"| {t['velocity_m_s'][i]:.2f} | {t['pressure_drop_mean_pa'][i]:.1f} | "
+                      f"{t['pressure_drop_std_pa'][i]:.1f} | {1e3 * t['bed_height_mean_m'][i]:.1f} | "
+                      f"{1e3 * t['bed_height_std_m'][i]:.1f} | {t['regime'][i]} |")
+        md.append("")
+    md += ["## Statements of the paper and what the results show", ""]
+    checks = {1: check_voidage(runs), 3: check_circulation(runs), 5: check_orientation(runs),
+              6: check_coalignment(runs), 7: check_coordination(runs),
+              8: check_plateau(sweep_csv, runs)}
+    for n, text in STATEMENTS.items():
+        md.append(f"{n}. **{text}**")
+        for line in checks.get(n, []) or ["no automatic check; see the figures"]:
+            md.append(f"   - {line}")
+    md.append("")
+    for u, run in runs:
+        md += [f"## U0 = {u:.2f} m/s ({os.path.relpath(run, REPORT_DIR)})", ""]
+        s = read_table(os.path.join(run, "analysis", "summary.csv"))
+        md += [f"Window {s['window_start_s'][0]:.3g}-{s['window_end_s'][0]:.3g} s: pressure drop "
+               f"{s['pressure_drop_mean_pa'][0]:.1f} +- {s['pressure_drop_std_pa'][0]:.1f} Pa "
+               f"(bed weight {s['bed_weight_pa'][0]:.1f} Pa), bed height "
+               f"{1e3 * s['bed_height_mean_m'][0]:.1f} +- {1e3 * s['bed_height_std_m'][0]:.1f} mm, "
+               f"regime {s['regime'][0]}.", ""]
+        md += figure_rows(run) + [""]
+    with open(out, "w", encoding="utf-8") as f:
+        f.write("\n".join(md) + "\n")
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
