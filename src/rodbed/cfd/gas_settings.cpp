@@ -26,6 +26,7 @@ GasSettings GasSettings::from_case(const Case& c) {
   s.gravity = c.gravity;
   s.solver_tolerance = c.gas.solver_tolerance;
   s.solver_max_iterations = c.gas.solver_max_iterations;
+  s.max_cfl = c.gas.max_cfl;
   return s;
 }
 

@@ -376,8 +376,9 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
   });
   if (new_matrix) pressure_solver_.set_matrix(sys);
   const PressureSolveResult res = pressure_solver_.solve(sys.rhs, fields_.pressure);
-  report_.pressure_iterations = res.iterations;
-  report_.pressure_residual = res.relative_residual;
+  report_.pressure_solves.push_back(res);
+  report_.pressure_iterations = std::max(report_.pressure_iterations, res.iterations);
+  report_.pressure_residual = std::max(report_.pressure_residual, res.relative_residual);
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     auto& u = component(fields_, d);
@@ -399,6 +400,7 @@ void GasSolver::step(double dt) {
     for (int i = 0; i < n[0]; ++i)
       fields_.w[staggered::linear(wd, {i, j, 0})] =
           settings_.inlet_velocity / face_voidage(2, i, j, 0);
+  report_ = GasStepReport{};
   update_fluxes();
   assemble_momentum(dt);
   solve_predictor();
@@ -438,6 +440,7 @@ void GasSolver::update_report(double dt) {
   if (!finite) throw RunError("gas velocity is not finite after the gas step");
   report_.continuity_error = scale > 0 ? worst / scale : worst;
   report_.max_cfl = cfl;
+  report_.cfl_exceeded = cfl > settings_.max_cfl;
 }
 
 }  // namespace rodbed

@@ -5,7 +5,7 @@
 // (the momentum equation in its non-conservative form, i.e. Eq. 19 minus u times Eq. 18).
 // Boundaries: inlet at z = 0 with the superficial velocity U0 imposed as a face flux; walls at
 // x = 0, Lx, y = 0, Ly (no slip or free slip); outlet at z = Lz with fixed pressure.
-// The discretisation is described in docs/gas-solver.md.
+// The discretisation is described in src/rodbed/cfd/README.md.
 #pragma once
 
 #include <array>
@@ -23,10 +23,12 @@ struct MomentumSystem;
 }
 
 struct GasStepReport {
-  int pressure_iterations = 0;   // hypre iterations of the last pressure correction
-  double pressure_residual = 0;  // its final relative residual
+  int pressure_iterations = 0;   // most hypre iterations among the step's pressure solves
+  double pressure_residual = 0;  // largest final relative residual among them
+  std::vector<PressureSolveResult> pressure_solves;  // every corrector, in order
   double continuity_error = 0;   // max |net mass imbalance| of a cell / max cell throughput
   double max_cfl = 0;            // max over cells of dt (|u|/dx + |v|/dy + |w|/dz)
+  bool cfl_exceeded = false;     // max_cfl above GasSettings::max_cfl (reported, not enforced)
   int momentum_sweeps = 0;       // Gauss-Seidel sweeps of the predictor (largest component)
   double momentum_residual = 0;  // its final relative residual
 };

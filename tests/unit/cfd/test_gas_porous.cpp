@@ -65,7 +65,12 @@ TEST(GasPorous, GradientInsideAPorousRegionMatchesModelA) {
   const double dp = f.pressure[f.grid.index(1, 1, ka)] - f.pressure[f.grid.index(1, 1, kb)];
   const double expected = k_drag * s.inlet_velocity / (eps * eps) * (kb - ka) * dz;
   EXPECT_NEAR(dp, expected, 5e-3 * expected);
-  EXPECT_LT(solver.last_report().continuity_error, 1e-8);
+  const GasStepReport& r = solver.last_report();
+  EXPECT_LT(r.continuity_error, 1e-8);
+  ASSERT_EQ(r.pressure_solves.size(), static_cast<std::size_t>(s.pressure_corrections));
+  for (const auto& solve : r.pressure_solves)
+    EXPECT_LE(solve.relative_residual, s.solver_tolerance);
+  EXPECT_FALSE(r.cfl_exceeded);
 }
 
 }  // namespace
