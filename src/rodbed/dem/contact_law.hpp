@@ -32,6 +32,42 @@ struct ContactOutput {
   double normal_force = 0;        // |F_n| (N)
 };
 
+// Part of the kick window [t - dt/2, t + dt/2] the contact spans, assuming the overlap changes
+// at the rate v_n: 1/2 + overlap / (|v_n| dt), clamped to [0, 1]. It also applies to bodies
+// a fraction of a step before first touch or after separation (overlap < 0).
+inline double dashpot_fraction(double overlap, double vn, double dt) {
+  const double approach = std::abs(vn) * dt;
+  if (overlap >= 0.5 * approach) return 1.0;
+  if (overlap <= -0.5 * approach) return 0.0;
+  return 0.5 + overlap / approach;
+}
+
+// The overlap whose spring force, held over the kick window, gives the window's impulse when
+// the contact begins or ends inside it: the mean of max(overlap(t), 0) over the window for an
+// overlap changing linearly at the rate |v_n|, (overlap + a/2)^2 / (2a) with a = |v_n| dt.
+// It equals the overlap once the whole window is in contact, so resting contacts are unchanged;
+// it removes the phase-dependent O(k dt^2) energy error of the spring's switch-on.
+inline double spring_overlap(double overlap, double vn, double dt) {
+  const double a = std::abs(vn) * dt;
+  if (overlap >= 0.5 * a) return overlap;
+  if (overlap <= -0.5 * a) return 0.0;
+  const double s = overlap + 0.5 * a;
+  return s * s / (2.0 * a);
+}
+
+// The share of a contact that begins or ends within half a step (overlap <= 0): the normal
+// force on i, zero unless |overlap| < |v_n| dt / 2. No friction or history.
+inline Vec3 near_contact_force(const PairParams& p, bool clip_normal, const Vec3& n, double overlap,
+                               const Vec3& v_ij, double dt) {
+  const double vn = v_ij.dot(n);
+  const double f = dashpot_fraction(overlap, vn, dt);
+  if (f <= 0) return Vec3::Zero();
+  double fn = p.k_n * spring_overlap(overlap, vn, dt) -
+              p.zeta_n * vn * f * (1.0 - p.omega2_n * 0.5 * dt * dt);
+  if (clip_normal && fn < 0) fn = 0;
+  return -fn * n;
+}
+
 // n: unit normal from i towards j; overlap > 0; v_ij: velocity of j relative to i at the contact
 // point, predicted at the end of the step; omega_ij = omega_i - omega_j; delta_t: the contact's
 // tangential spring (updated in place when UpdateHistory).
@@ -48,8 +84,14 @@ inline ContactOutput contact_force(const PairParams& p, bool clip_normal, const 
   // Normal: F_n,i = -k_n delta n + zeta_n v_n (Eq. 10).
   const double vn = v_ij.dot(n);
   const double dt2 = 0.5 * dt * dt;
-  double fn = p.k_n * overlap -
-              p.zeta_n * vn * (1.0 - p.omega2_n * dt2);  // repulsive magnitude along -n on i
+  // A kick at this step stands for the window [t - dt/2, t + dt/2]; when the contact begins or
+  // ends inside it (overlap < |v_n| dt / 2) the dashpots act only for the part in contact,
+  // 1/2 + overlap / (|v_n| dt). Without this the dashpot's jump at first touch makes the
+  // restitution depend on where in a step the touch falls (+-4 % at dt = t_c/22).
+  const double in_contact = dashpot_fraction(overlap, vn, dt);
+  const double damp = in_contact * (1.0 - p.omega2_n * dt2);
+  double fn = p.k_n * spring_overlap(overlap, vn, dt) -
+              p.zeta_n * vn * damp;  // repulsive magnitude along -n on i
   if (clip_normal && fn < 0) fn = 0;
   const double fn_abs = std::abs(fn);
   out.normal_force = fn_abs;
@@ -62,7 +104,7 @@ inline ContactOutput contact_force(const PairParams& p, bool clip_normal, const 
   const double new2 = d.squaredNorm();
   if (new2 > 0 && new2 != old2) d *= std::sqrt(old2 / new2);
   d += v_t * dt;
-  const Vec3 v_td = v_t * (1.0 - p.omega2_t * dt2);  // what the tangential dashpot sees
+  const Vec3 v_td = v_t * (in_contact * (1.0 - p.omega2_t * dt2));  // its dashpot's velocity
   Vec3 ft = p.k_t * d + p.zeta_t * v_td;
   const double ft2 = ft.squaredNorm();
   const double limit = p.mu * fn_abs;

@@ -58,6 +58,16 @@ void DemSystem::compute_forces(double dt) {
   const std::size_t n = ps_.size();
   const bool clip = params_.clip_normal_force;
   const std::size_t ns = params_.n_shapes;
+  // Gaps below `near` may close within half a step: their dashpot share is applied (see
+  // near_contact_force). near >= dt x the largest speed of any surface point.
+  double vmax = 0;
+#pragma omp parallel for num_threads(threads_) reduction(max : vmax) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const RodShape& s = ps_.shapes[ps_.shape[i]];
+    vmax =
+        std::max(vmax, ps_.velocity[i].norm() + ps_.omega[i].norm() * (s.half_shaft() + s.radius));
+  }
+  const double near = dt * vmax;
 #pragma omp parallel num_threads(threads_)
   {
     const int t = omp_get_thread_num();
@@ -94,6 +104,20 @@ void DemSystem::compute_forces(double dt) {
           if constexpr (UpdateHistory) {
             list_.history[k].setZero();
             list_.touching[k] = 0;
+          }
+          if (dist2 < (rsum + near) * (rsum + near) && dist2 > 0) {
+            const double dist = std::sqrt(dist2);
+            const Vec3 nrm = d / dist;
+            const Vec3 rc = ri + ti * pi + si.radius * nrm;
+            const Vec3 vij =
+                ps_.velocity[j] + ps_.omega[j].cross(rc - ps_.position[j]) - vi - wi.cross(rc - ri);
+            const Vec3 f =
+                near_contact_force(params_.pair[static_cast<std::size_t>(shi) * ns + shj], clip,
+                                   nrm, rsum - dist, vij, dt);
+            F[i] += f;
+            F[j] -= f;
+            T[i] += (rc - ri).cross(f);
+            T[j] -= (rc - ps_.position[j]).cross(f);
           }
           continue;
         }
@@ -139,18 +163,25 @@ void DemSystem::compute_forces(double dt) {
         double ov[2];
         for (int e = 0; e < 2; ++e) ov[e] = si.radius - (caps[e] - w.point).dot(w.normal);
         const int n_caps = (h > 0) ? 2 : 1;  // a sphere has one centre
-        const bool flat = n_caps == 2 && ov[0] > 0 && ov[1] > 0;
+        const bool flat = n_caps == 2 && ov[0] > -near && ov[1] > -near;
         const PairParams& pw = flat ? params_.wall_flat[shi] : params_.wall[shi];
         for (int e = 0; e < 2; ++e) {
           Vec3& hist = list_.wall_history[2 * k + e];
-          if (e >= n_caps || ov[e] <= 0) {
+          if (e >= n_caps) continue;
+          const Vec3 rc = caps[e] - si.radius * w.normal;
+          if (ov[e] <= 0) {
             if constexpr (UpdateHistory) {
               hist.setZero();
               list_.wall_touching[2 * k + e] = 0;
             }
+            if (ov[e] > -near) {
+              const Vec3 vij = -(vi + wi.cross(rc - ri));
+              const Vec3 f = near_contact_force(pw, clip, -w.normal, ov[e], vij, dt);
+              F[i] += f;
+              T[i] += (rc - ri).cross(f);
+            }
             continue;
           }
-          const Vec3 rc = caps[e] - si.radius * w.normal;
           bi.lever = rc - ri;
           const Vec3 vij = -(vi + wi.cross(bi.lever));
           const ContactOutput out = contact_force<UpdateHistory>(pw, clip, -w.normal, ov[e], vij,

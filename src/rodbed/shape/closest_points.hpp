@@ -16,8 +16,11 @@ struct ShaftClosestPoints {
   double distance = 0;          // |s_j - s_i|
 };
 
-// Below this value of 1 - (p_i . p_j)^2 the shafts count as parallel (model-equations.md 3).
-inline constexpr double kParallelThreshold = 1e-10;
+// Below this value of 1 - (p_i . p_j)^2 (angle 1e-12 rad) the shafts count as parallel
+// (model-equations.md 3). The general formula stays exact down to it: its division is
+// ill-conditioned only along the direction in which the distance hardly changes, and the clamps
+// keep the parameters on the shafts. The midpoint rule's distance error is below angle x length.
+inline constexpr double kParallelThreshold = 1e-24;
 
 // Shaft parameters t_i in [-h_i, h_i], t_j in [-h_j, h_j] (lengths, not the normalised lambda,
 // psi) of the closest points. rij = r_j - r_i; p_i, p_j unit axes; h = half shaft length.

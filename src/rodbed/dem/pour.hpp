@@ -1,0 +1,30 @@
+// A simple pouring routine: rods are placed at random orientations on a lattice (rejecting
+// orientations that would overlap a wall or an earlier rod) in the lower part of the box, then
+// fall and settle under gravity until their mean kinetic energy drops below a threshold.
+#pragma once
+
+#include <cstdint>
+
+#include "rodbed/case/case.hpp"
+#include "rodbed/dem/dem_system.hpp"
+
+namespace rodbed {
+
+struct PourResult {
+  std::size_t inserted = 0;
+  long long steps = 0;
+  double settle_time = 0;      // simulated s
+  double kinetic_per_rod = 0;  // J, at the end
+  bool settled = false;        // below the threshold before max_time
+};
+
+// Inserts c.particles[*].count rods (global IDs 0..N-1, species shuffled) at lattice spacing
+// (V_rod / packing.insert_solids_fraction)^(1/3). Throws RunError if they do not fit the box.
+std::size_t insert_on_lattice(DemSystem& dem, const Case& c, std::uint64_t seed);
+
+// insert_on_lattice, then DEM steps of packing.dem_step until the kinetic energy per rod is
+// below ke_threshold (checked every 200 steps, after at least 0.05 s) or max_time has passed.
+PourResult pour_and_settle(DemSystem& dem, const Case& c, std::uint64_t seed, double ke_threshold,
+                           double max_time);
+
+}  // namespace rodbed
