@@ -29,7 +29,12 @@ h5::File open_checkpoint(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", "checkpoint file does not exist");
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw InputError(path, "", "not an HDF5 file (so not a rodbed checkpoint)");
-  h5::File f = h5::open_file_read(path);
+  h5::File f;
+  try {
+    f = h5::open_file_read(path);
+  } catch (const RunError&) {
+    throw InputError(path, "", "cannot be opened as HDF5 (truncated or damaged checkpoint?)");
+  }
   if (!h5::exists(f, "/format") || h5::read_string(f, "/format") != kCheckpointFormat) {
     throw InputError(path, "", "an HDF5 file but not a rodbed checkpoint");
   }

@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -199,6 +200,20 @@ TEST(Checkpoint, RefusesMissingForeignAndOtherFiles) {
   H5Fclose(f);
   const std::string why2 = input_error_of([&] { (void)read_checkpoint(foreign); });
   EXPECT_NE(why2.find("not a rodbed checkpoint"), std::string::npos) << why2;
+}
+
+TEST(Checkpoint, TruncatedFileIsRefusedNotMisread) {
+  const ScratchDir dir;
+  const std::string path = dir.file("c.h5");
+  const GasFields gas = test::sample_gas();
+  write_checkpoint(path, test::sample_store(), test::sample_contacts(), &gas, sample_meta());
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  try {
+    (void)read_checkpoint(path);
+    FAIL() << "a truncated checkpoint was read";
+  } catch (const std::runtime_error& e) {  // InputError or RunError, naming the file
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
 }
 
 TEST(Checkpoint, InconsistentStoreIsARunErrorNamingTheFile) {

@@ -15,7 +15,12 @@ namespace {
 
 TEST(ParaViewGlyphs, CylindersAndSpherocylindersMatchTheRods) {
   const char* pvpython = "/usr/bin/pvpython";
-  if (!std::filesystem::exists(pvpython)) GTEST_SKIP() << "ParaView (pvpython) is not installed";
+  // ParaView's Python (python3-paraview) and python3-vtk9 exclude each other in Debian, so
+  // pvpython may be present but unusable: probe it before relying on it.
+  const std::string probe = std::string(pvpython) + " -c \"import paraview.simple\" > /dev/null 2>&1";
+  if (!std::filesystem::exists(pvpython) || std::system(probe.c_str()) != 0) {
+    GTEST_SKIP() << "ParaView's pvpython with paraview.simple is not installed";
+  }
   const test::ScratchDir dir;
   ParticleStore p = test::sample_store();
   // Axis-aligned rods as well: a glyph turned the wrong way shows most plainly on those.

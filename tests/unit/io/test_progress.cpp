@@ -1,6 +1,8 @@
 // Progress display: plain periodic lines when not on a terminal, in-place redraws on one,
 // nothing when quiet; numbers follow from the simulated and wall times given.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <regex>
@@ -91,6 +93,28 @@ TEST(Progress, TerminalStyleRedrawsInPlace) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\r'), 3);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1);  // only after the closing line
   EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(Progress, AutomaticStyleRedrawsInPlaceOnATerminal) {
+  // A pseudo-terminal stands in for an interactive stderr.
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0);
+  ASSERT_EQ(::grantpt(master), 0);
+  ASSERT_EQ(::unlockpt(master), 0);
+  std::FILE* terminal = std::fopen(::ptsname(master), "w");
+  ASSERT_NE(terminal, nullptr);
+  {
+    Progress p("run", 1.0, ProgressOptions{.out = terminal});
+    p.update_at(0.0, 0.0, 0);
+    p.update_at(0.5, 0.5, 50);
+  }
+  std::fclose(terminal);
+  char buffer[512] = {};
+  const ssize_t n = ::read(master, buffer, sizeof buffer - 1);
+  ::close(master);
+  ASSERT_GT(n, 0);
+  EXPECT_EQ(buffer[0], '\r') << buffer;
+  EXPECT_NE(std::string(buffer).find("run: t = 0.5 s / 1 s (50.0%)"), std::string::npos) << buffer;
 }
 
 TEST(Progress, QuietPrintsNothing) {
