@@ -17,7 +17,8 @@ TEST(ParaViewGlyphs, CylindersAndSpherocylindersMatchTheRods) {
   const char* pvpython = "/usr/bin/pvpython";
   // ParaView's Python (python3-paraview) and python3-vtk9 exclude each other in Debian, so
   // pvpython may be present but unusable: probe it before relying on it.
-  const std::string probe = std::string(pvpython) + " -c \"import paraview.simple\" > /dev/null 2>&1";
+  const std::string probe =
+      std::string(pvpython) + " -c \"import paraview.simple\" > /dev/null 2>&1";
   if (!std::filesystem::exists(pvpython) || std::system(probe.c_str()) != 0) {
     GTEST_SKIP() << "ParaView's pvpython with paraview.simple is not installed";
   }
