@@ -74,9 +74,12 @@ void PvdCollection::add(double time, const std::string& file) {
   rewrite();
 }
 
-void PvdCollection::discard_after(double time) {
-  std::erase_if(entries_, [time](const PvdEntry& e) { return e.time > time; });
+std::vector<PvdEntry> PvdCollection::discard_after(double time) {
+  std::vector<PvdEntry> kept, dropped;
+  for (auto& e : entries_) (e.time > time ? dropped : kept).push_back(std::move(e));
+  entries_ = std::move(kept);
   rewrite();
+  return dropped;
 }
 
 void PvdCollection::rewrite() const {

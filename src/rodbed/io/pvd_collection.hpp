@@ -23,8 +23,9 @@ class PvdCollection {
   explicit PvdCollection(std::string path);
   // Adds an entry and rewrites the file.
   void add(double time, const std::string& file);
-  // Drops entries later than TIME (a run restarted from a checkpoint at TIME) and rewrites.
-  void discard_after(double time);
+  // Drops entries later than TIME (a run restarted from a checkpoint at TIME), rewrites the
+  // file and returns the dropped entries.
+  std::vector<PvdEntry> discard_after(double time);
   [[nodiscard]] const std::vector<PvdEntry>& entries() const { return entries_; }
   [[nodiscard]] const std::string& path() const { return path_; }
 

@@ -68,8 +68,12 @@ int SnapshotWriter::write(double time, const ParticleStore& store,
 }
 
 void SnapshotWriter::discard_after(double time) {
-  rods_.discard_after(time);
-  gas_.discard_after(time);
+  for (auto* collection : {&rods_, &gas_}) {
+    for (const auto& e : collection->discard_after(time)) {
+      std::error_code ignored;  // already gone is fine
+      std::filesystem::remove(std::filesystem::path(dir_) / e.file, ignored);
+    }
+  }
   next_frame_ = next_frame_after(rods_, gas_);
 }
 

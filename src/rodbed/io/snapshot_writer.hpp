@@ -22,7 +22,8 @@ class SnapshotWriter {
   int write(double time, const ParticleStore& store, const std::vector<int>& coordination,
             const GasFields* gas);
 
-  // For a run restarted at TIME: forgets frames after TIME (their files are overwritten later).
+  // For a run restarted at TIME: forgets frames after TIME and deletes their files (ParaView
+  // would otherwise still offer them as part of the rods_*.vtp file series).
   void discard_after(double time);
 
   [[nodiscard]] const std::string& directory() const { return dir_; }

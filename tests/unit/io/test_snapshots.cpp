@@ -2,6 +2,7 @@
 // reader, which must return exactly what was written.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -165,6 +166,9 @@ TEST(Snapshots, RestartedWriterContinuesNumberingAndCanDropLaterFrames) {
   SnapshotWriter resumed(dir.str());
   EXPECT_EQ(resumed.frames_written(), 3);
   resumed.discard_after(0.15);  // restart from a checkpoint at t = 0.15: frame 2 (t = 0.2) goes
+  EXPECT_FALSE(std::filesystem::exists(dir.file("snapshots/rods_000002.vtp")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("snapshots/rods_000001.vtp")));
+  EXPECT_EQ(list_snapshots(dir.str()).size(), 2u);
   EXPECT_EQ(resumed.write(0.2, p, {}, nullptr), 2);
   const auto frames = list_snapshots(dir.str());
   ASSERT_EQ(frames.size(), 3u);
