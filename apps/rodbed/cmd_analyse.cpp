@@ -1,0 +1,129 @@
+// rodbed analyse RUN_DIR: the paper's measurements on a finished (or running) run, written as
+// CSV tables into RUN_DIR/analysis/ and drawn by the plotting scripts in tools/.
+#include <unistd.h>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "rodbed/analysis/run_analysis.hpp"
+#include "rodbed/case/case_loader.hpp"
+#include "rodbed/core/error.hpp"
+#include "rodbed/io/snapshot_reader.hpp"
+
+namespace rodbed::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The scripts live in the source tree's tools/; a build folder sits below it. RODBED_TOOLS_DIR
+// overrides the search.
+std::optional<fs::path> find_tools_dir() {
+  const char* env = std::getenv("RODBED_TOOLS_DIR");
+  if (env != nullptr && fs::exists(fs::path(env) / "plot_timeseries.py")) return fs::path(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  for (fs::path start : {ec ? fs::current_path() : exe.parent_path(), fs::current_path()}) {
+    for (fs::path p = start; !p.empty(); p = p.parent_path()) {
+      if (fs::exists(p / "tools" / "plot_timeseries.py")) return p / "tools";
+      if (fs::exists(p / "share" / "rodbed" / "tools" / "plot_timeseries.py")) {
+        return p / "share" / "rodbed" / "tools";
+      }
+      if (p == p.parent_path()) break;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+// Runs every plotting script on RUN_DIR; returns the number that failed.
+int run_plots(const fs::path& run_dir, bool quiet) {
+  const auto tools = find_tools_dir();
+  if (!tools) {
+    std::cerr << "rodbed analyse: plotting scripts not found (set RODBED_TOOLS_DIR to the "
+                 "tools/ folder); the CSV tables are written\n";
+    return 1;
+  }
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  int failed = 0;
+  for (const char* script : {"plot_timeseries.py", "plot_mass_flux.py", "plot_orientation.py",
+                             "plot_coalignment.py", "plot_coordination.py", "plot_snapshot.py"}) {
+    const std::string cmd = python + " " + shell_quote((*tools / script).string()) + " " +
+                            shell_quote(run_dir.string()) + (quiet ? " > /dev/null" : "");
+    if (std::system(cmd.c_str()) != 0) {
+      std::cerr << "rodbed analyse: " << script << " failed\n";
+      ++failed;
+    }
+  }
+  return failed;
+}
+
+std::optional<std::vector<double>> nearest_gas_voidage(const std::vector<SnapshotFile>& gas,
+                                                       double time, double tolerance) {
+  const SnapshotFile* best = nullptr;
+  for (const SnapshotFile& g : gas) {
+    if (best == nullptr || std::abs(g.time - time) < std::abs(best->time - time)) best = &g;
+  }
+  if (best == nullptr || std::abs(best->time - time) > tolerance) return std::nullopt;
+  return read_gas_snapshot(best->path).voidage;
+}
+
+}  // namespace
+
+int cmd_analyse(const CommonOptions& common, const AnalyseOptions& opts) {
+  const fs::path run_dir(opts.run_dir);
+  if (!fs::is_directory(run_dir)) throw InputError(opts.run_dir, "", "no such run folder");
+  const Case c = load_case((run_dir / "case.yaml").string());
+
+  std::optional<analysis::CsvTable> series;
+  if (fs::exists(run_dir / "timeseries.csv")) {
+    series = analysis::read_csv((run_dir / "timeseries.csv").string());
+  }
+  std::vector<SnapshotFile> rods, gas;
+  if (fs::exists(run_dir / "snapshots" / "rods.pvd"))
+    rods = list_snapshots(run_dir.string(), "rods");
+  if (fs::exists(run_dir / "snapshots" / "gas.pvd")) gas = list_snapshots(run_dir.string(), "gas");
+
+  analysis::RunSources sources;
+  sources.timeseries = series ? &*series : nullptr;
+  for (const SnapshotFile& f : rods) sources.rod_frame_times.push_back(f.time);
+  sources.load_rod_frame = [&rods](std::size_t i) { return read_rod_snapshot(rods[i].path); };
+  const double tolerance = 0.5 * c.output.snapshot_interval;
+  sources.gas_voidage = [&gas, tolerance](double t) {
+    return nearest_gas_voidage(gas, t, tolerance);
+  };
+
+  const fs::path out_dir = run_dir / "analysis";
+  const analysis::RunAnalysisReport report = analyse_run(c, sources, out_dir.string());
+  for (const std::string& note : report.notes)
+    std::cerr << "rodbed analyse: note: " << note << "\n";
+  if (!common.quiet) {
+    if (report.summary) {
+      const auto& s = *report.summary;
+      std::printf(
+          "window %.4g-%.4g s (%zu samples): pressure drop %.1f +- %.1f Pa (bed weight "
+          "%.1f Pa), bed height %.4f +- %.4f m, regime %s\n",
+          s.window_start, s.window_end, s.pressure_drop.samples, s.pressure_drop.mean,
+          s.pressure_drop.std_dev, s.bed_weight, s.bed_height.mean, s.bed_height.std_dev,
+          analysis::regime_name(s.regime).c_str());
+    }
+    std::printf("%zu rod snapshots analysed (%.4g-%.4g s); tables in %s\n", report.frames_used,
+                report.frames_from, report.frames_to, out_dir.string().c_str());
+  }
+  const int failed = run_plots(run_dir, common.quiet);
+  if (failed > 0) return kExitRunFailure;
+  if (!common.quiet) std::printf("figures in %s\n", out_dir.string().c_str());
+  return kExitOk;
+}
+
+}  // namespace rodbed::app

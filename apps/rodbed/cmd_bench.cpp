@@ -1,0 +1,94 @@
+// rodbed bench: time DEM steps (no gas) on a packed bed, either read from a checkpoint (--from)
+// or poured first (not timed).
+#include <chrono>
+#include <iostream>
+#include <random>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "commands.hpp"
+#include "rodbed/case/case_loader.hpp"
+#include "rodbed/core/error.hpp"
+#include "rodbed/dem/dem_system.hpp"
+#include "rodbed/dem/performance.hpp"
+#include "rodbed/dem/pour.hpp"
+#include "rodbed/io/checkpoint.hpp"
+
+namespace rodbed::app {
+
+int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
+  if (opts.coupled)
+    throw InputError("(command line)", "--coupled", "DEM-only timing (coupled timing is not "
+                                                    "available in this build)");
+  Case c = load_case(common.case_file, common.overrides);
+  if (common.threads > 0) c.threads = common.threads;
+  if (c.threads > 0) omp_set_num_threads(c.threads);
+  DemSystem dem(c);
+  const auto say = [&](const std::string& s) {
+    if (!common.quiet) std::cerr << s << "\n";
+  };
+
+  if (!opts.from.empty()) {
+    Checkpoint cp = read_checkpoint(opts.from);
+    dem.particles() = std::move(cp.particles);
+    dem.set_time(cp.meta.time);
+    dem.set_step_count(cp.meta.dem_steps);
+    dem.import_contacts(cp.contacts);
+    say(fmt::format("bench: {} rods from {}", dem.particles().n_owned, opts.from));
+  } else {
+    say(fmt::format("bench: pouring {} rods (not timed) ...", c.total_particles()));
+    const auto t0 = std::chrono::steady_clock::now();
+    const PourResult pr = pour_and_settle(dem, c, c.seed, c.packing.kinetic_energy_threshold,
+                                          c.packing.max_time);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    say(fmt::format("bench: poured {} rods, {} steps, {:.3f} s simulated, {:.3e} J per rod, {}, "
+                    "{:.1f} s wall",
+                    pr.inserted, pr.steps, pr.settle_time, pr.kinetic_per_rod,
+                    pr.settled ? "settled" : "NOT settled (max_time reached)", wall));
+  }
+
+  ParticleStore& ps = dem.particles();
+  if (opts.agitated) {
+    std::mt19937_64 rng(c.seed + 17);
+    std::normal_distribution<double> g(0.0, 1.0 / std::sqrt(3.0));  // |v| about 1 m/s
+    for (std::size_t i = 0; i < ps.n_owned; ++i) ps.velocity[i] = Vec3(g(rng), g(rng), g(rng));
+  }
+  dem.rebuild_neighbours();
+  const std::size_t builds0 = dem.neighbour_builds();
+  const double dt = c.time.dem_step;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long long s = 0; s < opts.steps; ++s) dem.step(dt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const DemStats st = dem.stats();
+  const double sps = double(opts.steps) / wall;
+  const double psps = sps * double(ps.n_owned);
+  std::cout << fmt::format("wall time          {:.3f} s\n", wall);
+  std::cout << fmt::format("steps/s            {:.1f}\n", sps);
+  std::cout << fmt::format("particle-steps/s   {:.4g}\n", psps);
+  std::cout << fmt::format("rods {}, threads {}, dt {:.3g} s, neighbour builds {}, pairs {}, "
+                           "contacts {} + {} wall, max overlap {:.3f} % of d\n",
+                           ps.n_owned, dem.threads(), dt, dem.neighbour_builds() - builds0,
+                           dem.pair_list_size(), st.contacts_particle, st.contacts_wall,
+                           100.0 * st.max_overlap_fraction);
+  std::cout << performance_line(wall, opts.steps, ps.n_owned) << "\n";
+  if (opts.json) {
+    nlohmann::json j{{"rods", ps.n_owned},
+                     {"threads", dem.threads()},
+                     {"steps", opts.steps},
+                     {"dem_step_s", dt},
+                     {"wall_s", wall},
+                     {"steps_per_s", sps},
+                     {"particle_steps_per_s", psps},
+                     {"neighbour_builds", dem.neighbour_builds() - builds0},
+                     {"contacts_particle", st.contacts_particle},
+                     {"contacts_wall", st.contacts_wall},
+                     {"max_overlap_fraction", st.max_overlap_fraction}};
+    std::cout << j.dump() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace rodbed::app

@@ -1,0 +1,52 @@
+#include "rodbed/setup/packing.hpp"
+
+#include "rodbed/analysis/rod_view.hpp"
+#include "rodbed/analysis/solids_profile.hpp"
+#include "rodbed/core/error.hpp"
+#include "rodbed/dem/pour.hpp"
+
+namespace rodbed {
+
+void measure_bed(const Case& c, const DemSystem& dem, PackResult& result) {
+  const auto view = analysis::view_of(dem.particles());
+  const auto profile = analysis::solids_fraction_profile(view, c.domain, c.output.profile_bin);
+  result.bed_height = analysis::bed_height(profile);
+  result.mean_solids_fraction = analysis::mean_solids_fraction_below(profile, result.bed_height);
+  result.max_overlap_fraction = dem.stats().max_overlap_fraction;
+  result.rods_outside = 0;
+  const auto& ps = dem.particles();
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    for (int d = 0; d < 3; ++d)
+      if (!(ps.position[i][d] >= 0.0 && ps.position[i][d] <= c.domain[d])) {
+        ++result.rods_outside;
+        break;
+      }
+}
+
+PackResult pack_bed(const Case& c, DemSystem& dem, const PackProgress& progress) {
+  if (dem.particles().size() != 0) throw RunError("packing needs an empty particle store");
+  PackResult res;
+  res.rods = insert_on_lattice(dem, c, c.seed);
+  const double dt = c.packing.dem_step;
+  const double n = std::max(1.0, static_cast<double>(dem.particles().n_owned));
+  constexpr int kCheckEvery = 200;
+  // Let the rods fall at least as long as a free fall from the top of the insertion region
+  // takes, so a momentarily slow bed is not mistaken for a settled one.
+  const double min_time = 0.05;
+  while (dem.time() < c.packing.max_time) {
+    for (int k = 0; k < kCheckEvery; ++k) dem.step(dt);
+    res.steps += kCheckEvery;
+    const DemStats st = dem.stats();
+    res.kinetic_per_rod = (st.kinetic_translational + st.kinetic_rotational) / n;
+    if (progress) progress(dem.time(), res.steps, res.kinetic_per_rod);
+    if (dem.time() > min_time && res.kinetic_per_rod < c.packing.kinetic_energy_threshold) {
+      res.settled = true;
+      break;
+    }
+  }
+  res.settle_time = dem.time();
+  measure_bed(c, dem, res);
+  return res;
+}
+
+}  // namespace rodbed

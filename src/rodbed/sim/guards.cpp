@@ -1,0 +1,32 @@
+#include "rodbed/sim/guards.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace rodbed {
+
+std::optional<std::string> find_state_problem(const Case& c, const DemSystem& dem) {
+  const ParticleStore& ps = dem.particles();
+  // A rod may touch a wall with a small overlap; beyond one radius past the box it is lost.
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    const Vec3& x = ps.position[i];
+    const Vec3& v = ps.velocity[i];
+    const Vec3& w = ps.omega[i];
+    if (!x.allFinite() || !v.allFinite() || !w.allFinite())
+      return fmt::format("rod {} has a non-finite position, velocity or angular velocity", ps.id[i]);
+    const double r = ps.shapes[static_cast<std::size_t>(ps.shape[i])].radius;
+    for (int d = 0; d < 3; ++d)
+      if (x[d] < -r || x[d] > c.domain[d] + r)
+        return fmt::format("rod {} left the domain: centre at ({:.4g}, {:.4g}, {:.4g}) m", ps.id[i],
+                           x[0], x[1], x[2]);
+  }
+  const DemStats st = dem.stats();
+  if (st.max_overlap_fraction > c.guards.max_overlap)
+    return fmt::format("largest overlap {:.3g} of the diameter exceeds guards.max_overlap = {:.3g}; "
+                       "the DEM step may be too large for the impact speeds",
+                       st.max_overlap_fraction, c.guards.max_overlap);
+  return std::nullopt;
+}
+
+}  // namespace rodbed

@@ -1,0 +1,24 @@
+// The driver of `rodbed run`: the coupled time loop with its outputs (time series, snapshots,
+// checkpoints, progress), guards, and the summary of the measuring window.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rodbed/case/case.hpp"
+
+namespace rodbed {
+
+struct RunConfig {
+  std::string out_dir;
+  std::string from;  // checkpoint: a packed bed (start at t = 0) or a run's (continue)
+  bool quiet = false;
+};
+
+// Runs the case to time.end. Writes OUT/case.yaml, timeseries.csv, snapshots/, checkpoint.h5
+// and summary.json (status "completed"), and returns the summary. On a failed guard it writes
+// OUT/last_good.h5 and a summary with status "failed", then throws RunError.
+nlohmann::json run_simulation(const Case& c, const RunConfig& config);
+
+}  // namespace rodbed

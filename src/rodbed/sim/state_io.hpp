@@ -1,0 +1,32 @@
+// Saving and restoring the complete state of a simulation (rods, contact history, gas) through
+// checkpoints, so that a continued run is bit-identical to an uninterrupted one.
+#pragma once
+
+#include <string>
+
+#include "rodbed/case/case.hpp"
+#include "rodbed/cfd/gas_fields.hpp"
+#include "rodbed/dem/dem_system.hpp"
+#include "rodbed/io/checkpoint.hpp"
+
+namespace rodbed {
+
+// What a checkpoint is: the result of packing (a run starts from it at t = 0) or a run's state
+// (a run continues from it).
+inline constexpr const char* kStatePacked = "packed";
+inline constexpr const char* kStateRun = "run";
+
+struct SavedState {
+  std::string kind;
+  CheckpointMeta meta;
+};
+
+// Rebuilds the neighbour list first, which the continued run does too (see DemSystem).
+void save_state(const std::string& path, const std::string& kind, const Case& c, DemSystem& dem,
+                const GasFields* gas, long long gas_steps, const CheckpointMeta& extra = {});
+
+// Loads rods and history into DEM (replacing what it had) and, when GAS is given and the file
+// has gas fields of the same grid, the gas fields. Returns the kind and the metadata.
+SavedState load_state(const std::string& path, const Case& c, DemSystem& dem, GasFields* gas);
+
+}  // namespace rodbed
