@@ -1,0 +1,142 @@
+// The Verlet list never misses a contact: in an agitated dense box the set of touching pairs
+// the engine reports equals an O(N^2) brute-force search after every step. (2000 rods, 400
+// steps with a 0.2 mm skin, i.e. about 20 rebuilds; the full 5000-step version is too slow for
+// the unit tests.) Also: bit-identical runs with the same thread count, and a checkpoint-like
+// export/import restart that continues bit-identically.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <set>
+
+#include "dem_test_support.hpp"
+#include "rodbed/dem/pour.hpp"
+#include "rodbed/shape/closest_points.hpp"
+
+namespace rodbed {
+namespace {
+
+Case dense_box(long long n, int threads) {
+  Case c = test::empty_case();
+  c.particles = {test::small_rod(n)};
+  c.walls.box = true;
+  c.domain = Vec3(0.03, 0.03, 0.12);
+  c.packing.insert_solids_fraction = 0.25;
+  c.neighbour.skin = 0.2e-3;
+  c.threads = threads;
+  return c;
+}
+
+void agitate(ParticleStore& ps, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0 / std::sqrt(3.0));
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    ps.velocity[i] = Vec3(g(rng), g(rng), g(rng));
+    ps.omega[i] = 300.0 * Vec3(g(rng), g(rng), g(rng));
+  }
+}
+
+std::set<std::pair<std::int64_t, std::int64_t>> brute_force_contacts(const ParticleStore& ps) {
+  std::set<std::pair<std::int64_t, std::int64_t>> out;
+  const std::size_t n = ps.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const RodShape& si = ps.shapes[ps.shape[i]];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const RodShape& sj = ps.shapes[ps.shape[j]];
+      const double reach = si.total_length() / 2 + sj.total_length() / 2;
+      if ((ps.position[j] - ps.position[i]).squaredNorm() > reach * reach) continue;
+      const auto cp = closest_points(ps.position[i], ps.axis[i], si.half_shaft(), ps.position[j],
+                                     ps.axis[j], sj.half_shaft());
+      if (cp.distance < si.radius + sj.radius)
+        out.insert({std::min(ps.id[i], ps.id[j]), std::max(ps.id[i], ps.id[j])});
+    }
+  }
+  return out;
+}
+
+TEST(NeighbourList, NeverMissesAContactInAnAgitatedDenseBox) {
+  const Case c = dense_box(2000, 1);
+  DemSystem dem(c);
+  const std::size_t placed = insert_on_lattice(dem, c, 7);
+  ASSERT_EQ(placed, 2000u);
+  agitate(dem.particles(), 8);
+  const std::size_t builds0 = dem.neighbour_builds();
+  std::size_t seen = 0;
+  for (int s = 0; s < 400; ++s) {
+    dem.step(5e-6);
+    std::set<std::pair<std::int64_t, std::int64_t>> engine;
+    for (const auto& r : dem.export_contacts())
+      if (r.id_j >= 0) engine.insert({r.id_i, r.id_j});
+    const auto ref = brute_force_contacts(dem.particles());
+    ASSERT_EQ(engine, ref) << "step " << s;
+    seen += ref.size();
+  }
+  EXPECT_GT(dem.neighbour_builds() - builds0, 10u);  // the list was rebuilt many times
+  EXPECT_GT(seen, 1000u);                            // and there were contacts to find
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+bool same_bits(const std::vector<Quat>& a, const std::vector<Quat>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Quat)) == 0;
+}
+void expect_identical(const ParticleStore& a, const ParticleStore& b) {
+  EXPECT_TRUE(same_bits(a.position, b.position));
+  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+  EXPECT_TRUE(same_bits(a.omega, b.omega));
+  EXPECT_TRUE(same_bits(a.orientation, b.orientation));
+  EXPECT_TRUE(same_bits(a.force, b.force));
+  EXPECT_TRUE(same_bits(a.torque, b.torque));
+}
+
+// Settles briefly under gravity, so that the run has lasting contacts with history.
+void prepare(DemSystem& dem, const Case& c) {
+  insert_on_lattice(dem, c, 3);
+  agitate(dem.particles(), 4);
+  dem.set_gravity(Vec3(0, 0, -9.81));
+}
+
+TEST(Determinism, TwoRunsWithTheSameThreadCountAreBitIdentical) {
+  const Case c = dense_box(600, 2);
+  DemSystem a(c), b(c);
+  prepare(a, c);
+  prepare(b, c);
+  for (int s = 0; s < 400; ++s) {
+    a.step(5e-6);
+    b.step(5e-6);
+  }
+  expect_identical(a.particles(), b.particles());
+  EXPECT_GT(a.stats().contacts_particle, 0u);
+}
+
+TEST(Determinism, CheckpointRestartContinuesBitIdentically) {
+  const Case c = dense_box(600, 2);
+  DemSystem a(c);
+  prepare(a, c);
+  for (int s = 0; s < 300; ++s) a.step(5e-6);
+  // What a checkpoint holds, taken right after a rebuild (as the driver does).
+  a.rebuild_neighbours();
+  const ParticleStore saved = a.particles();
+  const auto records = a.export_contacts();
+  const double t = a.time();
+  const long long n = a.step_count();
+  ASSERT_FALSE(records.empty());
+  for (int s = 0; s < 300; ++s) a.step(5e-6);
+
+  DemSystem b(c);
+  b.set_gravity(a.gravity());
+  b.particles() = saved;
+  b.set_time(t);
+  b.set_step_count(n);
+  b.import_contacts(records);
+  b.rebuild_neighbours();
+  for (int s = 0; s < 300; ++s) b.step(5e-6);
+  expect_identical(a.particles(), b.particles());
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.export_contacts().size(), b.export_contacts().size());
+}
+
+}  // namespace
+}  // namespace rodbed
