@@ -100,7 +100,7 @@ void PressureSolver::set_matrix(const System& system) {
   HYPRE_StructPFMGSetMaxIter(h.pfmg, 1);
   HYPRE_StructPFMGSetTol(h.pfmg, 0.0);
   HYPRE_StructPFMGSetZeroGuess(h.pfmg);
-  HYPRE_StructPFMGSetRelaxType(h.pfmg, 1);  // weighted Jacobi: symmetric, as PCG requires
+  HYPRE_StructPFMGSetRelaxType(h.pfmg, 2);  // symmetric red/black Gauss-Seidel (PCG needs symmetry)
   HYPRE_StructPFMGSetNumPreRelax(h.pfmg, 1);
   HYPRE_StructPFMGSetNumPostRelax(h.pfmg, 1);
   HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, h.pfmg);
