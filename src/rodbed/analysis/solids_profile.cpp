@@ -94,8 +94,24 @@ void deposit_rod(const Vec3& centre, const Vec3& axis_in, double diameter, doubl
   }
 }
 
+// Height below which half the solids lie (a uniform bed of height H gives H / 2).
+double median_volume_height(const BedProfile& profile) {
+  double total = 0;
+  for (const double phi : profile.solids_fraction) total += phi;
+  double below = 0;
+  for (std::size_t k = 0; k < profile.solids_fraction.size(); ++k) {
+    const double phi = profile.solids_fraction[k];
+    if (below + phi >= 0.5 * total && phi > 0) {
+      return profile.bin * (static_cast<double>(k) + (0.5 * total - below) / phi);
+    }
+    below += phi;
+  }
+  return 0;
+}
+
 double lowest_height(const BedProfile& profile, const BedHeightOptions& options) {
-  return options.min_height >= 0 ? options.min_height : 2.0 * profile.longest_rod;
+  if (options.min_height >= 0) return options.min_height;
+  return std::min(2.0 * profile.longest_rod, median_volume_height(profile));
 }
 
 }  // namespace

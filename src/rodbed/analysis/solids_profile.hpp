@@ -27,7 +27,8 @@ BedProfile solids_fraction_profile(const RodView& rods, const Vec3& domain, doub
 struct BedHeightOptions {
   int smoothing_passes = 1;  // passes of a 1-2-1 filter before differentiating
   // Gradients below this height are ignored: the dense first layer on the distributor gives a
-  // steep step of its own. Negative: twice the longest rod.
+  // steep step of its own. Negative: twice the longest rod, or the height below which half the
+  // solids lie if that is lower (a shallow bed's surface is then still found).
   double min_height = -1.0;
 };
 

@@ -72,6 +72,13 @@ TEST(SolidsProfile, BedHeightIgnoresTheDenseFloorLayer) {
   EXPECT_NEAR(bed_height(p, from_floor), kD, p.bin);  // what the guard is there for
 }
 
+TEST(SolidsProfile, ShallowBedBelowTwoRodLengthsIsFound) {
+  // Four layers (6 mm) are lower than the 12 mm floor guard; the guard then drops to the height
+  // that halves the solids (3 mm).
+  const BedProfile p = solids_fraction_profile(view_of(flat_slab(4)), kDomain, kD);
+  EXPECT_NEAR(bed_height(p), 4 * kD, p.bin);
+}
+
 TEST(SolidsProfile, UprightRodFillsItsShaftUniformly) {
   RodFrame f;
   const double zc = 0.5;
