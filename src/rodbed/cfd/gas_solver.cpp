@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "rodbed/cfd/momentum_system.hpp"
 #include "rodbed/core/error.hpp"
 
@@ -203,13 +205,17 @@ void GasSolver::assemble_momentum(double dt) {
           ap += a;
           c.a[2 * ud(d)][fi] = a;
         }
-        if (!outlet_face) {  // above the outlet: zero gradient and outflow, no term
+        if (!outlet_face) {
           const std::size_t hi = static_cast<std::size_t>(c.cell_hi[fi]);
           const double diff = mu * eps[hi] * vol / he2;
           const double mflux = 0.5 * rho * (flux_d[fi] + flux_d[fi + sd]);
           double a = diff + (mflux < 0 ? -mflux : 0.0);
           ap += a;
           c.a[2 * ud(d) + 1][fi] = a;
+        } else if (flux_d[fi] < 0) {
+          // above the outlet: zero gradient; gas coming back in brings no momentum (as an
+          // inlet-outlet condition does), which damps backflow
+          ap += -rho * flux_d[fi];
         }
       }
       // across: the control-volume faces lie on the grid edges of the pair (d, e)
@@ -393,6 +399,16 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
 
 void GasSolver::step(double dt) {
   if (!(dt > 0)) throw RunError("gas step must be positive");
+  for (std::size_t c = 0; c < fields_.voidage.size(); ++c) {
+    const double e = fields_.voidage[c], e_old = fields_.voidage_old[c];
+    const double k = fields_.exchange_coefficient[c];
+    if (!(e > 0 && e <= 1 + 1e-12 && e_old > 0 && e_old <= 1 + 1e-12) || !(k >= 0) ||
+        !std::isfinite(k))
+      throw RunError(
+          fmt::format("gas step: cell {} has void fraction {} (previous {}) and "
+                      "exchange coefficient {}; expected 0 < eps <= 1 and K >= 0",
+                      c, e, e_old, k));
+  }
   const Index3 n = fields_.grid.n;
   // the inlet face velocity follows the current void fraction: eps u_z = U0
   const Index3 wd = staggered::face_dims(n, 2);

@@ -114,3 +114,19 @@ TEST(GasBalance, UnconvergedPressureSolveIsARunError) {
 
 }  // namespace
 }  // namespace rodbed
+
+namespace rodbed {
+namespace {
+
+TEST(GasBalance, ImpossibleVoidFractionIsARunError) {
+  GasSolver solver(free_slip_column());
+  solver.initialise_hydrostatic();
+  solver.fields().voidage[7] = 0.0;
+  EXPECT_THROW(solver.step(1e-4), RunError);
+  solver.fields().voidage[7] = 0.5;
+  solver.fields().exchange_coefficient[3] = -1.0;
+  EXPECT_THROW(solver.step(1e-4), RunError);
+}
+
+}  // namespace
+}  // namespace rodbed
