@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rodbed/cfd/gas_solver.hpp"
+#include "rodbed/cfd/momentum_system.hpp"
 #include "rodbed/cfd/staggered_layout.hpp"
 
 namespace rodbed {
@@ -88,62 +89,74 @@ Vec3 GasSolver::pressure_gradient_at(const Vec3& x) const {
   });
 }
 
+namespace {
+
+// One axis of a trilinear stencil: offsets (already multiplied by the stride) and weights of
+// the two lattice points, boundary factors included.
+struct StencilAxis {
+  std::size_t lo = 0, hi = 0;
+  double w_lo = 1, w_hi = 0;
+};
+
+// Along a velocity component's own direction: the faces at m h, m = 0..n.
+StencilAxis face_axis(double x, double h, int n, std::size_t stride) {
+  const double t = x / h;
+  const int lo = std::clamp(static_cast<int>(std::floor(t)), 0, n - 1);
+  const double w = std::clamp(t - lo, 0.0, 1.0);
+  return {lo * stride, (lo + 1) * stride, 1.0 - w, w};
+}
+
+// Across it: the cell centres (m + 1/2) h plus the two boundary planes, whose value is the
+// adjacent centre value times the boundary factor (0 where the velocity vanishes there).
+StencilAxis centre_axis(double x, double h, int n, std::size_t stride, double factor_lo,
+                        double factor_hi) {
+  const double length = n * h;
+  const double xe = std::clamp(x, 0.0, length);
+  const double t = xe / h - 0.5;
+  if (t <= 0) {  // between the lower plane and the first centre
+    const double w = xe / (0.5 * h);
+    return {0, 0, (1.0 - w) * factor_lo, w};
+  }
+  if (t >= n - 1) {  // between the last centre and the upper plane
+    const double w = std::clamp((xe - (length - 0.5 * h)) / (0.5 * h), 0.0, 1.0);
+    const std::size_t last = static_cast<std::size_t>(n - 1) * stride;
+    return {last, last, 1.0 - w, w * factor_hi};
+  }
+  const int lo = std::min(static_cast<int>(std::floor(t)), n - 2);
+  const double w = t - lo;
+  return {lo * stride, (lo + 1) * stride, 1.0 - w, w};
+}
+
+}  // namespace
+
 Vec3 GasSolver::velocity_at(const Vec3& x) const {
   const Index3 n = fields_.grid.n;
-  const bool no_slip = settings_.wall_condition == WallCondition::no_slip;
+  // velocity at a boundary plane relative to the adjacent centre value: walls 0 (no slip) or
+  // 1 (free slip); inlet 0 (no tangential velocity); outlet 1 (zero gradient)
+  const double wall = settings_.wall_condition == WallCondition::no_slip ? 0.0 : 1.0;
+  const std::array<double, 3> factor_lo{wall, wall, 0.0};
+  const std::array<double, 3> factor_hi{wall, wall, 1.0};
   Vec3 out;
   for (int d = 0; d < 3; ++d) {
-    const Index3 dims = staggered::face_dims(n, d);
+    const auto& c = momentum_->comp[static_cast<std::size_t>(d)];
     const auto& u = d == 0 ? fields_.u : (d == 1 ? fields_.v : fields_.w);
-    // Along d the faces sit at m h (m = 0..n). Across, the lattice is the cell centres plus
-    // the two boundary planes (extended index 0 and n + 1), whose values follow the boundary
-    // condition: zero on a no-slip wall and at the inlet, the adjacent value elsewhere.
-    std::array<AxisWeight, 3> a;
-    for (int e = 0; e < 3; ++e) {
-      const auto se = static_cast<std::size_t>(e);
-      if (e == d) {
-        a[se] = lattice_weight(x[e], 0.0, h_[e], n[se] + 1);
-        continue;
-      }
-      const double t = x[e] / h_[e] + 0.5;  // extended index coordinate, centres at m = 1..n
-      const double xe = std::clamp(x[e], 0.0, fields_.grid.length[e]);
-      int lo;
-      double w;
-      if (xe <= 0.5 * h_[e]) {
-        lo = 0;
-        w = xe / (0.5 * h_[e]);
-      } else if (xe >= fields_.grid.length[e] - 0.5 * h_[e]) {
-        lo = n[se];
-        w = (xe - (fields_.grid.length[e] - 0.5 * h_[e])) / (0.5 * h_[e]);
-      } else {
-        lo = std::clamp(static_cast<int>(std::floor(t)), 1, n[se] - 1);
-        w = std::clamp(t - lo, 0.0, 1.0);
-      }
-      a[se] = {lo, lo + 1, w};
+    std::array<StencilAxis, 3> a;
+    for (std::size_t e = 0; e < 3; ++e) {
+      const int ie = static_cast<int>(e);
+      a[e] = ie == d ? face_axis(x[ie], h_[ie], n[e], c.stride[e])
+                     : centre_axis(x[ie], h_[ie], n[e], c.stride[e], factor_lo[e], factor_hi[e]);
     }
+    const std::array<std::size_t, 2> oz{a[2].lo, a[2].hi};
+    const std::array<double, 2> wz{a[2].w_lo, a[2].w_hi};
+    const std::array<std::size_t, 2> oy{a[1].lo, a[1].hi};
+    const std::array<double, 2> wy{a[1].w_lo, a[1].w_hi};
     double sum = 0;
-    for (int corner = 0; corner < 8; ++corner) {
-      Index3 f{};
-      double w = 1;
-      double factor = 1;
-      for (int e = 0; e < 3; ++e) {
-        const auto se = static_cast<std::size_t>(e);
-        const bool up = (corner >> e) & 1;
-        w *= up ? a[se].w : 1.0 - a[se].w;
-        int m = up ? a[se].hi : a[se].lo;
-        if (e != d) {
-          if (m == 0 || m == n[se] + 1) {  // boundary plane
-            const bool wall = e < 2;
-            const bool inlet = e == 2 && m == 0;
-            if ((wall && no_slip) || inlet) factor = 0;
-            m = m == 0 ? 1 : n[se];
-          }
-          m -= 1;
-        }
-        f[se] = m;
+    for (std::size_t kz = 0; kz < 2; ++kz)
+      for (std::size_t ky = 0; ky < 2; ++ky) {
+        const std::size_t base = oz[kz] + oy[ky];
+        const double w = wz[kz] * wy[ky];
+        sum += w * (a[0].w_lo * u[base + a[0].lo] + a[0].w_hi * u[base + a[0].hi]);
       }
-      if (w != 0.0 && factor != 0.0) sum += w * factor * u[staggered::linear(dims, f)];
-    }
     out[d] = sum;
   }
   return out;
