@@ -5,8 +5,8 @@
 #include <random>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <omp.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "rodbed/case/case_loader.hpp"
@@ -20,8 +20,9 @@ namespace rodbed::app {
 
 int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   if (opts.coupled)
-    throw InputError("(command line)", "--coupled", "DEM-only timing (coupled timing is not "
-                                                    "available in this build)");
+    throw InputError("(command line)", "--coupled",
+                     "DEM-only timing (coupled timing is not "
+                     "available in this build)");
   Case c = load_case(common.case_file, common.overrides);
   if (common.threads > 0) c.threads = common.threads;
   if (c.threads > 0) omp_set_num_threads(c.threads);
@@ -40,14 +41,17 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   } else {
     say(fmt::format("bench: pouring {} rods (not timed) ...", c.total_particles()));
     const auto t0 = std::chrono::steady_clock::now();
-    const PourResult pr = pour_and_settle(dem, c, c.seed, c.packing.kinetic_energy_threshold,
-                                          c.packing.max_time);
+    const PourResult pr =
+        pour_and_settle(dem, c, c.seed, c.packing.kinetic_energy_threshold, c.packing.max_time);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    say(fmt::format("bench: poured {} rods, {} steps, {:.3f} s simulated, {:.3e} J per rod, {}, "
-                    "{:.1f} s wall",
+    say(
+        fmt::format("bench: poured {} rods, {} steps, {:.3f} s simulated, {:.3e} J per rod, {}, "
+                    "max overlap {:.3f} % of d, {} outside the box, {:.1f} s wall",
                     pr.inserted, pr.steps, pr.settle_time, pr.kinetic_per_rod,
-                    pr.settled ? "settled" : "NOT settled (max_time reached)", wall));
+                    pr.settled ? "settled" : "NOT settled (max_time reached)",
+                    100.0 * pr.max_overlap_fraction, pr.outside, wall));
+    say(performance_line(wall, pr.steps, pr.inserted));
   }
 
   ParticleStore& ps = dem.particles();
@@ -68,11 +72,11 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   std::cout << fmt::format("wall time          {:.3f} s\n", wall);
   std::cout << fmt::format("steps/s            {:.1f}\n", sps);
   std::cout << fmt::format("particle-steps/s   {:.4g}\n", psps);
-  std::cout << fmt::format("rods {}, threads {}, dt {:.3g} s, neighbour builds {}, pairs {}, "
-                           "contacts {} + {} wall, max overlap {:.3f} % of d\n",
-                           ps.n_owned, dem.threads(), dt, dem.neighbour_builds() - builds0,
-                           dem.pair_list_size(), st.contacts_particle, st.contacts_wall,
-                           100.0 * st.max_overlap_fraction);
+  std::cout << fmt::format(
+      "rods {}, threads {}, dt {:.3g} s, neighbour builds {}, pairs {}, "
+      "contacts {} + {} wall, max overlap {:.3f} % of d\n",
+      ps.n_owned, dem.threads(), dt, dem.neighbour_builds() - builds0, dem.pair_list_size(),
+      st.contacts_particle, st.contacts_wall, 100.0 * st.max_overlap_fraction);
   std::cout << performance_line(wall, opts.steps, ps.n_owned) << "\n";
   if (opts.json) {
     nlohmann::json j{{"rods", ps.n_owned},

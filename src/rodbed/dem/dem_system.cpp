@@ -248,7 +248,10 @@ void DemSystem::step(double dt) {
     Quat q = ps_.orientation[i];
     Vec3 lb =
         inertia.cwiseProduct(q.conjugate() * ps_.omega[i]) + half * (q.conjugate() * ps_.torque[i]);
-    free_rotation(q, lb, inertia, dt);
+    if (inertia.x() == inertia.z())
+      free_rotation_symmetric(q, lb, inertia.x(), inertia.y(), dt);  // every rod and sphere
+    else
+      free_rotation(q, lb, inertia, dt);
     q.normalize();
     ps_.orientation[i] = q;
     ps_.axis[i] = q * Vec3::UnitY();

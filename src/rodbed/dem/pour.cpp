@@ -99,6 +99,21 @@ std::size_t insert_on_lattice(DemSystem& dem, const Case& c, std::uint64_t seed)
   return species.size();
 }
 
+std::size_t count_outside_box(const ParticleStore& ps, const Vec3& domain) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    const double h = ps.shapes[ps.shape[i]].half_shaft();
+    for (double t : {-h, h}) {
+      const Vec3 cap = ps.position[i] + t * ps.axis[i];
+      if ((cap.array() < 0).any() || (cap.array() > domain.array()).any()) {
+        ++out;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 PourResult pour_and_settle(DemSystem& dem, const Case& c, std::uint64_t seed, double ke_threshold,
                            double max_time) {
   PourResult res;
@@ -117,6 +132,8 @@ PourResult pour_and_settle(DemSystem& dem, const Case& c, std::uint64_t seed, do
     }
   }
   res.settle_time = dem.time() - start;
+  res.max_overlap_fraction = dem.stats().max_overlap_fraction;
+  res.outside = count_outside_box(dem.particles(), c.domain);
   return res;
 }
 

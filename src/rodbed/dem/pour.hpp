@@ -13,10 +13,15 @@ namespace rodbed {
 struct PourResult {
   std::size_t inserted = 0;
   long long steps = 0;
-  double settle_time = 0;      // simulated s
-  double kinetic_per_rod = 0;  // J, at the end
-  bool settled = false;        // below the threshold before max_time
+  double settle_time = 0;           // simulated s
+  double kinetic_per_rod = 0;       // J, at the end
+  bool settled = false;             // below the threshold before max_time
+  double max_overlap_fraction = 0;  // of the smaller diameter, at the end
+  std::size_t outside = 0;          // rods with a cap centre outside the domain box
 };
+
+// Rods with a cap centre outside [0, domain] (lost through a wall).
+std::size_t count_outside_box(const ParticleStore& ps, const Vec3& domain);
 
 // Inserts c.particles[*].count rods (global IDs 0..N-1, species shuffled) at lattice spacing
 // (V_rod / packing.insert_solids_fraction)^(1/3). Throws RunError if they do not fit the box.

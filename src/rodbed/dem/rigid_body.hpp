@@ -53,4 +53,29 @@ inline void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
   rotate_about_body_axis(0, 0.5 * dt, q, L, inertia);
 }
 
+// Body turns by phi about the unit body-frame axis e: q <- q (cos phi/2, sin phi/2 e).
+inline void turn_body(Quat& q, const Vec3& e, double phi) {
+  double s, c;
+  sin_cos(0.5 * phi, s, c);
+  q = q * Quat(c, s * e.x(), s * e.y(), s * e.z());
+}
+
+// Exact torque-free motion of a symmetric top (I_x = I_z = I_t, axis y, I_y = I_a) over dt:
+// H = |L|^2 / 2 I_t + L_y^2 (1/I_a - 1/I_t) / 2, and the two terms commute (|L|^2 is a
+// Casimir), so the flow is a turn about L by |L| dt / I_t followed by a turn about the body
+// axis by L_y (1/I_a - 1/I_t) dt. Cheaper than the splitting and without its error.
+inline void free_rotation_symmetric(Quat& q, Vec3& L, double inertia_transverse,
+                                    double inertia_axial, double dt) {
+  const double l = L.norm();
+  if (l > 0) turn_body(q, L / l, l * dt / inertia_transverse);  // L_body unchanged
+  const double phi = L.y() * (1.0 / inertia_axial - 1.0 / inertia_transverse) * dt;
+  double s, c;
+  sin_cos(0.5 * phi, s, c);
+  q = q * Quat(c, 0, s, 0);
+  const double cp = c * c - s * s, sp = 2.0 * s * c;
+  const double lz = L.z(), lx = L.x();  // body frame turns by -phi about y
+  L.z() = cp * lz + sp * lx;
+  L.x() = -sp * lz + cp * lx;
+}
+
 }  // namespace rodbed

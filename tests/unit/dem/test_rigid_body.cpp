@@ -29,6 +29,26 @@ TEST(RigidBody, AsymmetricBodyConservesMomentumAndEnergy) {
   EXPECT_NEAR(q.norm(), 1.0, 1e-14);
 }
 
+TEST(RigidBody, SymmetricTopFlowAgreesWithTheSplittingAndConserves) {
+  const Vec3 inertia(3.6e-11, 3.7e-12, 3.6e-11);  // a small rod: I_t, I_a, I_t
+  const Quat q0 = Quat(Eigen::AngleAxisd(1.1, Vec3(3, -1, 2).normalized()));
+  const Vec3 L0 = inertia.cwiseProduct(Vec3(150.0, 900.0, -60.0));
+  Quat qa = q0, qb = q0;
+  Vec3 la = L0, lb = L0;
+  for (int s = 0; s < 20000; ++s) {
+    free_rotation_symmetric(qa, la, inertia.x(), inertia.y(), 5e-6);
+    qa.normalize();
+  }
+  for (int s = 0; s < 200000; ++s) {  // the splitting at a 10x smaller step as reference
+    free_rotation(qb, lb, inertia, 5e-7);
+    qb.normalize();
+  }
+  EXPECT_LT((qa * la - q0 * L0).norm() / L0.norm(), 1e-12);
+  EXPECT_LT(std::abs(qa.dot(qb)) - 1.0, 1e-12);
+  EXPECT_GT(std::abs(qa.dot(qb)), 1.0 - 1e-8);  // the same orientation
+  EXPECT_LT((la - lb).norm() / L0.norm(), 1e-5);
+}
+
 TEST(RigidBody, SymmetricRodPrecessesAtTheEulerRate) {
   Case c = test::empty_case();
   DemSystem dem(c);
