@@ -149,7 +149,9 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
         const std::size_t c = g.index(i, j, k);
         const Vec3 u_new = f.cell_velocity(i, j, k);
         const double kk = f.exchange_coefficient[c];
-        report_.force_on_gas += vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
+        const Vec3 on_gas = vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
+        report_.force_on_gas += on_gas;
+        if (k == 0) report_.force_on_gas_bottom_row += on_gas;
         if (cell_beta_[c] > 0) extra[c] = kk * vc * (u_new - u_before[c]) / cell_beta_[c];
       }
   const std::size_t n = ps.n_owned;

@@ -23,9 +23,13 @@
 namespace rodbed {
 
 struct CouplingReport {
-  double time = 0;                              // s, after the step
-  Vec3 force_on_particles = Vec3::Zero();       // drag + lift given to the rods (N)
-  Vec3 force_on_gas = Vec3::Zero();             // exchange handed to the gas, sum over cells (N)
+  double time = 0;                         // s, after the step
+  Vec3 force_on_particles = Vec3::Zero();  // drag + lift given to the rods (N)
+  Vec3 force_on_gas = Vec3::Zero();        // exchange handed to the gas, sum over cells (N)
+  // The part of force_on_gas in the bottom cell row. The gas solver's first z face takes half
+  // of that row's source (its control volume starts at the row's centre), so a pressure drop
+  // read at the first row's centres misses 0.5 * (-this.z) / A of the bed's weight.
+  Vec3 force_on_gas_bottom_row = Vec3::Zero();
   Vec3 drag = Vec3::Zero();                     // drag as evaluated before the gas step (N)
   Vec3 lift = Vec3::Zero();                     // N
   Vec3 pressure_gradient_force = Vec3::Zero();  // sum of -V_p grad p (N)

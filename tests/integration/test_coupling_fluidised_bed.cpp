@@ -1,0 +1,111 @@
+// Coupled runs of a small bed of rods.
+//
+// MomentumBalanceEveryStep (fast): the drag + lift given to the rods equals, to round-off, the
+// exchange force handed to the gas, every step, while the bed is being fluidised.
+//
+// FluidisedBedCarriesItsWeight (slow; runs only with RODBED_SLOW_TESTS=1, about 5-15 min on one
+// core): 1000 small rods in a 50 x 14 mm column on the paper's cells (8.33 x 4.67 x 8.33 mm),
+// gas at U0 = 2 m/s, about twice the Ergun U_mf of 1.05 m/s (validation-targets.md 3.10). Once
+// fluidised the time-averaged pressure drop equals the buoyant bed weight per area
+// (validation-targets.md 3.8) within 2 %. Pressure drop = GasSolver::pressure_drop() (first row
+// centres to the outlet, gas head removed) plus the half of the bottom row's exchange force
+// that the gas solver's first face does not see (see CouplingReport::force_on_gas_bottom_row).
+// The contact spring is ten times softer than the paper's (600 N/m, DEM step 1.5e-5 s) to keep
+// the run short: the weight a fluidised bed puts on the gas does not depend on the stiffness.
+// Command: RODBED_SLOW_TESTS=1 ./tests/test_integration --gtest_filter='CouplingFluidisedBed.*'
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include "test_coupling_support.hpp"
+
+namespace rodbed {
+namespace {
+
+using coupling_test::orient;
+using coupling_test::Rig;
+
+Case bed_case(double u0) {
+  Case c = coupling_test::small_rod_case();
+  c.domain = Vec3(0.05, 0.014, 0.3);
+  c.gas.cells = {6, 3, 36};
+  c.gas.inlet_velocity = u0;
+  c.coupling.preset = "HDF";
+  c.coupling.drag = "hoelzer_sommerfeld";
+  c.coupling.voidage = "di_felice_ergun";
+  c.contact.stiffness_normal = 600;
+  c.time.dem_step = 1.5e-5;
+  c.time.gas_step = 3e-4;
+  return c;
+}
+
+// Rods lying in a loose lattice (solids fraction about 0.3), orientations slightly randomised.
+void place_rods(Rig& rig, int count) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  auto& ps = rig.dem->particles();
+  int id = 0;
+  for (int layer = 0; id < count; ++layer)
+    for (int b = 0; b < 6 && id < count; ++b)
+      for (int a = 0; a < 7 && id < count; ++a) {
+        const Vec3 axis(1, jitter(rng), jitter(rng));
+        ps.add(id++, 0, Vec3(0.0035 + 0.0065 * a, 0.0017 + 0.00213 * b, 0.002 + 0.0021 * layer),
+               orient(axis));
+      }
+}
+
+TEST(CouplingFluidisedBed, MomentumBalanceEveryStep) {
+  Case c = bed_case(2.0);
+  c.coupling.lift = "anisotropic_drag";  // lift goes to the gas explicitly: include it
+  c.coupling.torque = "zastawny";
+  Rig rig(c);
+  place_rods(rig, 300);
+  rig.start();
+  for (int s = 0; s < 60; ++s) {
+    rig.coupler->step();
+    const CouplingReport r = rig.coupler->last_report();
+    const double scale = r.drag.norm() + r.lift.norm();
+    ASSERT_GT(scale, 0);
+    EXPECT_LT((r.force_on_particles + r.force_on_gas).norm(), 1e-12 * scale) << "step " << s;
+    EXPECT_NEAR(r.solids_volume_grid, r.solids_volume_rods, 1e-12 * r.solids_volume_rods);
+  }
+}
+
+TEST(CouplingFluidisedBed, FluidisedBedCarriesItsWeight) {
+  const char* slow = std::getenv("RODBED_SLOW_TESTS");
+  if (slow == nullptr || std::string(slow) != "1") GTEST_SKIP() << "set RODBED_SLOW_TESTS=1";
+  const int rods = 1000;
+  Rig rig(bed_case(2.0));
+  place_rods(rig, rods);
+  rig.start();
+  const RodShape& s = rig.dem->particles().shapes[0];
+  const double area = rig.c.domain.x() * rig.c.domain.y();
+  const double expected = rods * s.mass * 9.81 * (1 - 1.2 / s.density) / area;
+  const double t_start = 1.0, t_end = 3.0;
+  double sum = 0, sum_raw = 0, sum_sq = 0;
+  double samples = 0;
+  while (rig.coupler->time() < t_end) {
+    rig.coupler->step();
+    const CouplingReport r = rig.coupler->last_report();
+    EXPECT_LT((r.force_on_particles + r.force_on_gas).norm(),
+              1e-12 * (r.drag.norm() + r.lift.norm() + 1e-30));
+    if (r.time < t_start) continue;
+    const double raw = rig.gas->pressure_drop();
+    const double dp = raw + 0.5 * (-r.force_on_gas_bottom_row.z()) / area;
+    sum += dp;
+    sum_raw += raw;
+    sum_sq += dp * dp;
+    samples += 1;
+  }
+  const double mean = sum / samples;
+  const double sd = std::sqrt(std::max(0.0, sum_sq / samples - mean * mean));
+  std::printf("fluidised bed: mean dP %.2f Pa (sd %.1f, raw first-row %.2f), weight/area %.2f Pa\n",
+              mean, sd, sum_raw / samples, expected);
+  EXPECT_NEAR(mean, expected, 0.02 * expected);
+}
+
+}  // namespace
+}  // namespace rodbed
