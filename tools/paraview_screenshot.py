@@ -4,13 +4,18 @@
 usage:
   pvpython --force-offscreen-rendering tools/paraview_screenshot.py SNAPSHOT -o rods.png
       [--time T] [--spherocylinders] [--size 1200 900] [--view front|side|top|iso]
+      [--range LO HI]
 
 SNAPSHOT is a rods .vtp, a rods.pvd collection, or a run folder (its snapshots/rods.pvd is
-used). With a collection the last time is shown unless --time picks another (the nearest
+used). Without a display, run it under
+  xvfb-run -a -s "-screen 0 1600x1200x24 -noreset" pvpython --force-offscreen-rendering ...
+(Debian's ParaView needs X even offscreen; -noreset avoids sporadic "bad X server connection").
+With a collection the last time is shown unless --time picks another (the nearest
 frame). Rods are cylinders of length L_p and diameter d_p along their axis (the glyph_scale
 and axis arrays the snapshot carries); --spherocylinders draws the shaft as a cylinder and two
 spheres of diameter d_p at the cap centres instead. Colour is the vertical velocity (velocity Z,
-m/s) with a colour bar.
+m/s) with a colour bar, symmetric about zero unless --range fixes it (e.g. for all frames of a
+movie).
 """
 import argparse
 import os
@@ -39,6 +44,8 @@ def parse_arguments(argv):
     p.add_argument("--time", type=float, default=None, help="simulated time to show (s)")
     p.add_argument("--spherocylinders", action="store_true", help="draw hemispherical caps")
     p.add_argument("--size", type=int, nargs=2, default=[1200, 900], metavar=("W", "H"))
+    p.add_argument("--range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                   help="colour range of the vertical velocity (m/s); default symmetric, from the data")
     p.add_argument("--view", choices=["front", "side", "top", "iso"], default="front",
                    help="front looks along +y (the bed's thin direction)")
     return p.parse_args(argv)
@@ -103,7 +110,7 @@ def rod_glyphs(reader, spherocylinders):
     return glyphs
 
 
-def place_camera(view, which):
+def place_camera(view, which, bounds, size):
     directions = {  # (camera position direction, view up)
         "front": ((0, -1, 0), (0, 0, 1)),
         "side": ((1, 0, 0), (0, 0, 1)),
@@ -116,6 +123,14 @@ def place_camera(view, which):
     view.CameraViewUp = list(up)
     view.CameraParallelProjection = 1 if which != "iso" else 0
     ResetCamera(view)
+    if which != "iso":
+        # Fit the rods' extent in the picture plane (ResetCamera fits a bounding sphere, which
+        # leaves a flat bed small).
+        across, up_axis = {"front": (0, 2), "side": (1, 2), "top": (0, 1)}[which]
+        width = bounds[2 * across + 1] - bounds[2 * across]
+        height = bounds[2 * up_axis + 1] - bounds[2 * up_axis]
+        aspect = size[0] / size[1]
+        view.CameraParallelScale = 0.55 * max(height, width / aspect, 1e-9)
 
 
 def main(argv):
@@ -138,17 +153,21 @@ def main(argv):
         view.ViewTime = time
 
     colour = GetColorTransferFunction("velocity")
-    for g in rod_glyphs(reader, args.spherocylinders):
+    glyphs = rod_glyphs(reader, args.spherocylinders)
+    for g in glyphs:
         shown = Show(g, view)
         ColorBy(shown, ("POINTS", "velocity", "Z"))
         shown.LookupTable = colour
     colour.VectorMode = "Component"
     colour.VectorComponent = 2
     colour.ApplyPreset("Cool to Warm", True)
-    reader.UpdatePipeline(time if time is not None else 0.0)
-    low, high = reader.PointData["velocity"].GetRange(2)
-    if high <= low:  # all equal (e.g. at rest): give the colour map some width
-        low, high = low - 1e-3, high + 1e-3
+    if args.range is not None:
+        low, high = args.range
+    else:  # symmetric about zero, so that white is at rest, red rising and blue falling
+        reader.UpdatePipeline(time if time is not None else 0.0)
+        low, high = reader.PointData["velocity"].GetRange(2)
+        extent = max(abs(low), abs(high), 1e-6)
+        low, high = -extent, extent
     colour.RescaleTransferFunction(low, high)
     bar = GetScalarBar(colour, view)
     bar.Title = "vertical velocity (m/s)"
@@ -158,7 +177,7 @@ def main(argv):
     bar.Visibility = 1
     Hide(reader, view)
 
-    place_camera(view, args.view)
+    place_camera(view, args.view, glyphs[0].GetDataInformation().GetBounds(), args.size)
     Render(view)
     SaveScreenshot(args.output, view, ImageResolution=list(args.size))
     print(f"paraview_screenshot: wrote {args.output}"
