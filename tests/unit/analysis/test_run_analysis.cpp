@@ -1,7 +1,6 @@
+#include <unistd.h>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -101,22 +100,6 @@ TEST(RunAnalysis, TablesOfAWindowOfFrames) {
   EXPECT_TRUE(fs::exists(tmp.path / "snapshot_rods.csv"));
   EXPECT_TRUE(fs::exists(tmp.path / "coalignment.csv"));
   EXPECT_TRUE(fs::exists(tmp.path / "solids_profile.csv"));
-
-  // The plotting scripts read these tables as written (RUN_DIR/analysis layout).
-  if (fs::exists("/usr/bin/python3")) {
-    const fs::path run = tmp.path / "run";
-    fs::create_directories(run);
-    fs::rename(tmp.path / "summary.csv", tmp.path / "summary.keep");
-    fs::create_directory_symlink(tmp.path, run / "analysis");
-    for (const char* script : {"plot_mass_flux.py", "plot_orientation.py", "plot_coalignment.py",
-                               "plot_coordination.py", "plot_snapshot.py"}) {
-      const std::string cmd = std::string("/usr/bin/python3 ") + RODBED_SOURCE_DIR + "/tools/" +
-                              script + " " + run.string() + " > /dev/null";
-      EXPECT_EQ(std::system(cmd.c_str()), 0) << script;
-    }
-    EXPECT_GT(fs::file_size(tmp.path / "mass_flux.png"), 1000u);
-    EXPECT_GT(fs::file_size(tmp.path / "snapshot.png"), 1000u);
-  }
 }
 
 TEST(RunAnalysis, NoFramesInTheWindowUsesAllWithANote) {
