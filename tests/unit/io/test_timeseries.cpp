@@ -65,7 +65,7 @@ TEST(TimeSeries, NineSignificantDigits) {
   EXPECT_EQ(fields[0], "0.333333333");
 }
 
-TEST(TimeSeries, NumpyReadsItByColumnName) {
+TEST(TimeSeries, PythonReadsItByColumnName) {
   const ScratchDir dir;
   const std::string path = dir.file("timeseries.csv");
   {
