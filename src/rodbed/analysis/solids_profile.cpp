@@ -36,41 +36,30 @@ double slice_cdf(double x, double z, double b, double h, double bin) {
          (integrated_disk_cdf((x - z + b) / h) - integrated_disk_cdf((x - z - b) / h));
 }
 
-struct Slice {
-  double s;       // position along the axis from the centre (m)
-  double ds;      // thickness along the axis (m)
-  double radius;  // disk radius (m)
-  double volume;  // m^3
-};
-
-// The rod cut into slices: the shaft exactly (cylinder disks), each cap by the midpoint rule
-// rescaled to the exact hemisphere volume.
-std::vector<Slice> slice_rod(double radius, double shaft, double pz, double bin) {
-  std::vector<Slice> slices;
+// Calls visit(s, ds, r, volume) for each slice of the rod: position s along the axis from the
+// centre, thickness ds, disk radius r. The shaft is cut exactly into cylinder disks; each cap by
+// the midpoint rule, rescaled to the exact hemisphere volume.
+template <class Visit>
+void for_each_slice(double radius, double shaft, double pz, double bin, Visit&& visit) {
   const int n_shaft =
       shaft > 0 ? std::clamp(static_cast<int>(std::ceil(2.0 * shaft * pz / bin)), 1, 256) : 0;
   for (int k = 0; k < n_shaft; ++k) {
     const double ds = shaft / n_shaft;
-    slices.push_back({-0.5 * shaft + (k + 0.5) * ds, ds, radius, kPi * radius * radius * ds});
+    visit(-0.5 * shaft + (k + 0.5) * ds, ds, radius, kPi * radius * radius * ds);
   }
-  const int n_cap = std::clamp(static_cast<int>(std::ceil(4.0 * radius * pz / bin)), 4, 64);
-  const double ds = radius / n_cap;
-  double midpoint_volume = 0;
-  std::vector<Slice> cap;
-  for (int k = 0; k < n_cap; ++k) {
-    const double t = (k + 0.5) * ds;  // distance from the cap's centre
-    const double r = std::sqrt(radius * radius - t * t);
-    cap.push_back({0.5 * shaft + t, ds, r, kPi * r * r * ds});
-    midpoint_volume += kPi * r * r * ds;
-  }
+  const int n = std::clamp(static_cast<int>(std::ceil(4.0 * radius * pz / bin)), 4, 64);
+  const double ds = radius / n;
+  // Midpoint sum pi ds sum_k (R^2 - ((k + 1/2) ds)^2), with sum_k (k + 1/2)^2 = n (4 n^2 - 1) / 12.
+  const double midpoint_volume =
+      kPi * ds * (n * radius * radius - ds * ds * n * (4.0 * n * n - 1.0) / 12.0);
   const double scale = (2.0 / 3.0) * kPi * radius * radius * radius / midpoint_volume;
-  for (Slice c : cap) {
-    c.volume *= scale;
-    slices.push_back(c);
-    c.s = -c.s;
-    slices.push_back(c);
+  for (int k = 0; k < n; ++k) {
+    const double t = (k + 0.5) * ds;  // distance from the cap's centre
+    const double r2 = radius * radius - t * t;
+    const double volume = scale * kPi * r2 * ds;
+    visit(0.5 * shaft + t, ds, std::sqrt(r2), volume);
+    visit(-0.5 * shaft - t, ds, std::sqrt(r2), volume);
   }
-  return slices;
 }
 
 void deposit_rod(const Vec3& centre, const Vec3& axis_in, double diameter, double total_length,
@@ -79,19 +68,22 @@ void deposit_rod(const Vec3& centre, const Vec3& axis_in, double diameter, doubl
   const Vec3 p = axis_in.normalized();
   const double pz = std::abs(p.z());
   const double spread = std::sqrt(std::max(0.0, 1.0 - pz * pz));  // disk's vertical half-width / r
-  for (const Slice& sl : slice_rod(0.5 * diameter, total_length - diameter, pz, bin)) {
-    const double z = centre.z() + sl.s * p.z();
-    const double b = 0.5 * sl.ds * pz;
-    const double h = sl.radius * spread;
-    const int first = static_cast<int>(std::floor((z - b - h) / bin));
-    const int last = static_cast<int>(std::floor((z + b + h) / bin));
-    for (int k = first; k <= last; ++k) {
-      const double share =
-          slice_cdf((k + 1) * bin, z, b, h, bin) - slice_cdf(k * bin, z, b, h, bin);
-      // Volume outside the box (an overlap with the floor or lid) stays in the end bins.
-      volume_per_bin[static_cast<std::size_t>(std::clamp(k, 0, n_bins - 1))] += sl.volume * share;
-    }
-  }
+  for_each_slice(0.5 * diameter, total_length - diameter, pz, bin,
+                 [&](double s, double ds, double radius, double volume) {
+                   const double z = centre.z() + s * p.z();
+                   const double b = 0.5 * ds * pz;
+                   const double h = radius * spread;
+                   const int first = static_cast<int>(std::floor((z - b - h) / bin));
+                   const int last = static_cast<int>(std::floor((z + b + h) / bin));
+                   double below = 0;  // share below the lower edge of bin k (0 at `first`)
+                   for (int k = first; k <= last; ++k) {
+                     const double upto = k == last ? 1.0 : slice_cdf((k + 1) * bin, z, b, h, bin);
+                     // Volume outside the box (an overlap with floor or lid) stays in the end bins.
+                     volume_per_bin[static_cast<std::size_t>(std::clamp(k, 0, n_bins - 1))] +=
+                         volume * (upto - below);
+                     below = upto;
+                   }
+                 });
 }
 
 // Height below which half the solids lie (a uniform bed of height H gives H / 2).
