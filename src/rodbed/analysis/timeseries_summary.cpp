@@ -14,7 +14,8 @@ TimeseriesSummary summarise_timeseries(const CsvTable& series, const Case& c) {
   const std::vector<double>& h = series.column("bed_height_m");
   TimeseriesSummary s;
   s.velocity = c.gas.inlet_velocity;
-  s.bed_weight = compute_case_info(c).pressure_drop_weight;
+  // Weight less buoyancy: what the gas carries once its own hydrostatic head is removed.
+  s.bed_weight = compute_case_info(c).pressure_drop_buoyant;
   s.window_start = c.time.average_start;
   s.window_end = c.time.end;
   if (window_stats(t, dp, s.window_start, s.window_end).samples < 2 && !t.empty()) {

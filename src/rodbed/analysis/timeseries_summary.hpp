@@ -17,7 +17,7 @@ struct TimeseriesSummary {
   bool window_fallback = false;  // the case's window held too few samples; see note
   std::string note;
   WindowStats pressure_drop, bed_height;
-  double bed_weight = 0;  // bed weight per cross-section (Pa)
+  double bed_weight = 0;  // buoyant bed weight per cross-section (Pa)
   Regime regime = Regime::packed;
 };
 

@@ -22,7 +22,7 @@ WindowStats window_stats(std::span<const double> time, std::span<const double> v
 enum class Regime { packed, fluidised, bubbling };
 [[nodiscard]] std::string regime_name(Regime r);
 
-// Criterion (documented in docs and the report): with r = mean(dP) / W and f = std(dP) / W,
+// Criterion: with r = mean(dP) / W and f = std(dP) / W,
 // W the bed weight per cross-section area,
 //   packed     if r < supported_ratio           (the gas does not yet carry the bed),
 //   bubbling   if r >= supported_ratio and f >= bubbling_fluctuation (bubbles make dP swing),
