@@ -1,6 +1,9 @@
 // A fixed porous region with given void fraction and implicit drag coefficient K, at rest
 // particles (u_s = 0). Model A momentum in steady uniform flow: 0 = -eps dp/dz - K u with the
 // interstitial velocity u = U0 / eps, so dp/dz = -K U0 / eps^2 (+ rho g_z with gravity).
+// In uniform flow every difference of the discretisation is exact, so the steady answer is
+// met to the pressure solver's tolerance (1e-10): the tests allow 1e-8, far inside the 0.5 %
+// asked of the solver, and far below what a wrong power of eps would give.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,7 +39,7 @@ TEST(GasPorous, WholeColumnPressureDropMatchesDarcyModelA) {
     // p_0 - p_out over the height Lz - dz/2 between the first cell centres and the outlet
     const double dz = s.domain[2] / s.cells[2];
     const double expected = k_drag * s.inlet_velocity / (eps * eps) * (s.domain[2] - 0.5 * dz);
-    EXPECT_NEAR(solver.pressure_drop(), expected, 5e-3 * expected) << "gravity " << gravity;
+    EXPECT_NEAR(solver.pressure_drop(), expected, 1e-8 * expected) << "gravity " << gravity;
     // interstitial velocity U0 / eps everywhere
     EXPECT_NEAR(solver.velocity_at(Vec3(0.015, 0.01, 0.15))[2], s.inlet_velocity / eps,
                 1e-9 * s.inlet_velocity / eps);
@@ -64,7 +67,7 @@ TEST(GasPorous, GradientInsideAPorousRegionMatchesModelA) {
   const int ka = k_lo + 2, kb = k_hi - 3;
   const double dp = f.pressure[f.grid.index(1, 1, ka)] - f.pressure[f.grid.index(1, 1, kb)];
   const double expected = k_drag * s.inlet_velocity / (eps * eps) * (kb - ka) * dz;
-  EXPECT_NEAR(dp, expected, 5e-3 * expected);
+  EXPECT_NEAR(dp, expected, 1e-8 * expected);
   const GasStepReport& r = solver.last_report();
   EXPECT_LT(r.continuity_error, 1e-8);
   ASSERT_EQ(r.pressure_solves.size(), static_cast<std::size_t>(s.pressure_corrections));
