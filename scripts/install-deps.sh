@@ -7,10 +7,12 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libhdf5-dev hdf5-tools libhypre-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-numpy python3-matplotlib python3-h5py python3-vtk9
+  python3 python3-numpy python3-matplotlib python3-h5py python3-pandas python3-vtk9 xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do
+  # ParaView's python3-paraview also provides the vtk module and conflicts with python3-vtk9.
+  if [ "$p" = python3-vtk9 ] && /usr/bin/python3 -c 'import vtk' 2>/dev/null; then continue; fi
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
