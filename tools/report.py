@@ -76,9 +76,25 @@ def thirds(table, column, run):
     return np.nanmean(table[column][centre]), np.nanmean(table[column][outer])
 
 
+def regime(run):
+    s = table_or_none(run, "summary.csv")
+    return str(s["regime"][0]) if s is not None else "unknown"
+
+
+def fluidised(runs):
+    """The runs whose bed the gas carries; statements about bubbling beds apply to these only."""
+    return [(u, r) for u, r in runs if regime(r) in ("fluidised", "bubbling")]
+
+
+def not_applicable(runs, fluid):
+    if runs and not fluid:
+        return ["no run is fluidised (all packed): the statement concerns bubbling beds"]
+    return []
+
+
 def check_voidage(runs):
     lines = []
-    for u, run in runs[-2:]:
+    for u, run in fluidised(runs)[-2:]:
         m = table_or_none(run, "mass_flux.csv")
         if m is None:
             continue
@@ -89,9 +105,9 @@ def check_voidage(runs):
 
 
 def check_circulation(runs):
-    if not runs:
+    if not fluidised(runs):
         return []
-    u, run = runs[-1]
+    u, run = fluidised(runs)[-1]
     m = table_or_none(run, "mass_flux.csv")
     if m is None:
         return []
@@ -120,7 +136,7 @@ def rod_length(run):
 
 def check_coalignment(runs):
     lines = []
-    for u, run in runs[-1:]:
+    for u, run in fluidised(runs)[-1:]:
         t = table_or_none(run, "coalignment.csv")
         length = rod_length(run)
         if t is None or length is None:
@@ -144,7 +160,7 @@ def check_coalignment(runs):
 
 def check_coordination(runs):
     lines = []
-    for u, run in runs[-1:]:
+    for u, run in fluidised(runs)[-1:]:
         f = table_or_none(run, "coordination_frames.csv")
         if f is None:
             continue
@@ -222,8 +238,12 @@ def main():
                       f"{1e3 * t['bed_height_std_m'][i]:.1f} | {t['regime'][i]} |")
         md.append("")
     md += ["## Statements of the paper and what the results show", ""]
-    checks = {1: check_voidage(runs), 3: check_circulation(runs), 5: check_orientation(runs),
-              6: check_coalignment(runs), 7: check_coordination(runs),
+    fluid = fluidised(runs)
+    checks = {1: check_voidage(runs) or not_applicable(runs, fluid),
+              3: check_circulation(runs) or not_applicable(runs, fluid),
+              5: check_orientation(runs),
+              6: check_coalignment(runs) or not_applicable(runs, fluid),
+              7: check_coordination(runs) or not_applicable(runs, fluid),
               8: check_plateau(sweep_csv, runs)}
     for n, text in STATEMENTS.items():
         md.append(f"{n}. **{text}**")

@@ -1,6 +1,9 @@
 // rodbed analyse RUN_DIR: the paper's measurements on a finished (or running) run, written as
-// CSV tables into RUN_DIR/analysis/ and drawn by the plotting scripts in tools/.
+// CSV tables into RUN_DIR/analysis/ and drawn by the plotting scripts in tools/. Given a sweep
+// folder (one holding sweep.csv), every run in it is analysed and tools/report.py writes
+// SWEEP_DIR/report.md.
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -78,11 +81,8 @@ std::optional<std::vector<double>> nearest_gas_voidage(const std::vector<Snapsho
   return read_gas_snapshot(best->path).voidage;
 }
 
-}  // namespace
-
-int cmd_analyse(const CommonOptions& common, const AnalyseOptions& opts) {
-  const fs::path run_dir(opts.run_dir);
-  if (!fs::is_directory(run_dir)) throw InputError(opts.run_dir, "", "no such run folder");
+// One run folder: tables, then figures. Returns the exit code.
+int analyse_one_run(const fs::path& run_dir, bool quiet) {
   const Case c = load_case((run_dir / "case.yaml").string());
 
   std::optional<analysis::CsvTable> series;
@@ -107,7 +107,7 @@ int cmd_analyse(const CommonOptions& common, const AnalyseOptions& opts) {
   const analysis::RunAnalysisReport report = analyse_run(c, sources, out_dir.string());
   for (const std::string& note : report.notes)
     std::cerr << "rodbed analyse: note: " << note << "\n";
-  if (!common.quiet) {
+  if (!quiet) {
     if (report.summary) {
       const auto& s = *report.summary;
       std::printf(
@@ -120,10 +120,44 @@ int cmd_analyse(const CommonOptions& common, const AnalyseOptions& opts) {
     std::printf("%zu rod snapshots analysed (%.4g-%.4g s); tables in %s\n", report.frames_used,
                 report.frames_from, report.frames_to, out_dir.string().c_str());
   }
-  const int failed = run_plots(run_dir, common.quiet);
+  const int failed = run_plots(run_dir, quiet);
   if (failed > 0) return kExitRunFailure;
-  if (!common.quiet) std::printf("figures in %s\n", out_dir.string().c_str());
+  if (!quiet) std::printf("figures in %s\n", out_dir.string().c_str());
   return kExitOk;
+}
+
+// A sweep folder (sweep.csv and one run folder per velocity): every run, then the report.
+int analyse_sweep(const fs::path& sweep_dir, bool quiet) {
+  int worst = kExitOk;
+  for (const auto& entry : fs::directory_iterator(sweep_dir)) {
+    if (!entry.is_directory() || !fs::exists(entry.path() / "timeseries.csv")) continue;
+    if (!quiet) std::printf("== %s\n", entry.path().string().c_str());
+    try {
+      worst = std::max(worst, analyse_one_run(entry.path(), quiet));
+    } catch (const std::exception& e) {  // one broken run does not stop the others
+      std::cerr << "rodbed analyse: " << entry.path().string() << ": " << e.what() << "\n";
+      worst = std::max(worst, kExitRunFailure);
+    }
+  }
+  const auto tools = find_tools_dir();
+  if (!tools) return kExitRunFailure;
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = python + " " + shell_quote((*tools / "report.py").string()) + " " +
+                          shell_quote(sweep_dir.string()) + (quiet ? " > /dev/null" : "");
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << "rodbed analyse: report.py failed\n";
+    return kExitRunFailure;
+  }
+  return worst;
+}
+
+}  // namespace
+
+int cmd_analyse(const CommonOptions& common, const AnalyseOptions& opts) {
+  const fs::path dir(opts.run_dir);
+  if (!fs::is_directory(dir)) throw InputError(opts.run_dir, "", "no such run folder");
+  if (fs::exists(dir / "sweep.csv")) return analyse_sweep(dir, common.quiet);
+  return analyse_one_run(dir, common.quiet);
 }
 
 }  // namespace rodbed::app
