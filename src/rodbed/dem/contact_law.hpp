@@ -120,7 +120,7 @@ inline ContactOutput contact_force(const PairParams& p, bool clip_normal, const 
   // relative rotation, scaled down so it cannot reverse omega_ij within one step.
   const double w = omega_ij.norm();
   if (p.mu_roll > 0 && w > 0 && fn_abs > 0) {
-    const Vec3 e = omega_ij / w;
+    const Vec3 e = omega_ij * (1.0 / w);
     const double li = bi.lever.norm();
     const double lj = bj.lever.norm();
     const double base = p.mu_roll * fn_abs;

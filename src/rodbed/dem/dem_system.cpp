@@ -41,8 +41,10 @@ void DemSystem::rebuild_neighbours() {
   list_.build(ps_, walls_, skin_, threads_, carry);
 }
 
+// Rods added or removed since the build (a rebuild after moving rods is the caller's call, see
+// rebuild_neighbours(); within step() the displacement test below takes care of it).
 void DemSystem::ensure_list() {
-  if (!list_.built_for(ps_) || list_.needs_rebuild(ps_, threads_)) rebuild_neighbours();
+  if (!list_.built_for(ps_)) rebuild_neighbours();
 }
 
 void DemSystem::import_contacts(const std::vector<ContactRecord>& records) {
@@ -58,12 +60,19 @@ void DemSystem::compute_forces(double dt) {
   const std::size_t n = ps_.size();
   const bool clip = params_.clip_normal_force;
   const std::size_t ns = params_.n_shapes;
+  // Compact copies of what the pair loop reads: one cache line of geometry per rod, then the
+  // motion; avoids the shape-table indirection in the inner loop.
+  geom_.resize(n);
+  motion_.resize(n);
   // Gaps below `near` may close within half a step: their dashpot share is applied (see
   // near_contact_force). near >= dt x the largest speed of any surface point.
   double vmax = 0;
 #pragma omp parallel for num_threads(threads_) reduction(max : vmax) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const RodShape& s = ps_.shapes[ps_.shape[i]];
+    geom_[i] = {ps_.position[i], ps_.axis[i], s.half_shaft(), s.radius};
+    motion_[i] = {ps_.velocity[i],       ps_.omega[i],   1.0 / s.transverse_inertia,
+                  1.0 / s.axial_inertia, 0.5 / s.radius, ps_.shape[i]};
     vmax =
         std::max(vmax, ps_.velocity[i].norm() + ps_.omega[i].norm() * (s.half_shaft() + s.radius));
   }
@@ -79,121 +88,122 @@ void DemSystem::compute_forces(double dt) {
 #pragma omp barrier
     const Chunk ch = thread_chunk(n, t, threads_);
     for (std::size_t i = ch.begin; i < ch.end; ++i) {
-      const std::int32_t shi = ps_.shape[i];
-      const RodShape& si = ps_.shapes[shi];
-      const Vec3& ri = ps_.position[i];
-      const Vec3& pi = ps_.axis[i];
-      const Vec3& vi = ps_.velocity[i];
-      const Vec3& wi = ps_.omega[i];
+      const BodyGeometry& gi = geom_[i];
+      const BodyMotion& mi = motion_[i];
+      const Vec3& ri = gi.position;
+      const Vec3& pi = gi.axis;
       ContactBody bi;
       bi.axis = pi;
-      bi.inv_inertia_transverse = 1.0 / si.transverse_inertia;
-      bi.inv_inertia_axial = 1.0 / si.axial_inertia;
+      bi.inv_inertia_transverse = mi.inv_transverse;
+      bi.inv_inertia_axial = mi.inv_axial;
+      const std::size_t row = static_cast<std::size_t>(mi.shape) * ns;
+      Vec3 fi = Vec3::Zero(), ti_sum = Vec3::Zero();  // accumulated locally, stored once
       for (std::uint32_t k = list_.begin[i]; k < list_.begin[i + 1]; ++k) {
         const std::uint32_t j = list_.partner[k];
-        const std::int32_t shj = ps_.shape[j];
-        const RodShape& sj = ps_.shapes[shj];
-        const Vec3 rij = ps_.position[j] - ri;
-        const Vec3& pj = ps_.axis[j];
+        const BodyGeometry& gj = geom_[j];
+        const Vec3 rij = gj.position - ri;
+        const Vec3& pj = gj.axis;
         double ti, tj;
-        closest_shaft_parameters(rij, pi, si.half_shaft(), pj, sj.half_shaft(), ti, tj);
+        closest_shaft_parameters(rij, pi, gi.half_shaft, pj, gj.half_shaft, ti, tj);
         const Vec3 d = rij + tj * pj - ti * pi;  // s_j - s_i
         const double dist2 = d.squaredNorm();
-        const double rsum = si.radius + sj.radius;
+        const double rsum = gi.radius + gj.radius;
         if (dist2 >= rsum * rsum) {
           if constexpr (UpdateHistory) {
             list_.history[k].setZero();
             list_.touching[k] = 0;
           }
           if (dist2 < (rsum + near) * (rsum + near) && dist2 > 0) {
+            const BodyMotion& mj = motion_[j];
             const double dist = std::sqrt(dist2);
-            const Vec3 nrm = d / dist;
-            const Vec3 rc = ri + ti * pi + si.radius * nrm;
-            const Vec3 vij =
-                ps_.velocity[j] + ps_.omega[j].cross(rc - ps_.position[j]) - vi - wi.cross(rc - ri);
+            const Vec3 nrm = d * (1.0 / dist);
+            const Vec3 rc = ri + ti * pi + gi.radius * nrm;
+            const Vec3 vij = mj.velocity + mj.omega.cross(rc - gj.position) - mi.velocity -
+                             mi.omega.cross(rc - ri);
             const Vec3 f =
-                near_contact_force(params_.pair[static_cast<std::size_t>(shi) * ns + shj], clip,
-                                   nrm, rsum - dist, vij, dt);
-            F[i] += f;
+                near_contact_force(params_.pair[row + mj.shape], clip, nrm, rsum - dist, vij, dt);
+            fi += f;
             F[j] -= f;
-            T[i] += (rc - ri).cross(f);
-            T[j] -= (rc - ps_.position[j]).cross(f);
+            ti_sum += (rc - ri).cross(f);
+            T[j] -= (rc - gj.position).cross(f);
           }
           continue;
         }
+        const BodyMotion& mj = motion_[j];
         const double dist = std::sqrt(dist2);
         const double overlap = rsum - dist;
         Vec3 nrm;
         if (dist > 1e-12 * rsum) {
-          nrm = d / dist;
+          nrm = d * (1.0 / dist);
         } else {  // shafts intersect: any normal to both axes (model-equations.md 3)
           nrm = pi.cross(pj);
           if (nrm.squaredNorm() < 1e-20) nrm = pi.unitOrthogonal();
           nrm.normalize();
         }
-        const Vec3 si_pt = ri + ti * pi;
-        const Vec3 rc = si_pt + (si.radius - 0.5 * overlap) * nrm;
+        const Vec3 rc = ri + ti * pi + (gi.radius - 0.5 * overlap) * nrm;
         bi.lever = rc - ri;
         ContactBody bj;
-        bj.lever = rc - ps_.position[j];
+        bj.lever = rc - gj.position;
         bj.axis = pj;
-        bj.inv_inertia_transverse = 1.0 / sj.transverse_inertia;
-        bj.inv_inertia_axial = 1.0 / sj.axial_inertia;
-        const Vec3& wj = ps_.omega[j];
-        const Vec3 vij = ps_.velocity[j] + wj.cross(bj.lever) - vi - wi.cross(bi.lever);
-        const PairParams& pp = params_.pair[static_cast<std::size_t>(shi) * ns + shj];
-        const ContactOutput out = contact_force<UpdateHistory>(pp, clip, nrm, overlap, vij, wi - wj,
-                                                               bi, bj, list_.history[k], dt);
+        bj.inv_inertia_transverse = mj.inv_transverse;
+        bj.inv_inertia_axial = mj.inv_axial;
+        const Vec3 vij =
+            mj.velocity + mj.omega.cross(bj.lever) - mi.velocity - mi.omega.cross(bi.lever);
+        const PairParams& pp = params_.pair[row + mj.shape];
+        const ContactOutput out = contact_force<UpdateHistory>(
+            pp, clip, nrm, overlap, vij, mi.omega - mj.omega, bi, bj, list_.history[k], dt);
         if constexpr (UpdateHistory) list_.touching[k] = 1;
-        F[i] += out.force_i;
+        fi += out.force_i;
         F[j] -= out.force_i;
-        T[i] += bi.lever.cross(out.force_i) + out.rolling_i;
+        ti_sum += bi.lever.cross(out.force_i) + out.rolling_i;
         T[j] += out.rolling_j - bj.lever.cross(out.force_i);
         ++st.contacts_particle;
         st.max_overlap = std::max(st.max_overlap, overlap);
         st.max_overlap_fraction =
-            std::max(st.max_overlap_fraction, overlap / (2.0 * std::min(si.radius, sj.radius)));
+            std::max(st.max_overlap_fraction, overlap * std::max(mi.inv_diameter, mj.inv_diameter));
       }
       // Walls: each cap centre is its own contact (model-equations.md 3).
-      const double h = si.half_shaft();
+      const double h = gi.half_shaft;
+      const double radius = gi.radius;
       const ContactBody wall_body;  // static, infinitely heavy
       for (std::uint32_t k = list_.wall_begin[i]; k < list_.wall_begin[i + 1]; ++k) {
         const Wall& w = walls_[list_.wall[k]];
         const Vec3 caps[2] = {ri - h * pi, ri + h * pi};
         double ov[2];
-        for (int e = 0; e < 2; ++e) ov[e] = si.radius - (caps[e] - w.point).dot(w.normal);
+        for (int e = 0; e < 2; ++e) ov[e] = radius - (caps[e] - w.point).dot(w.normal);
         const int n_caps = (h > 0) ? 2 : 1;  // a sphere has one centre
         const bool flat = n_caps == 2 && ov[0] > -near && ov[1] > -near;
-        const PairParams& pw = flat ? params_.wall_flat[shi] : params_.wall[shi];
-        for (int e = 0; e < 2; ++e) {
+        const PairParams& pw = flat ? params_.wall_flat[mi.shape] : params_.wall[mi.shape];
+        for (int e = 0; e < n_caps; ++e) {
           Vec3& hist = list_.wall_history[2 * k + e];
-          if (e >= n_caps) continue;
-          const Vec3 rc = caps[e] - si.radius * w.normal;
+          const Vec3 rc = caps[e] - radius * w.normal;
           if (ov[e] <= 0) {
             if constexpr (UpdateHistory) {
               hist.setZero();
               list_.wall_touching[2 * k + e] = 0;
             }
             if (ov[e] > -near) {
-              const Vec3 vij = -(vi + wi.cross(rc - ri));
+              const Vec3 vij = -(mi.velocity + mi.omega.cross(rc - ri));
               const Vec3 f = near_contact_force(pw, clip, -w.normal, ov[e], vij, dt);
-              F[i] += f;
-              T[i] += (rc - ri).cross(f);
+              fi += f;
+              ti_sum += (rc - ri).cross(f);
             }
             continue;
           }
           bi.lever = rc - ri;
-          const Vec3 vij = -(vi + wi.cross(bi.lever));
+          const Vec3 vij = -(mi.velocity + mi.omega.cross(bi.lever));
           const ContactOutput out = contact_force<UpdateHistory>(pw, clip, -w.normal, ov[e], vij,
-                                                                 wi, bi, wall_body, hist, dt);
+                                                                 mi.omega, bi, wall_body, hist, dt);
           if constexpr (UpdateHistory) list_.wall_touching[2 * k + e] = 1;
-          F[i] += out.force_i;
-          T[i] += bi.lever.cross(out.force_i) + out.rolling_i;
+          fi += out.force_i;
+          ti_sum += bi.lever.cross(out.force_i) + out.rolling_i;
           ++st.contacts_wall;
           st.max_overlap = std::max(st.max_overlap, ov[e]);
-          st.max_overlap_fraction = std::max(st.max_overlap_fraction, ov[e] / (2.0 * si.radius));
+          st.max_overlap_fraction = std::max(st.max_overlap_fraction, ov[e] * mi.inv_diameter);
         }
       }
+      F[i] += fi;
+      T[i] += ti_sum;
     }
     thread_stats_[static_cast<std::size_t>(t)] = st;
 #pragma omp barrier
@@ -237,12 +247,20 @@ void DemSystem::step(double dt) {
   v_half_.resize(n);
   l_half_.resize(n);
   const double half = 0.5 * dt;
+  // Reciprocals once per shape: no divisions per rod.
+  inv_mass_.resize(ps_.shapes.size());
+  inv_inertia_.resize(ps_.shapes.size());
+  for (std::size_t k = 0; k < ps_.shapes.size(); ++k) {
+    inv_mass_[k] = 1.0 / ps_.shapes[k].mass;
+    inv_inertia_[k] = principal_moments(ps_.shapes[k]).cwiseInverse();
+  }
   // First half kick and drift; predict v, omega at t + dt for the velocity-dependent forces.
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < n_owned; ++i) {
     const RodShape& s = ps_.shapes[ps_.shape[i]];
     const Vec3 inertia = principal_moments(s);
-    const Vec3 a = ps_.force[i] / s.mass;
+    const Vec3& inv_inertia = inv_inertia_[ps_.shape[i]];
+    const Vec3 a = ps_.force[i] * inv_mass_[ps_.shape[i]];
     const Vec3 vh = ps_.velocity[i] + half * a;
     ps_.position[i] += dt * vh;
     Quat q = ps_.orientation[i];
@@ -259,19 +277,18 @@ void DemSystem::step(double dt) {
     l_half_[i] = lb;
     ps_.velocity[i] = vh + half * a;
     const Vec3 lp = lb + half * (q.conjugate() * ps_.torque[i]);
-    ps_.omega[i] = q * lp.cwiseQuotient(inertia);
+    ps_.omega[i] = q * lp.cwiseProduct(inv_inertia);
   }
   if (list_.needs_rebuild(ps_, threads_)) rebuild_neighbours();
   compute_forces<true>(dt);
   // Second half kick with the new forces.
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < n_owned; ++i) {
-    const RodShape& s = ps_.shapes[ps_.shape[i]];
-    const Vec3 inertia = principal_moments(s);
-    ps_.velocity[i] = v_half_[i] + half * ps_.force[i] / s.mass;
+    const std::int32_t sh = ps_.shape[i];
+    ps_.velocity[i] = v_half_[i] + (half * inv_mass_[sh]) * ps_.force[i];
     const Quat& q = ps_.orientation[i];
     const Vec3 lb = l_half_[i] + half * (q.conjugate() * ps_.torque[i]);
-    ps_.omega[i] = q * lb.cwiseQuotient(inertia);
+    ps_.omega[i] = q * lb.cwiseProduct(inv_inertia_[sh]);
   }
   time_ += dt;
   ++step_count_;

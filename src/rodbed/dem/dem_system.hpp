@@ -80,6 +80,19 @@ class DemSystem {
   long long step_count_ = 0;
 
   // Per-step scratch (fully rewritten every step; carries nothing between steps).
+  struct BodyGeometry {  // 64 bytes: what every candidate pair reads
+    Vec3 position, axis;
+    double half_shaft, radius;
+  };
+  struct BodyMotion {  // what a touching pair reads
+    Vec3 velocity, omega;
+    double inv_transverse, inv_axial, inv_diameter;
+    std::int32_t shape;
+  };
+  std::vector<double> inv_mass_;   // per shape
+  std::vector<Vec3> inv_inertia_;  // per shape, body axes
+  std::vector<BodyGeometry> geom_;
+  std::vector<BodyMotion> motion_;
   std::vector<Vec3> v_half_, l_half_;  // half-step velocity, body-frame angular momentum
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
   struct ThreadStats {

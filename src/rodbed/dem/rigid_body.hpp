@@ -14,9 +14,13 @@ inline void sin_cos(double x, double& s, double& c) {
   if (std::abs(x) < 0.03) {
     const double x2 = x * x;
     // errors below x^11/11! and x^10/10!, i.e. < 1e-22 for |x| < 0.03
-    s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
+    // Horner forms with the reciprocal factorial ratios as constants (no divisions).
+    s = x * (1.0 - x2 * (1.0 / 6) *
+                       (1.0 - x2 * (1.0 / 20) * (1.0 - x2 * (1.0 / 42) * (1.0 - x2 * (1.0 / 72)))));
     c = 1.0 -
-        x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0 * (1.0 - x2 / 90.0))));
+        x2 * 0.5 *
+            (1.0 - x2 * (1.0 / 12) *
+                       (1.0 - x2 * (1.0 / 30) * (1.0 - x2 * (1.0 / 56) * (1.0 - x2 * (1.0 / 90)))));
   } else {
     s = std::sin(x);
     c = std::cos(x);
@@ -67,7 +71,7 @@ inline void turn_body(Quat& q, const Vec3& e, double phi) {
 inline void free_rotation_symmetric(Quat& q, Vec3& L, double inertia_transverse,
                                     double inertia_axial, double dt) {
   const double l = L.norm();
-  if (l > 0) turn_body(q, L / l, l * dt / inertia_transverse);  // L_body unchanged
+  if (l > 0) turn_body(q, L * (1.0 / l), l * dt / inertia_transverse);  // L_body unchanged
   const double phi = L.y() * (1.0 / inertia_axial - 1.0 / inertia_transverse) * dt;
   double s, c;
   sin_cos(0.5 * phi, s, c);
