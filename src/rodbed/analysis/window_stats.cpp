@@ -50,8 +50,8 @@ Regime classify_regime(double pressure_drop_mean, double pressure_drop_std, doub
   if (!(bed_weight_pa > 0)) throw InputError("regime: the bed weight must be positive");
   const double ratio = pressure_drop_mean / bed_weight_pa;
   const double fluctuation = pressure_drop_std / bed_weight_pa;
-  if (ratio < thresholds.supported_ratio) return Regime::packed;
   if (fluctuation >= thresholds.bubbling_fluctuation) return Regime::bubbling;
+  if (ratio < thresholds.supported_ratio) return Regime::packed;
   return Regime::fluidised;
 }
 

@@ -22,10 +22,11 @@ WindowStats window_stats(std::span<const double> time, std::span<const double> v
 enum class Regime { packed, fluidised, bubbling };
 [[nodiscard]] std::string regime_name(Regime r);
 
-// Criterion: with r = mean(dP) / W and f = std(dP) / W,
-// W the bed weight per cross-section area,
-//   packed     if r < supported_ratio           (the gas does not yet carry the bed),
-//   bubbling   if r >= supported_ratio and f >= bubbling_fluctuation (bubbles make dP swing),
+// Criterion: with r = mean(dP) / W and f = std(dP) / W, W the buoyant bed weight per
+// cross-section area,
+//   bubbling   if f >= bubbling_fluctuation      (bubbles make dP swing; decided first, since a
+//              narrow bed whose walls carry part of the weight can bubble with r below 1),
+//   packed     else if r < supported_ratio       (a quiet bed the gas does not yet carry),
 //   fluidised  otherwise (bed carried, quiet: incipient or homogeneous fluidisation).
 // A packed bed at rest has f ~ 0; the seed paper's bubbling beds fluctuate by several per cent.
 struct RegimeThresholds {

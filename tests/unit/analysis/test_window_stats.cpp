@@ -36,10 +36,11 @@ TEST(WindowStats, NonFiniteSamplesAreSkipped) {
 
 TEST(Regime, PressureDropAgainstBedWeight) {
   const double w = 766.7;  // small bed (validation-targets.md 3.8)
-  EXPECT_EQ(classify_regime(300.0, 0.5, w), Regime::packed);     // Ergun range, quiet
-  EXPECT_EQ(classify_regime(760.0, 3.0, w), Regime::fluidised);  // carried, quiet
-  EXPECT_EQ(classify_regime(755.0, 80.0, w), Regime::bubbling);  // carried, swinging
-  EXPECT_EQ(classify_regime(0.5 * w, 80.0, w), Regime::packed);  // not carried
+  EXPECT_EQ(classify_regime(300.0, 0.5, w), Regime::packed);        // Ergun range, quiet
+  EXPECT_EQ(classify_regime(760.0, 3.0, w), Regime::fluidised);     // carried, quiet
+  EXPECT_EQ(classify_regime(755.0, 80.0, w), Regime::bubbling);     // carried, swinging
+  EXPECT_EQ(classify_regime(0.5 * w, 0.2, w), Regime::packed);      // not carried, quiet
+  EXPECT_EQ(classify_regime(0.85 * w, 80.0, w), Regime::bubbling);  // walls carry some weight
   EXPECT_EQ(regime_name(Regime::bubbling), "bubbling");
 }
 
