@@ -46,12 +46,16 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
 CsvTable read_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the table");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  // A run still going on may be writing its last row: an incomplete final line is left out.
+  in.clear();
+  in.seekg(-1, std::ios::end);
+  const bool ends_with_newline = in && in.get() == '\n';
   CsvTable t;
   t.source = path;
-  std::string line;
-  std::size_t line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    std::string& line = lines[n];
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string> fields = split(line);
@@ -61,7 +65,8 @@ CsvTable read_csv(const std::string& path) {
       continue;
     }
     if (fields.size() != t.names.size()) {
-      throw InputError(path, "line " + std::to_string(line_no),
+      if (n + 1 == lines.size() && !ends_with_newline) break;
+      throw InputError(path, "line " + std::to_string(n + 1),
                        "has " + std::to_string(fields.size()) + " fields, the header " +
                            std::to_string(t.names.size()));
     }

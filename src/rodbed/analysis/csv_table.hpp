@@ -18,8 +18,9 @@ struct CsvTable {
   std::string source;  // file name for messages
 };
 
-// Lines starting with '#' are skipped; the first other line is the header. Throws InputError
-// when the file is missing or a row has the wrong number of fields.
+// Lines starting with '#' are skipped; the first other line is the header. An incomplete last
+// line without a newline (a row being written) is left out. Throws InputError when the file is
+// missing or another row has the wrong number of fields.
 CsvTable read_csv(const std::string& path);
 
 class CsvWriter {
