@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from plotkit import read_table
+from plotkit import plt, read_table, save
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FIGURES = ("timeseries.png", "snapshot.png", "mass_flux.png", "orientation_pdf.png",
@@ -197,6 +197,30 @@ def check_plateau(sweep_csv, runs):
     return lines or ["no fluidised velocity in the sweep"]
 
 
+def orientation_by_velocity(runs, png):
+    """Front-wall orientation PDFs of all runs on one axis (style of Fig. 20 top); False if none."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    colours = plt.cm.plasma(np.linspace(0, 0.9, max(1, len(runs))))
+    drawn = False
+    for (u, run), colour in zip(runs, colours):
+        t = table_or_none(run, "orientation_pdf.csv")
+        if t is None or "pdf_all" not in t or not np.any(t["pdf_all"] > 0):
+            continue
+        ax.plot(t["alpha_deg"], t["pdf_all"], color=colour, label=f"U0 = {u:.2f} m/s")
+        drawn = True
+    if not drawn:
+        plt.close(fig)
+        return False
+    ax.set_xlim(-90, 90)
+    ax.set_xticks(range(-90, 91, 30))
+    ax.set_xlabel("orientation angle alpha (deg): 0 upright, +-90 lying")
+    ax.set_ylabel("PDF (1/deg)")
+    ax.legend(fontsize=8)
+    ax.set_title("front-wall rods at each velocity")
+    save(fig, png)
+    return True
+
+
 def figure_rows(run):
     present = [f for f in FIGURES if os.path.exists(os.path.join(run, "analysis", f))]
     out = []
@@ -245,10 +269,14 @@ def main():
               6: check_coalignment(runs) or not_applicable(runs, fluid),
               7: check_coordination(runs) or not_applicable(runs, fluid),
               8: check_plateau(sweep_csv, runs)}
+    overlay = os.path.join(REPORT_DIR, "orientation_by_velocity.png")
+    has_overlay = orientation_by_velocity(runs, overlay)
     for n, text in STATEMENTS.items():
         md.append(f"{n}. **{text}**")
         for line in checks.get(n, []) or ["no automatic check; see the figures"]:
             md.append(f"   - {line}")
+        if n == 5 and has_overlay:
+            md.append(f"\n   ![orientation by velocity]({os.path.relpath(overlay, REPORT_DIR)})")
     md.append("")
     for u, run in runs:
         md += [f"## U0 = {u:.2f} m/s ({os.path.relpath(run, REPORT_DIR)})", ""]

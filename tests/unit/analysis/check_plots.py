@@ -127,7 +127,8 @@ def main():
         with open(os.path.join(sweep, "report.md"), encoding="utf-8") as f:
             report = f.read()
         # The synthetic run circulates up the centre (cos profile) and its PDF peaks at lying.
-        for needle in ("![sweep](sweep.png)", "mass_flux.png", "U0 = 2.60 m/s: vertical mass flux",
+        check_png(os.path.join(sweep, "orientation_by_velocity.png"))
+        for needle in ("![sweep](sweep.png)", "mass_flux.png", "orientation_by_velocity.png", "U0 = 2.60 m/s: vertical mass flux",
                        "PDF peak at", "-> holds"):
             if needle not in report:
                 raise SystemExit(f"FAIL: report.md lacks {needle!r}")
