@@ -9,10 +9,11 @@
 // fluidised the time-averaged pressure drop equals the buoyant bed weight per area
 // (validation-targets.md 3.8) within 2 %. Pressure drop = GasSolver::pressure_drop() (first row
 // centres to the outlet, gas head removed) plus the half of the bottom row's exchange force
-// that the gas solver's first face does not see (see CouplingReport::force_on_gas_bottom_row).
-// The contact spring is ten times softer than the paper's (600 N/m, DEM step 1.5e-5 s) to keep
-// the run short: the weight a fluidised bed puts on the gas does not depend on the stiffness.
-// Command: RODBED_SLOW_TESTS=1 ./tests/test_integration --gtest_filter='CouplingFluidisedBed.*'
+// that the gas solver's first face does not see (see
+// CouplingReport::bottom_row_force_on_gas_per_voidage). The contact spring is ten times softer than
+// the paper's (600 N/m, DEM step 1.5e-5 s) to keep the run short: the weight a fluidised bed puts
+// on the gas does not depend on the stiffness. Command: RODBED_SLOW_TESTS=1
+// ./tests/test_integration --gtest_filter='CouplingFluidisedBed.*'
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,7 +95,7 @@ TEST(CouplingFluidisedBed, FluidisedBedCarriesItsWeight) {
               1e-12 * (r.drag.norm() + r.lift.norm() + 1e-30));
     if (r.time < t_start) continue;
     const double raw = rig.gas->pressure_drop();
-    const double dp = raw + 0.5 * (-r.force_on_gas_bottom_row.z()) / area;
+    const double dp = raw + 0.5 * (-r.bottom_row_force_on_gas_per_voidage.z()) / area;
     sum += dp;
     sum_raw += raw;
     sum_sq += dp * dp;

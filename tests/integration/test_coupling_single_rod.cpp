@@ -47,11 +47,7 @@ Settled settle(const char* drag, const Vec3& axis, double terminal, double secon
   rig.dem->particles().add(0, 0, Vec3(0.025, 0.025, 0.8), orient(axis));
   rig.start();
   const auto slip_now = [&] {
-    const auto& ps = rig.dem->particles();
-    Vec3 uf = Vec3::Zero();
-    for (int k = 0; k < kSatellites; ++k)
-      uf += rig.gas->velocity_at(rig.coupler->void_fraction().position(0, k));
-    return (uf / kSatellites - ps.velocity[0]).norm();
+    return (rig.coupler->sampled_gas_velocity(0) - rig.dem->particles().velocity[0]).norm();
   };
   const double z0 = rig.dem->particles().position[0].z();
   const double initial = slip_now();

@@ -64,7 +64,7 @@ void Coupler::exchange() {
       for (int i = 0; i < g.n[0]; ++i) u_before[g.index(i, j, k)] = f.cell_velocity(i, j, k);
 
   if (coupled_) {
-    compute_rod_forces();
+    compute_rod_forces(u_before);
     const double vc = g.cell_volume();
     for (std::size_t c = 0; c < g.cells(); ++c) {
       const double slip = (u_before[c] - f.solids_velocity[c]).norm();
@@ -94,7 +94,27 @@ void Coupler::exchange() {
   }
 }
 
-void Coupler::compute_rod_forces() {
+Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
+  const GasFields& f = gas_.fields();
+  const Grid& g = f.grid;
+  Vec3 uf = Vec3::Zero();
+  for (int k = 0; k < kSatellites; ++k) {
+    if (sampling_ == GasSampling::cell) {
+      const std::size_t c = voidage_.cell(i, k);
+      const int nx = g.n[0], ny = g.n[1];
+      const int ci = static_cast<int>(c % static_cast<std::size_t>(nx));
+      const int cj =
+          static_cast<int>((c / static_cast<std::size_t>(nx)) % static_cast<std::size_t>(ny));
+      const int ck = static_cast<int>(c / static_cast<std::size_t>(nx * ny));
+      uf += f.cell_velocity(ci, cj, ck);
+    } else {
+      uf += gas_.velocity_at(voidage_.position(i, k));
+    }
+  }
+  return uf / kSatellites;
+}
+
+void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   const ParticleStore& ps = dem_.particles();
   const GasFields& f = gas_.fields();
   const std::size_t n = ps.n_owned;
@@ -103,13 +123,20 @@ void Coupler::compute_rod_forces() {
 #pragma omp parallel for schedule(static)
   for (long long ii = 0; ii < ni; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    // Gas velocity and voidage at the rod: mean over its satellites of the trilinear values,
-    // i.e. over the rod's volume with the weights of the void fraction.
+    // Gas velocity and voidage at the rod: mean over its satellites, of the values of the cells
+    // they lie in (the weights of the void fraction and of the exchange) or of the trilinear
+    // interpolants.
     Vec3 uf = Vec3::Zero();
     double eps = 0;
     for (int k = 0; k < kSatellites; ++k) {
-      uf += gas_.velocity_at(voidage_.position(i, k));
-      eps += gas_.voidage_at(voidage_.position(i, k));
+      if (sampling_ == GasSampling::cell) {
+        const std::uint32_t c = voidage_.cell(i, k);
+        uf += cell_velocity[c];
+        eps += f.voidage[c];
+      } else {
+        uf += gas_.velocity_at(voidage_.position(i, k));
+        eps += gas_.voidage_at(voidage_.position(i, k));
+      }
     }
     uf /= kSatellites;
     eps /= kSatellites;
@@ -151,7 +178,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
         const double kk = f.exchange_coefficient[c];
         const Vec3 on_gas = vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
         report_.force_on_gas += on_gas;
-        if (k == 0) report_.force_on_gas_bottom_row += on_gas;
+        if (k == 0) report_.bottom_row_force_on_gas_per_voidage += on_gas / f.voidage[c];
         if (cell_beta_[c] > 0) extra[c] = kk * vc * (u_new - u_before[c]) / cell_beta_[c];
       }
   const std::size_t n = ps.n_owned;

@@ -26,10 +26,12 @@ struct CouplingReport {
   double time = 0;                         // s, after the step
   Vec3 force_on_particles = Vec3::Zero();  // drag + lift given to the rods (N)
   Vec3 force_on_gas = Vec3::Zero();        // exchange handed to the gas, sum over cells (N)
-  // The part of force_on_gas in the bottom cell row. The gas solver's first z face takes half
-  // of that row's source (its control volume starts at the row's centre), so a pressure drop
-  // read at the first row's centres misses 0.5 * (-this.z) / A of the bed's weight.
-  Vec3 force_on_gas_bottom_row = Vec3::Zero();
+  // Sum over the bottom cell row of the exchange force on the gas divided by the cell voidage
+  // (N). The gas solver's first z face takes only half of that row's source (its control volume
+  // starts at the row's centre) and pressure_drop() reads the first row's centres, so the
+  // pressure drop of the whole bed is pressure_drop() + 0.5 * (-this.z) / A (Model A: the drag
+  // density f supports a pressure gradient f / eps).
+  Vec3 bottom_row_force_on_gas_per_voidage = Vec3::Zero();
   Vec3 drag = Vec3::Zero();                     // drag as evaluated before the gas step (N)
   Vec3 lift = Vec3::Zero();                     // N
   Vec3 pressure_gradient_force = Vec3::Zero();  // sum of -V_p grad p (N)
@@ -61,8 +63,20 @@ class Coupler {
   // the present state; step() = exchange() + sub-steps. Exposed for frozen-bed tests.
   void exchange();
 
+  // How the gas velocity and voidage at a rod are sampled at its 16 satellites: the values of
+  // the cells that contain them (default; the same weights as the void fraction and the
+  // exchange, and the cell-centre velocity that K_sl acts on) or the gas solver's trilinear
+  // interpolants (smoother, but they fall to zero velocity at a no-slip wall, which over the
+  // outer half of every wall cell starves rods of drag).
+  enum class GasSampling { cell, trilinear };
+  void set_gas_sampling(GasSampling s) { sampling_ = s; }
+  [[nodiscard]] GasSampling gas_sampling() const { return sampling_; }
+  // The gas velocity rod i sees with the current gas fields and its satellites of the last
+  // deposit, sampled as the rod forces are.
+  [[nodiscard]] Vec3 sampled_gas_velocity(std::size_t i) const;
+
  private:
-  void compute_rod_forces();
+  void compute_rod_forces(const std::vector<Vec3>& cell_velocity);
   void apply_after_gas_step(const std::vector<Vec3>& cell_velocity_before);
 
   DemSystem& dem_;
@@ -70,6 +84,7 @@ class Coupler {
   RodFluidModel model_;
   VoidFraction voidage_;
   std::vector<DragShape> shapes_;
+  GasSampling sampling_ = GasSampling::cell;
   bool coupled_ = true;
   bool gas_on_ = true;
   bool pressure_force_ = true;
