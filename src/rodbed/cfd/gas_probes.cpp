@@ -176,4 +176,22 @@ double GasSolver::pressure_drop() const {
   return dp;
 }
 
+double GasSolver::inlet_pressure_drop() const {
+  // The paper measures inlet minus outlet. The pressure at the inlet face is extrapolated
+  // linearly from the first two cell rows (exact for the uniform gradient of a packed bed), so
+  // the half cell below the first centres, which carries part of the bed, is not lost.
+  const Index3 n = fields_.grid.n;
+  auto row_mean = [&](int k) {
+    double m = 0;
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) m += fields_.pressure[fields_.grid.index(i, j, k)];
+    return m / (static_cast<double>(n[0]) * static_cast<double>(n[1]));
+  };
+  const double p0 = row_mean(0);
+  const double p_in = n[2] > 1 ? p0 + 0.5 * (p0 - row_mean(1)) : p0;
+  double dp = p_in - settings_.outlet_pressure;
+  if (settings_.gravity_on) dp += settings_.density * settings_.gravity[2] * settings_.domain[2];
+  return dp;
+}
+
 }  // namespace rodbed

@@ -54,6 +54,9 @@ class GasSolver {
   // Mean pressure of the first cell row above the inlet minus the outlet pressure, minus the
   // gas hydrostatic head between those planes when gravity acts on the gas (Pa).
   [[nodiscard]] double pressure_drop() const;
+  // Inlet face minus outlet, the paper's measurement: the first rows' pressure extrapolated
+  // linearly to z = 0, gas hydrostatic head over the whole height removed (Pa).
+  [[nodiscard]] double inlet_pressure_drop() const;
 
   // Interstitial gas velocity, trilinear from the staggered components (walls included).
   [[nodiscard]] Vec3 velocity_at(const Vec3& x) const;

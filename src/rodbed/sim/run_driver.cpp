@@ -159,7 +159,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
     for (std::size_t i = 0; i < dem.particles().n_owned; ++i) fluid += dem.particles().fluid_force[i];
     const GasStepReport rep = gas ? gas->last_report() : GasStepReport{};
     std::vector<double> row = {dem.time(),
-                               gas ? gas->pressure_drop() : std::nan(""),
+                               gas ? gas->inlet_pressure_drop() : std::nan(""),
                                height,
                                st.kinetic_translational,
                                st.kinetic_rotational,

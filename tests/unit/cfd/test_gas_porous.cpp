@@ -40,6 +40,9 @@ TEST(GasPorous, WholeColumnPressureDropMatchesDarcyModelA) {
     const double dz = s.domain[2] / s.cells[2];
     const double expected = k_drag * s.inlet_velocity / (eps * eps) * (s.domain[2] - 0.5 * dz);
     EXPECT_NEAR(solver.pressure_drop(), expected, 1e-8 * expected) << "gravity " << gravity;
+    // inlet face to outlet: the whole height Lz
+    const double whole = k_drag * s.inlet_velocity / (eps * eps) * s.domain[2];
+    EXPECT_NEAR(solver.inlet_pressure_drop(), whole, 1e-8 * whole) << "gravity " << gravity;
     // interstitial velocity U0 / eps everywhere
     EXPECT_NEAR(solver.velocity_at(Vec3(0.015, 0.01, 0.15))[2], s.inlet_velocity / eps,
                 1e-9 * s.inlet_velocity / eps);

@@ -1,11 +1,12 @@
 // The Verlet list never misses a contact: in an agitated dense box the set of touching pairs
 // the engine reports equals an O(N^2) brute-force search after every step. (2000 rods, 400
-// steps with a 0.2 mm skin, i.e. about 20 rebuilds; the full 5000-step version is too slow for
-// the unit tests.) Also: bit-identical runs with the same thread count, and a checkpoint-like
+// steps with a 0.2 mm skin, i.e. about 20 rebuilds; the full 5000-step version runs with
+// RODBED_LONG_TESTS=1, too slow for the unit tests.) Also: bit-identical runs with the same thread count, and a checkpoint-like
 // export/import restart that continues bit-identically.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <set>
@@ -63,7 +64,8 @@ TEST(NeighbourList, NeverMissesAContactInAnAgitatedDenseBox) {
   agitate(dem.particles(), 8);
   const std::size_t builds0 = dem.neighbour_builds();
   std::size_t seen = 0;
-  for (int s = 0; s < 400; ++s) {
+  const int steps = std::getenv("RODBED_LONG_TESTS") ? 5000 : 400;
+  for (int s = 0; s < steps; ++s) {
     dem.step(5e-6);
     std::set<std::pair<std::int64_t, std::int64_t>> engine;
     for (const auto& r : dem.export_contacts())
