@@ -30,13 +30,14 @@ int cmd_pack(const CommonOptions& common) {
   DemSystem dem(c);
   const auto start = std::chrono::steady_clock::now();
   Progress progress("pack", c.packing.max_time, common.quiet);
-  const PackResult r = pack_bed(c, dem, [&](double t, long long steps, double) {
-    progress.update(t, steps);
-  });
+  const PackResult r =
+      pack_bed(c, dem, [&](double t, long long steps, double) { progress.update(t, steps); });
   progress.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   save_state(out + "/packed.h5", kStatePacked, c, dem, nullptr, 0);
-  if (c.output.snapshots) SnapshotWriter(out).write(dem.time(), dem.particles(), dem.coordination_numbers(), nullptr);
+  if (c.output.snapshots)
+    SnapshotWriter(out).write(dem.time(), dem.particles(), dem.coordination_numbers(), nullptr);
 
   nlohmann::json s;
   s["case"] = c.name;
@@ -55,11 +56,12 @@ int cmd_pack(const CommonOptions& common) {
     s["height_deviation"] = r.bed_height / c.packing.reference_height - 1.0;
   }
   s["packed_state"] = out + "/packed.h5";
-  s["performance"] = {{"wall_s", wall},
-                      {"dem_steps", r.steps},
-                      {"threads", dem.threads()},
-                      {"particle_steps_per_s",
-                       wall > 0 ? static_cast<double>(r.steps) * static_cast<double>(r.rods) / wall : 0.0}};
+  s["performance"] = {
+      {"wall_s", wall},
+      {"dem_steps", r.steps},
+      {"threads", dem.threads()},
+      {"particle_steps_per_s",
+       wall > 0 ? static_cast<double>(r.steps) * static_cast<double>(r.rods) / wall : 0.0}};
   s["status"] = r.settled ? "completed" : "not_settled";
   write_summary(out, s);
   std::cout << fmt::format(

@@ -18,11 +18,11 @@ int cmd_run(const CommonOptions& common, const RunOptions& opts) {
   std::cout << fmt::format("run: results in {} (summary.json, timeseries.csv, snapshots/)\n",
                            config.out_dir);
   if (summary.contains("pressure_drop_mean_pa"))
-    std::cout << fmt::format("run: pressure drop {:.1f} +- {:.1f} Pa, bed height {:.4f} +- {:.4f} m\n",
-                             summary["pressure_drop_mean_pa"].get<double>(),
-                             summary["pressure_drop_std_pa"].get<double>(),
-                             summary["bed_height_mean_m"].get<double>(),
-                             summary["bed_height_std_m"].get<double>());
+    std::cout << fmt::format(
+        "run: pressure drop {:.1f} +- {:.1f} Pa, bed height {:.4f} +- {:.4f} m\n",
+        summary["pressure_drop_mean_pa"].get<double>(),
+        summary["pressure_drop_std_pa"].get<double>(), summary["bed_height_mean_m"].get<double>(),
+        summary["bed_height_std_m"].get<double>());
   return 0;
 }
 

@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string velocity_dir_name(double u) { return fmt::format("U_{:.3f}", u); }
+std::string velocity_dir_name(double u) {
+  return fmt::format("U_{:.3f}", u);
+}
 
 bool run_completed(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
@@ -66,15 +68,15 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
   const Case c = load_case(common.case_file, common.overrides);
   const std::vector<double> velocities = parse_velocity_list(opts.velocities);
   if (opts.jobs < 1) throw InputError("--jobs", "--jobs", "must be at least 1");
-  const fs::path out = common.out_dir.empty() ? fs::path("runs") / (c.name + "_sweep") : fs::path(common.out_dir);
+  const fs::path out =
+      common.out_dir.empty() ? fs::path("runs") / (c.name + "_sweep") : fs::path(common.out_dir);
   fs::create_directories(out);
-  {
-    std::ofstream(out / "case.yaml") << case_to_yaml(c);
-  }
+  { std::ofstream(out / "case.yaml") << case_to_yaml(c); }
   const std::string self = self_executable();
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int threads_per_job =
-      common.threads > 0 ? common.threads : static_cast<int>(std::max(1u, cores / static_cast<unsigned>(opts.jobs)));
+      common.threads > 0 ? common.threads
+                         : static_cast<int>(std::max(1u, cores / static_cast<unsigned>(opts.jobs)));
 
   // One packed bed for every velocity (the case's initial_state if it names one).
   std::string packed = c.initial_state;
@@ -83,8 +85,9 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
     if (!fs::exists(packed)) {
       std::cout << "sweep: packing the bed into " << (out / "packed") << "\n" << std::flush;
       auto args = base_args(self, "pack", common);
-      args.insert(args.end(), {"--out", (out / "packed").string(), "--threads",
-                               std::to_string(common.threads > 0 ? common.threads : static_cast<int>(cores))});
+      args.insert(args.end(),
+                  {"--out", (out / "packed").string(), "--threads",
+                   std::to_string(common.threads > 0 ? common.threads : static_cast<int>(cores))});
       fs::create_directories(out / "packed");
       spawn_logged(args, (out / "packed" / "log.txt").string());
       const auto [pid, code] = wait_any();
@@ -111,11 +114,13 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
       const fs::path dir = out / velocity_dir_name(u);
       fs::create_directories(dir);
       auto args = base_args(self, "run", common);
-      args.insert(args.end(), {"--set", fmt::format("gas.inlet_velocity={:.9g}", u), "--from", packed,
-                               "--out", dir.string(), "--threads", std::to_string(threads_per_job)});
+      args.insert(args.end(),
+                  {"--set", fmt::format("gas.inlet_velocity={:.9g}", u), "--from", packed, "--out",
+                   dir.string(), "--threads", std::to_string(threads_per_job)});
       const int pid = spawn_logged(args, (dir / "log.txt").string());
       running[pid] = u;
-      std::cout << fmt::format("sweep: started U0 = {:.3f} m/s -> {}\n", u, dir.string()) << std::flush;
+      std::cout << fmt::format("sweep: started U0 = {:.3f} m/s -> {}\n", u, dir.string())
+                << std::flush;
     }
     const auto [pid, code] = wait_any();
     if (pid < 0) break;

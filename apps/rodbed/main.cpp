@@ -1,8 +1,8 @@
 // rodbed: CFD-DEM of rod-like particles in gas-fluidised beds. Command-line entry point.
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <mpi.h>
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "rodbed/core/error.hpp"
@@ -35,8 +35,9 @@ struct MpiSession {
 int main(int argc, char** argv) {
   using namespace rodbed::app;
   MpiSession mpi(argc, argv);
-  CLI::App app{"rodbed: CFD-DEM simulation of rod-like (spherocylinder) particles in "
-               "gas-fluidised beds"};
+  CLI::App app{
+      "rodbed: CFD-DEM simulation of rod-like (spherocylinder) particles in "
+      "gas-fluidised beds"};
   app.set_version_flag("--version", std::string("rodbed ") + rodbed::kVersion);
   app.require_subcommand(1);
 
@@ -47,14 +48,16 @@ int main(int argc, char** argv) {
   SweepOptions sweep;
   AnalyseOptions analyse;
 
-  auto* s_info = app.add_subcommand("info", "Print rod properties, contact times, DEM step, "
-                                            "bed pressure drop and an Ergun U_mf estimate");
+  auto* s_info = app.add_subcommand("info",
+                                    "Print rod properties, contact times, DEM step, "
+                                    "bed pressure drop and an Ergun U_mf estimate");
   add_common(s_info, common, false);
   s_info->add_flag("--json", info.json, "Print as JSON");
   s_info->add_flag("--schema", info.schema, "Print the case-file reference (Markdown)");
 
-  auto* s_pack = app.add_subcommand("pack", "Pour the rods into the bed and let them settle; "
-                                            "writes OUT/packed.h5");
+  auto* s_pack = app.add_subcommand("pack",
+                                    "Pour the rods into the bed and let them settle; "
+                                    "writes OUT/packed.h5");
   add_common(s_pack, common);
 
   auto* s_run = app.add_subcommand("run", "Run the coupled CFD-DEM simulation");

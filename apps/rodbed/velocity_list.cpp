@@ -29,7 +29,8 @@ std::vector<double> parse_velocity_list(const std::string& spec) {
     std::string item;
     while (std::getline(ss, item, ':')) parts.push_back(to_number(item, spec));
     if (parts.size() != 3 || parts[2] <= 0 || parts[1] < parts[0])
-      throw InputError("--velocities", spec, "expected first:last:step with step > 0, last >= first");
+      throw InputError("--velocities", spec,
+                       "expected first:last:step with step > 0, last >= first");
     const auto n = static_cast<long long>(std::floor((parts[1] - parts[0]) / parts[2] + 1e-9));
     for (long long i = 0; i <= n; ++i)
       out.push_back(std::round((parts[0] + static_cast<double>(i) * parts[2]) * 1e9) / 1e9);

@@ -16,9 +16,9 @@ namespace rodbed {
 struct ParticleSpec {
   std::string name = "rod";
   long long count = 0;
-  double diameter = 1.5e-3;   // d_p (m)
-  double length = 6.0e-3;     // total tip-to-tip length L_p (m)
-  double density = 1395.0;    // kg/m^3
+  double diameter = 1.5e-3;  // d_p (m)
+  double length = 6.0e-3;    // total tip-to-tip length L_p (m)
+  double density = 1395.0;   // kg/m^3
 };
 
 struct PlaneSpec {
@@ -28,21 +28,21 @@ struct PlaneSpec {
 
 struct ContactSpec {
   std::string model = "linear_spring_dashpot";
-  double stiffness_normal = 6000.0;         // k_n (N/m)
-  double restitution_normal = 0.43;         // e_n
-  double restitution_tangential = 0.76;     // e_t (Pournin tangential oscillator)
-  double friction_particle = 0.58;          // Coulomb, particle-particle
-  double friction_wall = 0.33;              // Coulomb, particle-wall
-  double rolling_friction_particle = 0.025; // mu_roll, particle-particle
-  double rolling_friction_wall = 0.025;     // mu_roll, particle-wall
-  std::string tangential_lever = "radius";  // lever arm that fixes k_t: radius | half_length
-  bool clip_normal_force = false;           // forbid attractive dashpot force
-  std::string flat_wall_damping = "split";  // split | per_end (model-equations.md section 5)
+  double stiffness_normal = 6000.0;          // k_n (N/m)
+  double restitution_normal = 0.43;          // e_n
+  double restitution_tangential = 0.76;      // e_t (Pournin tangential oscillator)
+  double friction_particle = 0.58;           // Coulomb, particle-particle
+  double friction_wall = 0.33;               // Coulomb, particle-wall
+  double rolling_friction_particle = 0.025;  // mu_roll, particle-particle
+  double rolling_friction_wall = 0.025;      // mu_roll, particle-wall
+  std::string tangential_lever = "radius";   // lever arm that fixes k_t: radius | half_length
+  bool clip_normal_force = false;            // forbid attractive dashpot force
+  std::string flat_wall_damping = "split";   // split | per_end (model-equations.md section 5)
 };
 
 struct WallSpec {
-  bool box = true;                 // the six faces of the domain box
-  std::vector<PlaneSpec> planes;   // extra planes (e.g. a hopper)
+  bool box = true;                // the six faces of the domain box
+  std::vector<PlaneSpec> planes;  // extra planes (e.g. a hopper)
 };
 
 struct NeighbourSpec {
@@ -51,34 +51,34 @@ struct NeighbourSpec {
 
 struct GasSpec {
   bool enabled = true;
-  double density = 1.2;          // kg/m^3
-  double viscosity = 1.568e-5;   // Pa s
-  double inlet_velocity = 2.0;   // superficial U0 (m/s)
+  double density = 1.2;         // kg/m^3
+  double viscosity = 1.568e-5;  // Pa s
+  double inlet_velocity = 2.0;  // superficial U0 (m/s)
   std::array<int, 3> cells{12, 3, 120};
-  Vec3 cell_size = Vec3::Zero(); // optional alternative to cells; 0 = from cells
+  Vec3 cell_size = Vec3::Zero();           // optional alternative to cells; 0 = from cells
   std::string wall_condition = "no_slip";  // no_slip | free_slip
-  double outlet_pressure = 0.0;  // Pa
+  double outlet_pressure = 0.0;            // Pa
   int pressure_corrections = 2;
-  bool gravity = true;           // eps rho_f g in the gas momentum equation
+  bool gravity = true;  // eps rho_f g in the gas momentum equation
   double solver_tolerance = 1e-10;
   int solver_max_iterations = 500;
-  double max_cfl = 0.5;          // only checked (the step is fixed by time.gas_step)
+  double max_cfl = 0.5;  // only checked (the step is fixed by time.gas_step)
 };
 
 struct CouplingSpec {
   bool enabled = true;
-  std::string preset = "HDF";              // HDF | STE | STA | custom
-  std::string drag = "hoelzer_sommerfeld"; // hoelzer_sommerfeld | sanjeevi
-  std::string voidage = "di_felice_ergun"; // di_felice_ergun | di_felice | tang | tenneti | none
-  std::string di_felice_log = "log10";     // log10 | ln
-  std::string hoelzer_log = "ln";          // ln | log10
+  std::string preset = "HDF";               // HDF | STE | STA | custom
+  std::string drag = "hoelzer_sommerfeld";  // hoelzer_sommerfeld | sanjeevi
+  std::string voidage = "di_felice_ergun";  // di_felice_ergun | di_felice | tang | tenneti | none
+  std::string di_felice_log = "log10";      // log10 | ln
+  std::string hoelzer_log = "ln";           // ln | log10
   std::string voidage_scaling = "consistent";  // consistent | literal
-  std::string lift = "off";                // off | anisotropic_drag | zastawny
-  std::string torque = "off";              // off | zastawny
-  double torque_factor = 1.0;              // k_T
-  std::string lift_torque_voidage = "drag";  // drag | none
+  std::string lift = "off";                    // off | anisotropic_drag | zastawny
+  std::string torque = "off";                  // off | zastawny
+  double torque_factor = 1.0;                  // k_T
+  std::string lift_torque_voidage = "drag";    // drag | none
   bool pressure_gradient_force = true;
-  double max_exchange_coefficient = 1e6;   // cap on K_sl (kg/m^3/s)
+  double max_exchange_coefficient = 1e6;  // cap on K_sl (kg/m^3/s)
 };
 
 struct TimeSpec {
@@ -89,12 +89,12 @@ struct TimeSpec {
 };
 
 struct PackingSpec {
-  double insert_solids_fraction = 0.12;  // of the insertion region
-  double insert_velocity = 0.0;          // m/s downward at insertion
+  double insert_solids_fraction = 0.12;     // of the insertion region
+  double insert_velocity = 0.0;             // m/s downward at insertion
   double kinetic_energy_threshold = 1e-10;  // J per rod
-  double max_time = 4.0;                 // s of simulated pouring before giving up
-  double dem_step = 1e-5;                // s (pouring may use a larger step)
-  double reference_height = 0.0;         // m, measured packed height (0 = unknown)
+  double max_time = 4.0;                    // s of simulated pouring before giving up
+  double dem_step = 1e-5;                   // s (pouring may use a larger step)
+  double reference_height = 0.0;            // m, measured packed height (0 = unknown)
 };
 
 struct OutputSpec {
@@ -114,7 +114,7 @@ struct Case {
   std::string source_file;  // where it came from (for messages)
   std::string name = "case";
   std::uint64_t seed = 1;
-  int threads = 0;          // 0 = OpenMP default
+  int threads = 0;                      // 0 = OpenMP default
   Vec3 domain = Vec3(0.1, 0.014, 1.0);  // x (width), y (depth), z (height), m; origin at a corner
   Vec3 gravity = Vec3(0, 0, -9.81);
   std::vector<ParticleSpec> particles;

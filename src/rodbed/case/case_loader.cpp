@@ -60,7 +60,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 bool is_index(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
 }
 
 // All valid full key paths, with list entries written as "list.N.key" -> "list[].key".
@@ -157,11 +158,13 @@ class Reader {
   double as_number(const YAML::Node& n, const std::string& shown, const KeyDef& k) {
     double v = 0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v))
-      throw InputError(file_, shown, fmt::format("expected a number ({}), got '{}'", k.unit,
-                                                 n.IsScalar() ? n.Scalar() : "a non-scalar"));
+      throw InputError(file_, shown,
+                       fmt::format("expected a number ({}), got '{}'", k.unit,
+                                   n.IsScalar() ? n.Scalar() : "a non-scalar"));
     if (!k.range.contains(v))
-      throw InputError(file_, shown, fmt::format("value {:g} is outside the allowed range {} ({})",
-                                                 v, k.range.describe(), k.unit));
+      throw InputError(file_, shown,
+                       fmt::format("value {:g} is outside the allowed range {} ({})", v,
+                                   k.range.describe(), k.unit));
     return v;
   }
 
@@ -178,7 +181,8 @@ class Reader {
         if (std::floor(v) != v) throw InputError(file_, shown, "expected a whole number");
         return static_cast<long long>(v);
       }
-      case KeyKind::Double: return as_number(n, shown, k);
+      case KeyKind::Double:
+        return as_number(n, shown, k);
       case KeyKind::String:
         if (!n.IsScalar()) throw InputError(file_, shown, "expected a string");
         return n.Scalar();
@@ -352,8 +356,8 @@ void validate_case_physics(const Case& c) {
                                  solids_volume, box_volume));
   if (std::isfinite(smallest_mass)) {
     // Shortest contact: two of the lightest rods (a wall contact with M_eff = m lasts longer).
-    shortest_contact = contact_time(0.5 * smallest_mass, c.contact.stiffness_normal,
-                                    c.contact.restitution_normal);
+    shortest_contact =
+        contact_time(0.5 * smallest_mass, c.contact.stiffness_normal, c.contact.restitution_normal);
     for (const auto& [key, dt] : {std::pair{"time.dem_step", c.time.dem_step},
                                   std::pair{"packing.dem_step", c.packing.dem_step}}) {
       if (dt > 0.1 * shortest_contact)
@@ -386,8 +390,7 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& name
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw InputError(name, fmt::format("line {}", e.mark.line + 1),
-                     "YAML syntax error: " + e.msg);
+    throw InputError(name, fmt::format("line {}", e.mark.line + 1), "YAML syntax error: " + e.msg);
   }
   Case c = parse(root, name, overrides);
   // cell_size, when given, decides the grid

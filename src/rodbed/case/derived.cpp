@@ -61,9 +61,9 @@ CaseInfo compute_case_info(const Case& c) {
     info.ergun_voidage = c.packing.reference_height > 0
                              ? 1.0 - info.solids_volume / (area * c.packing.reference_height)
                              : 0.45;
-    info.ergun_umf = ergun_minimum_fluidisation(info.ergun_voidage, s.sphericity,
-                                                s.equivalent_diameter, c.particles[0].density,
-                                                c.gas.density, c.gas.viscosity, g);
+    info.ergun_umf =
+        ergun_minimum_fluidisation(info.ergun_voidage, s.sphericity, s.equivalent_diameter,
+                                   c.particles[0].density, c.gas.density, c.gas.viscosity, g);
   }
   return info;
 }

@@ -20,15 +20,15 @@ struct SpeciesInfo {
 
 struct CaseInfo {
   std::vector<SpeciesInfo> species;
-  double bed_mass = 0;                  // kg
-  double solids_volume = 0;             // m^3
-  double pressure_drop_weight = 0;      // bed weight / area (Pa)
-  double pressure_drop_buoyant = 0;     // (weight - buoyancy) / area (Pa)
-  double shortest_contact_time = 0;     // s
-  double recommended_dem_step = 0;      // t_c / 20 (s)
-  double ergun_voidage = 0;             // voidage used for U_mf
-  double ergun_umf = 0;                 // m/s
-  double gas_hydrostatic_head = 0;      // rho_f g H (Pa)
+  double bed_mass = 0;               // kg
+  double solids_volume = 0;          // m^3
+  double pressure_drop_weight = 0;   // bed weight / area (Pa)
+  double pressure_drop_buoyant = 0;  // (weight - buoyancy) / area (Pa)
+  double shortest_contact_time = 0;  // s
+  double recommended_dem_step = 0;   // t_c / 20 (s)
+  double ergun_voidage = 0;          // voidage used for U_mf
+  double ergun_umf = 0;              // m/s
+  double gas_hydrostatic_head = 0;   // rho_f g H (Pa)
 };
 
 CaseInfo compute_case_info(const Case& c);

@@ -40,19 +40,29 @@ std::string format_value(const CaseValue& v) {
 namespace {
 
 // Helpers that turn a member expression into a setter/getter pair.
-#define RB_FIELD(T, expr)                                                         \
-  [](Case & c, [[maybe_unused]] std::size_t i, const CaseValue& v) {              \
-    expr = static_cast<decltype(expr)>(std::get<T>(v));                            \
-  },                                                                              \
-      [](const Case& c, [[maybe_unused]] std::size_t i) -> CaseValue {            \
-        return static_cast<T>(expr);                                              \
+#define RB_FIELD(T, expr)                                              \
+  [](Case& c, [[maybe_unused]] std::size_t i, const CaseValue& v) {    \
+    expr = static_cast<decltype(expr)>(std::get<T>(v));                \
+  },                                                                   \
+      [](const Case& c, [[maybe_unused]] std::size_t i) -> CaseValue { \
+        return static_cast<T>(expr);                                   \
       }
 
-KeyRange any() { return {}; }
-KeyRange positive() { return {0.0, std::nullopt, true, false}; }
-KeyRange non_negative() { return {0.0, std::nullopt, false, false}; }
-KeyRange closed(double a, double b) { return {a, b, false, false}; }
-KeyRange open_closed(double a, double b) { return {a, b, true, false}; }
+KeyRange any() {
+  return {};
+}
+KeyRange positive() {
+  return {0.0, std::nullopt, true, false};
+}
+KeyRange non_negative() {
+  return {0.0, std::nullopt, false, false};
+}
+KeyRange closed(double a, double b) {
+  return {a, b, false, false};
+}
+KeyRange open_closed(double a, double b) {
+  return {a, b, true, false};
+}
 
 KeyDef key(std::string path, KeyKind kind, std::string unit, CaseValue def, KeyRange range,
            std::string doc, std::function<void(Case&, std::size_t, const CaseValue&)> set,
@@ -118,15 +128,14 @@ std::vector<KeyDef> build_schema() {
   add(key("contact.restitution_tangential", K::Double, "-", d.contact.restitution_tangential,
           open_closed(0, 1), "Tangential restitution e_t (sets k_t and the tangential dashpot).",
           RB_FIELD(double, c.contact.restitution_tangential)));
-  add(key("contact.friction_particle", K::Double, "-", d.contact.friction_particle,
-          closed(0, 10), "Coulomb friction coefficient, particle-particle.",
+  add(key("contact.friction_particle", K::Double, "-", d.contact.friction_particle, closed(0, 10),
+          "Coulomb friction coefficient, particle-particle.",
           RB_FIELD(double, c.contact.friction_particle)));
   add(key("contact.friction_wall", K::Double, "-", d.contact.friction_wall, closed(0, 10),
           "Coulomb friction coefficient, particle-wall.",
           RB_FIELD(double, c.contact.friction_wall)));
-  add(key("contact.rolling_friction_particle", K::Double, "-",
-          d.contact.rolling_friction_particle, closed(0, 1),
-          "Rolling friction coefficient, particle-particle.",
+  add(key("contact.rolling_friction_particle", K::Double, "-", d.contact.rolling_friction_particle,
+          closed(0, 1), "Rolling friction coefficient, particle-particle.",
           RB_FIELD(double, c.contact.rolling_friction_particle)));
   add(key("contact.rolling_friction_wall", K::Double, "-", d.contact.rolling_friction_wall,
           closed(0, 1), "Rolling friction coefficient, particle-wall.",
@@ -164,8 +173,8 @@ std::vector<KeyDef> build_schema() {
   add(key("gas.inlet_velocity", K::Double, "m/s", d.gas.inlet_velocity, closed(0, 100),
           "Superficial gas velocity U0 at the inlet (eps u_z = U0).",
           RB_FIELD(double, c.gas.inlet_velocity)));
-  add(key("gas.cells", K::Integer3, "-", d.gas.cells, closed(1, 4096),
-          "CFD cells along x, y, z.", RB_FIELD(Int3, c.gas.cells)));
+  add(key("gas.cells", K::Integer3, "-", d.gas.cells, closed(1, 4096), "CFD cells along x, y, z.",
+          RB_FIELD(Int3, c.gas.cells)));
   add(key("gas.cell_size", K::Vector3, "m", d.gas.cell_size, non_negative(),
           "Alternative to gas.cells: cell edge lengths; must tile domain.size. 0 = use cells.",
           RB_FIELD(Vec3, c.gas.cell_size)));
@@ -173,9 +182,11 @@ std::vector<KeyDef> build_schema() {
           "Gas boundary condition on the four side walls.",
           RB_FIELD(std::string, c.gas.wall_condition), {"no_slip", "free_slip"}));
   add(key("gas.outlet_pressure", K::Double, "Pa", d.gas.outlet_pressure, any(),
-          "Fixed reference pressure at the outlet (top).", RB_FIELD(double, c.gas.outlet_pressure)));
-  add(key("gas.pressure_corrections", K::Int, "-", static_cast<long long>(d.gas.pressure_corrections),
-          closed(1, 20), "PISO pressure corrections per gas step.",
+          "Fixed reference pressure at the outlet (top).",
+          RB_FIELD(double, c.gas.outlet_pressure)));
+  add(key("gas.pressure_corrections", K::Int, "-",
+          static_cast<long long>(d.gas.pressure_corrections), closed(1, 20),
+          "PISO pressure corrections per gas step.",
           RB_FIELD(long long, c.gas.pressure_corrections)));
   add(key("gas.gravity", K::Bool, "-", d.gas.gravity, any(),
           "Include eps rho_f g in the gas momentum equation (buoyancy then comes from grad p).",
@@ -204,9 +215,10 @@ std::vector<KeyDef> build_schema() {
           "Voidage correction G(eps, Re_s) (set by the preset unless preset is custom).",
           RB_FIELD(std::string, c.coupling.voidage),
           {"di_felice_ergun", "di_felice", "tang", "tenneti", "none"}));
-  add(key("coupling.di_felice_log", K::Choice, "-", d.coupling.di_felice_log, any(),
-          "Logarithm in Di Felice's exponent: log10 (Di Felice 1994) or ln (as printed in the seed).",
-          RB_FIELD(std::string, c.coupling.di_felice_log), {"log10", "ln"}));
+  add(key(
+      "coupling.di_felice_log", K::Choice, "-", d.coupling.di_felice_log, any(),
+      "Logarithm in Di Felice's exponent: log10 (Di Felice 1994) or ln (as printed in the seed).",
+      RB_FIELD(std::string, c.coupling.di_felice_log), {"log10", "ln"}));
   add(key("coupling.hoelzer_log", K::Choice, "-", d.coupling.hoelzer_log, any(),
           "Logarithm in the Newton term of Hoelzer-Sommerfeld.",
           RB_FIELD(std::string, c.coupling.hoelzer_log), {"ln", "log10"}));
@@ -319,20 +331,28 @@ std::string case_schema_markdown() {
       << "(defaults and overrides applied) to `OUT/case.yaml`.\n\n"
       << "This page is generated by `rodbed info --schema` from the schema in\n"
       << "`src/rodbed/case/schema.cpp`; a test keeps the two equal.\n\n"
-      << "Further checks that involve several keys: `time.dem_step` and `packing.dem_step` at most\n"
+      << "Further checks that involve several keys: `time.dem_step` and `packing.dem_step` at "
+         "most\n"
       << "a tenth of the shortest binary contact time; `time.gas_step` a whole multiple of\n"
       << "`time.dem_step`; `gas.cell_size` (when set) tiles `domain.size`; every rod shorter than\n"
       << "each side of the box; the rods' volume below 60 % of the box; `length >= diameter`.\n\n"
       << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
   auto kind_name = [](const KeyDef& k) -> std::string {
     switch (k.kind) {
-      case KeyKind::Bool: return "bool";
-      case KeyKind::Int: return "integer";
-      case KeyKind::Double: return "number";
-      case KeyKind::String: return "string";
-      case KeyKind::Choice: return "choice";
-      case KeyKind::Vector3: return "3 numbers";
-      case KeyKind::Integer3: return "3 integers";
+      case KeyKind::Bool:
+        return "bool";
+      case KeyKind::Int:
+        return "integer";
+      case KeyKind::Double:
+        return "number";
+      case KeyKind::String:
+        return "string";
+      case KeyKind::Choice:
+        return "choice";
+      case KeyKind::Vector3:
+        return "3 numbers";
+      case KeyKind::Integer3:
+        return "3 integers";
     }
     return "";
   };

@@ -12,10 +12,10 @@ namespace rodbed {
 
 struct GasFields {
   Grid grid;
-  std::vector<double> u, v, w;       // interstitial gas velocity on faces (m/s)
-  std::vector<double> pressure;      // cell centres (Pa), includes the hydrostatic part
-  std::vector<double> voidage;       // eps at cell centres, current step
-  std::vector<double> voidage_old;   // eps at the previous gas step (for d eps / dt)
+  std::vector<double> u, v, w;      // interstitial gas velocity on faces (m/s)
+  std::vector<double> pressure;     // cell centres (Pa), includes the hydrostatic part
+  std::vector<double> voidage;      // eps at cell centres, current step
+  std::vector<double> voidage_old;  // eps at the previous gas step (for d eps / dt)
   // Momentum exchange from the rods, per cell: the gas feels -K (u_f - u_s) + explicit,
   // with K the implicit coefficient (kg/m^3/s), u_s the mean rod velocity of the cell, and
   // explicit a force density (N/m^3) for the parts not written implicitly (e.g. lift).

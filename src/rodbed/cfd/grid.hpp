@@ -15,10 +15,16 @@ struct Grid {
 
   Grid() = default;
   Grid(std::array<int, 3> cells, const Vec3& size) : n(cells), length(size) {}
-  [[nodiscard]] Vec3 spacing() const { return {length[0] / n[0], length[1] / n[1], length[2] / n[2]}; }
-  [[nodiscard]] double cell_volume() const { const Vec3 h = spacing(); return h[0] * h[1] * h[2]; }
+  [[nodiscard]] Vec3 spacing() const {
+    return {length[0] / n[0], length[1] / n[1], length[2] / n[2]};
+  }
+  [[nodiscard]] double cell_volume() const {
+    const Vec3 h = spacing();
+    return h[0] * h[1] * h[2];
+  }
   [[nodiscard]] std::size_t cells() const {
-    return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
+    return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) *
+           static_cast<std::size_t>(n[2]);
   }
   [[nodiscard]] std::size_t index(int i, int j, int k) const {
     return static_cast<std::size_t>(i + n[0] * (j + n[1] * k));

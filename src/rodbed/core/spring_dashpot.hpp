@@ -27,6 +27,8 @@ inline double stiffness_for_contact_time(double mass, double t_c, double restitu
   return mass * (kPi * kPi + ln_e * ln_e) / (t_c * t_c);
 }
 
-inline double effective_mass(double m_i, double m_j) { return m_i * m_j / (m_i + m_j); }
+inline double effective_mass(double m_i, double m_j) {
+  return m_i * m_j / (m_i + m_j);
+}
 
 }  // namespace rodbed

@@ -11,9 +11,9 @@ namespace rodbed {
 
 struct ContactRecord {
   std::int64_t id_i = 0;
-  std::int64_t id_j = -1;   // -1 for a wall contact
-  std::int32_t wall = -1;   // wall index for a wall contact
-  std::int32_t end = 0;     // rod end for a wall contact
+  std::int64_t id_j = -1;                       // -1 for a wall contact
+  std::int32_t wall = -1;                       // wall index for a wall contact
+  std::int32_t end = 0;                         // rod end for a wall contact
   Vec3 tangential_displacement = Vec3::Zero();  // elastic tangential spring delta_t (m)
 };
 

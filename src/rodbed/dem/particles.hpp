@@ -30,17 +30,17 @@ struct RodShape {
 struct ParticleStore {
   std::vector<RodShape> shapes;
 
-  std::vector<std::int64_t> id;       // stable global ID
-  std::vector<std::int32_t> shape;    // index into shapes
-  std::vector<Vec3> position;         // centre of mass (m)
-  std::vector<Quat> orientation;      // body -> world rotation
-  std::vector<Vec3> axis;             // unit rod axis in the world frame = R(q) e_y
-  std::vector<Vec3> velocity;         // m/s
-  std::vector<Vec3> omega;            // angular velocity, world frame (rad/s)
-  std::vector<Vec3> force;            // total force of the current step (N)
-  std::vector<Vec3> torque;           // total torque of the current step, world frame (N m)
-  std::vector<Vec3> fluid_force;      // gas force, held fixed over DEM sub-steps (N)
-  std::vector<Vec3> fluid_torque;     // gas torque, world frame (N m)
+  std::vector<std::int64_t> id;     // stable global ID
+  std::vector<std::int32_t> shape;  // index into shapes
+  std::vector<Vec3> position;       // centre of mass (m)
+  std::vector<Quat> orientation;    // body -> world rotation
+  std::vector<Vec3> axis;           // unit rod axis in the world frame = R(q) e_y
+  std::vector<Vec3> velocity;       // m/s
+  std::vector<Vec3> omega;          // angular velocity, world frame (rad/s)
+  std::vector<Vec3> force;          // total force of the current step (N)
+  std::vector<Vec3> torque;         // total torque of the current step, world frame (N m)
+  std::vector<Vec3> fluid_force;    // gas force, held fixed over DEM sub-steps (N)
+  std::vector<Vec3> fluid_torque;   // gas torque, world frame (N m)
 
   std::size_t n_owned = 0;
 

@@ -15,7 +15,9 @@ double Spherocylinder::surface_area() const {
   return 2.0 * kPi * radius * shaft_length + 4.0 * kPi * radius * radius;
 }
 
-double Spherocylinder::equivalent_diameter() const { return std::cbrt(6.0 * volume() / kPi); }
+double Spherocylinder::equivalent_diameter() const {
+  return std::cbrt(6.0 * volume() / kPi);
+}
 
 double Spherocylinder::sphericity() const {
   const double de = equivalent_diameter();

@@ -14,7 +14,8 @@ std::optional<std::string> find_state_problem(const Case& c, const DemSystem& de
     const Vec3& v = ps.velocity[i];
     const Vec3& w = ps.omega[i];
     if (!x.allFinite() || !v.allFinite() || !w.allFinite())
-      return fmt::format("rod {} has a non-finite position, velocity or angular velocity", ps.id[i]);
+      return fmt::format("rod {} has a non-finite position, velocity or angular velocity",
+                         ps.id[i]);
     const double r = ps.shapes[static_cast<std::size_t>(ps.shape[i])].radius;
     for (int d = 0; d < 3; ++d)
       if (x[d] < -r || x[d] > c.domain[d] + r)
@@ -23,9 +24,10 @@ std::optional<std::string> find_state_problem(const Case& c, const DemSystem& de
   }
   const DemStats st = dem.stats();
   if (st.max_overlap_fraction > c.guards.max_overlap)
-    return fmt::format("largest overlap {:.3g} of the diameter exceeds guards.max_overlap = {:.3g}; "
-                       "the DEM step may be too large for the impact speeds",
-                       st.max_overlap_fraction, c.guards.max_overlap);
+    return fmt::format(
+        "largest overlap {:.3g} of the diameter exceeds guards.max_overlap = {:.3g}; "
+        "the DEM step may be too large for the impact speeds",
+        st.max_overlap_fraction, c.guards.max_overlap);
   return std::nullopt;
 }
 

@@ -35,11 +35,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kColumns = {
-    "time_s", "pressure_drop_pa", "bed_height_m", "kinetic_energy_translational_j",
-    "kinetic_energy_rotational_j", "contacts_particle", "contacts_wall", "max_overlap_fraction",
-    "coordination_mean", "gas_pressure_iterations", "gas_pressure_residual",
-    "gas_continuity_error", "gas_max_cfl", "fluid_force_on_rods_z_n"};
+const std::vector<std::string> kColumns = {"time_s",
+                                           "pressure_drop_pa",
+                                           "bed_height_m",
+                                           "kinetic_energy_translational_j",
+                                           "kinetic_energy_rotational_j",
+                                           "contacts_particle",
+                                           "contacts_wall",
+                                           "max_overlap_fraction",
+                                           "coordination_mean",
+                                           "gas_pressure_iterations",
+                                           "gas_pressure_residual",
+                                           "gas_continuity_error",
+                                           "gas_max_cfl",
+                                           "fluid_force_on_rods_z_n"};
 
 // Whole number of macro steps (one gas step each) in an interval; at least one.
 long long steps_per(double interval, double macro_step) {
@@ -92,9 +101,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
   long long gas_steps = 0;
   if (from.empty()) {
     Progress progress("pack", c.packing.max_time, config.quiet);
-    const PackResult packed = pack_bed(c, dem, [&](double t, long long steps, double) {
-      progress.update(t, steps);
-    });
+    const PackResult packed =
+        pack_bed(c, dem, [&](double t, long long steps, double) { progress.update(t, steps); });
     progress.finish();
     save_state((out / "packed.h5").string(), kStatePacked, c, dem, nullptr, 0);
     dem.set_time(0);
@@ -156,7 +164,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
     const double height = analysis::bed_height(
         analysis::solids_fraction_profile(view, c.domain, c.output.profile_bin));
     Vec3 fluid = Vec3::Zero();
-    for (std::size_t i = 0; i < dem.particles().n_owned; ++i) fluid += dem.particles().fluid_force[i];
+    for (std::size_t i = 0; i < dem.particles().n_owned; ++i)
+      fluid += dem.particles().fluid_force[i];
     const GasStepReport rep = gas ? gas->last_report() : GasStepReport{};
     std::vector<double> row = {dem.time(),
                                gas ? gas->inlet_pressure_drop() : std::nan(""),
@@ -176,7 +185,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
     history.push_back(std::move(row));
   };
   auto snapshot = [&]() {
-    if (snapshots) snapshots->write(dem.time(), dem.particles(), dem.coordination_numbers(), fields);
+    if (snapshots)
+      snapshots->write(dem.time(), dem.particles(), dem.coordination_numbers(), fields);
   };
   auto checkpoint = [&](const std::string& name) {
     save_state((out / name).string(), kStateRun, c, dem, fields, gas_steps);
@@ -236,16 +246,17 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
         summary["failure_time_s"] = dem.time();
         summary["last_good_checkpoint"] = (out / "last_good.h5").string();
         write_summary(out.string(), summary);
-        throw RunError(fmt::format("at t = {:.6f} s: {}. The last good state (t = {:.6f} s) is "
-                                   "in {}",
-                                   dem.time(), *problem, good.meta.time,
-                                   (out / "last_good.h5").string()));
+        throw RunError(
+            fmt::format("at t = {:.6f} s: {}. The last good state (t = {:.6f} s) is "
+                        "in {}",
+                        dem.time(), *problem, good.meta.time, (out / "last_good.h5").string()));
       }
       keep_good();
     }
     if (macro_done % every_row == 0) record();
     if (macro_done % every_snapshot == 0) snapshot();
-    if (macro_done % every_checkpoint == 0 && macro_done != total_macro) checkpoint("checkpoint.h5");
+    if (macro_done % every_checkpoint == 0 && macro_done != total_macro)
+      checkpoint("checkpoint.h5");
     progress.update(dem.time(), dem.step_count());
   }
   progress.finish();

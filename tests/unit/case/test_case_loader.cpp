@@ -69,8 +69,9 @@ TEST(CaseLoader, DemStepAboveTenthOfContactTimeIsRejected) {
 }
 
 TEST(CaseLoader, ResolvedEchoParsesBackToTheSameCase) {
-  const Case a = load_case(kSmall, {"gas.inlet_velocity=0.8", "walls.planes=[{point: [0,0,0.01], "
-                                                              "normal: [0,0,1]}]"});
+  const Case a = load_case(kSmall, {"gas.inlet_velocity=0.8",
+                                    "walls.planes=[{point: [0,0,0.01], "
+                                    "normal: [0,0,1]}]"});
   const std::string text = case_to_yaml(a);
   const Case b = load_case_from_string(text, "echo.yaml");
   EXPECT_EQ(case_to_yaml(b), text);

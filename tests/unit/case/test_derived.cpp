@@ -9,8 +9,8 @@ namespace rodbed {
 namespace {
 
 TEST(CaseInfo, SmallBed) {
-  const CaseInfo i = compute_case_info(load_case(std::string(RODBED_SOURCE_DIR) +
-                                                 "/cases/small_bed.yaml"));
+  const CaseInfo i =
+      compute_case_info(load_case(std::string(RODBED_SOURCE_DIR) + "/cases/small_bed.yaml"));
   const auto& s = i.species.at(0);
   EXPECT_NEAR(s.volume, 9.71930e-9, 1e-5 * 9.71930e-9);
   EXPECT_NEAR(s.mass, 1.355843e-5, 1e-6 * 1.355843e-5);
@@ -31,8 +31,8 @@ TEST(CaseInfo, SmallBed) {
 }
 
 TEST(CaseInfo, LargeBed) {
-  const CaseInfo i = compute_case_info(load_case(std::string(RODBED_SOURCE_DIR) +
-                                                 "/cases/large_bed.yaml"));
+  const CaseInfo i =
+      compute_case_info(load_case(std::string(RODBED_SOURCE_DIR) + "/cases/large_bed.yaml"));
   const auto& s = i.species.at(0);
   EXPECT_NEAR(s.mass, 1.084674e-4, 1e-6 * 1.084674e-4);
   EXPECT_NEAR(s.axial_inertia, 1.175885e-10, 1e-6 * 1.175885e-10);

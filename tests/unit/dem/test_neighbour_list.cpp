@@ -1,8 +1,8 @@
 // The Verlet list never misses a contact: in an agitated dense box the set of touching pairs
 // the engine reports equals an O(N^2) brute-force search after every step. (2000 rods, 400
 // steps with a 0.2 mm skin, i.e. about 20 rebuilds; the full 5000-step version runs with
-// RODBED_LONG_TESTS=1, too slow for the unit tests.) Also: bit-identical runs with the same thread count, and a checkpoint-like
-// export/import restart that continues bit-identically.
+// RODBED_LONG_TESTS=1, too slow for the unit tests.) Also: bit-identical runs with the same thread
+// count, and a checkpoint-like export/import restart that continues bit-identically.
 #include <gtest/gtest.h>
 
 #include <algorithm>
