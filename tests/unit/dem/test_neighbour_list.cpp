@@ -1,12 +1,10 @@
 // The Verlet list never misses a contact: in an agitated dense box the set of touching pairs
-// the engine reports equals an O(N^2) brute-force search after every step. (2000 rods, 400
-// steps with a 0.2 mm skin, i.e. about 20 rebuilds; the full 5000-step version runs with
-// RODBED_LONG_TESTS=1, too slow for the unit tests.) Also: bit-identical runs with the same thread
-// count, and a checkpoint-like export/import restart that continues bit-identically.
+// the engine reports equals an O(N^2) brute-force search after every step (2000 rods, 5000
+// steps with a 0.2 mm skin, many rebuilds; about 25 s). Also: bit-identical runs with the same
+// thread count, and a checkpoint-like export/import restart that continues bit-identically.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <set>
@@ -64,7 +62,7 @@ TEST(NeighbourList, NeverMissesAContactInAnAgitatedDenseBox) {
   agitate(dem.particles(), 8);
   const std::size_t builds0 = dem.neighbour_builds();
   std::size_t seen = 0;
-  const int steps = std::getenv("RODBED_LONG_TESTS") ? 5000 : 400;
+  const int steps = 5000;
   for (int s = 0; s < steps; ++s) {
     dem.step(5e-6);
     std::set<std::pair<std::int64_t, std::int64_t>> engine;
