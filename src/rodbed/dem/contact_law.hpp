@@ -76,10 +76,9 @@ inline Vec3 near_contact_force(const PairParams& p, bool clip_normal, const Vec3
 // step, v (1 - omega^2 dt^2 / 2): a Taylor step of dv/dt = -omega^2 x. This keeps the restitution
 // of a binary collision within 0.2 % at dt = t_c/20 (1.2 % without it).
 template <bool UpdateHistory>
-inline ContactOutput contact_force(const PairParams& p, bool clip_normal, const Vec3& n,
-                                   double overlap, const Vec3& v_ij, const Vec3& omega_ij,
-                                   const ContactBody& bi, const ContactBody& bj, Vec3& delta_t,
-                                   double dt) {
+[[gnu::always_inline]] inline ContactOutput contact_force(
+    const PairParams& p, bool clip_normal, const Vec3& n, double overlap, const Vec3& v_ij,
+    const Vec3& omega_ij, const ContactBody& bi, const ContactBody& bj, Vec3& delta_t, double dt) {
   ContactOutput out;
   // Normal: F_n,i = -k_n delta n + zeta_n v_n (Eq. 10).
   const double vn = v_ij.dot(n);
@@ -118,8 +117,10 @@ inline ContactOutput contact_force(const PairParams& p, bool clip_normal, const 
 
   // Rolling friction (Table 2 row 5, Wensrich & Katterfeld 2012): a constant torque against the
   // relative rotation, scaled down so it cannot reverse omega_ij within one step.
-  const double w = omega_ij.norm();
-  if (p.mu_roll > 0 && w > 0 && fn_abs > 0) {
+  if (p.mu_roll <= 0 || fn_abs <= 0) return out;
+  const double w2 = omega_ij.squaredNorm();
+  if (w2 > 0) {
+    const double w = std::sqrt(w2);
     const Vec3 e = omega_ij * (1.0 / w);
     const double li = bi.lever.norm();
     const double lj = bj.lever.norm();

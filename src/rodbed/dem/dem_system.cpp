@@ -55,28 +55,40 @@ std::vector<ContactRecord> DemSystem::export_contacts() const {
   return list_.records();
 }
 
+double DemSystem::fill_scratch(std::size_t first, double dt) {
+  const std::size_t n = ps_.size();
+  geom_.resize(n);
+  motion_.resize(n);
+  double v2 = 0, w2 = 0;
+  for (std::size_t i = first; i < n; ++i) {
+    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(ps_.shape[i])];
+    geom_[i] = {ps_.position[i], ps_.axis[i], k.half_shaft, k.radius};
+    motion_[i] = {ps_.velocity[i], ps_.omega[i],   k.inv_transverse,
+                  k.inv_axial,     0.5 / k.radius, ps_.shape[i]};
+    v2 = std::max(v2, ps_.velocity[i].squaredNorm());
+    w2 = std::max(w2, ps_.omega[i].squaredNorm() * k.reach * k.reach);
+  }
+  return dt * (std::sqrt(v2) + std::sqrt(w2));
+}
+
+void DemSystem::update_shape_constants() {
+  shape_constants_.resize(ps_.shapes.size());
+  for (std::size_t k = 0; k < ps_.shapes.size(); ++k) {
+    const RodShape& s = ps_.shapes[k];
+    shape_constants_[k] = {
+        1.0 / s.mass,          s.transverse_inertia, s.axial_inertia, 1.0 / s.transverse_inertia,
+        1.0 / s.axial_inertia, s.half_shaft(),       s.radius,        s.half_shaft() + s.radius};
+  }
+}
+
+// `near`: gaps below it may close within half a step, so their dashpot share is applied (see
+// near_contact_force); a pure filter, so any bound >= dt x the largest surface-point speed gives
+// the same forces.
 template <bool UpdateHistory>
-void DemSystem::compute_forces(double dt) {
+void DemSystem::compute_forces(double dt, double near) {
   const std::size_t n = ps_.size();
   const bool clip = params_.clip_normal_force;
   const std::size_t ns = params_.n_shapes;
-  // Compact copies of what the pair loop reads: one cache line of geometry per rod, then the
-  // motion; avoids the shape-table indirection in the inner loop.
-  geom_.resize(n);
-  motion_.resize(n);
-  // Gaps below `near` may close within half a step: their dashpot share is applied (see
-  // near_contact_force). near >= dt x the largest speed of any surface point.
-  double vmax = 0;
-#pragma omp parallel for num_threads(threads_) reduction(max : vmax) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const RodShape& s = ps_.shapes[ps_.shape[i]];
-    geom_[i] = {ps_.position[i], ps_.axis[i], s.half_shaft(), s.radius};
-    motion_[i] = {ps_.velocity[i],       ps_.omega[i],   1.0 / s.transverse_inertia,
-                  1.0 / s.axial_inertia, 0.5 / s.radius, ps_.shape[i]};
-    vmax =
-        std::max(vmax, ps_.velocity[i].norm() + ps_.omega[i].norm() * (s.half_shaft() + s.radius));
-  }
-  const double near = dt * vmax;
 #pragma omp parallel num_threads(threads_)
   {
     const int t = omp_get_thread_num();
@@ -110,8 +122,10 @@ void DemSystem::compute_forces(double dt) {
         const double rsum = gi.radius + gj.radius;
         if (dist2 >= rsum * rsum) {
           if constexpr (UpdateHistory) {
-            list_.history[k].setZero();
-            list_.touching[k] = 0;
+            if (list_.touching[k] != 0) {  // the spring is zero whenever the flag is
+              list_.history[k].setZero();
+              list_.touching[k] = 0;
+            }
           }
           if (dist2 < (rsum + near) * (rsum + near) && dist2 > 0) {
             const BodyMotion& mj = motion_[j];
@@ -179,8 +193,10 @@ void DemSystem::compute_forces(double dt) {
           const Vec3 rc = caps[e] - radius * w.normal;
           if (ov[e] <= 0) {
             if constexpr (UpdateHistory) {
-              hist.setZero();
-              list_.wall_touching[2 * k + e] = 0;
+              if (list_.wall_touching[2 * k + e] != 0) {
+                hist.setZero();
+                list_.wall_touching[2 * k + e] = 0;
+              }
             }
             if (ov[e] > -near) {
               const Vec3 vij = -(mi.velocity + mi.omega.cross(rc - ri));
@@ -240,55 +256,65 @@ void DemSystem::step(double dt) {
   const std::size_t n = ps_.size();
   const std::size_t n_owned = std::min(ps_.n_owned, n);
   ensure_list();
+  update_shape_constants();
   // The first step of a run evaluates the initial forces (later steps reuse those of the
   // previous step, stored in particles().force/torque).
-  if (step_count_ == 0) compute_forces<false>(dt);
+  if (step_count_ == 0) compute_forces<false>(dt, fill_scratch(0, dt));
 
   v_half_.resize(n);
   l_half_.resize(n);
+  geom_.resize(n);
+  motion_.resize(n);
   const double half = 0.5 * dt;
-  // Reciprocals once per shape: no divisions per rod.
-  inv_mass_.resize(ps_.shapes.size());
-  inv_inertia_.resize(ps_.shapes.size());
-  for (std::size_t k = 0; k < ps_.shapes.size(); ++k) {
-    inv_mass_[k] = 1.0 / ps_.shapes[k].mass;
-    inv_inertia_[k] = principal_moments(ps_.shapes[k]).cwiseInverse();
-  }
-  // First half kick and drift; predict v, omega at t + dt for the velocity-dependent forces.
-#pragma omp parallel for num_threads(threads_) schedule(static)
+  // First half kick and drift (world-frame angular momentum of a symmetric top, see
+  // rigid_body.hpp); the end-of-step velocities are predicted for the velocity-dependent forces.
+  // The same pass fills the pair loop's copies and tests the neighbour list's skin.
+  double v2 = 0, w2 = 0;
+  int moved = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max       \
+                                                                          : v2, w2) \
+    reduction(|                                                                     \
+              : moved)
   for (std::size_t i = 0; i < n_owned; ++i) {
-    const RodShape& s = ps_.shapes[ps_.shape[i]];
-    const Vec3 inertia = principal_moments(s);
-    const Vec3& inv_inertia = inv_inertia_[ps_.shape[i]];
-    const Vec3 a = ps_.force[i] * inv_mass_[ps_.shape[i]];
+    const std::int32_t sh = ps_.shape[i];
+    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(sh)];
+    const Vec3 a = ps_.force[i] * k.inv_mass;
     const Vec3 vh = ps_.velocity[i] + half * a;
-    ps_.position[i] += dt * vh;
+    const Vec3 r = ps_.position[i] + dt * vh;
     Quat q = ps_.orientation[i];
-    Vec3 lb =
-        inertia.cwiseProduct(q.conjugate() * ps_.omega[i]) + half * (q.conjugate() * ps_.torque[i]);
-    if (inertia.x() == inertia.z())
-      free_rotation_symmetric(q, lb, inertia.x(), inertia.y(), dt);  // every rod and sphere
-    else
-      free_rotation(q, lb, inertia, dt);
-    q.normalize();
+    const Vec3 p0 = rod_axis(q);
+    const Vec3& tq = ps_.torque[i];
+    const Vec3 lh =
+        top_momentum(ps_.omega[i], p0, k.inertia_transverse, k.inertia_axial) + half * tq;
+    advance_symmetric_top(q, lh, p0, k.inv_transverse, k.inv_axial, dt);
+    renormalise(q);
+    const Vec3 p = rod_axis(q);
+    const Vec3 v = vh + half * a;
+    const Vec3 w = top_omega(lh + half * tq, p, k.inv_transverse, k.inv_axial);
+    ps_.position[i] = r;
     ps_.orientation[i] = q;
-    ps_.axis[i] = q * Vec3::UnitY();
+    ps_.axis[i] = p;
+    ps_.velocity[i] = v;
+    ps_.omega[i] = w;
     v_half_[i] = vh;
-    l_half_[i] = lb;
-    ps_.velocity[i] = vh + half * a;
-    const Vec3 lp = lb + half * (q.conjugate() * ps_.torque[i]);
-    ps_.omega[i] = q * lp.cwiseProduct(inv_inertia);
+    l_half_[i] = lh;
+    geom_[i] = {r, p, k.half_shaft, k.radius};
+    motion_[i] = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, sh};
+    v2 = std::max(v2, v.squaredNorm());
+    w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
+    moved |= list_.moved_beyond_skin(i, r, k.half_shaft * p) ? 1 : 0;
   }
-  if (list_.needs_rebuild(ps_, threads_)) rebuild_neighbours();
-  compute_forces<true>(dt);
+  double near = dt * (std::sqrt(v2) + std::sqrt(w2));
+  if (n_owned < n) near = std::max(near, fill_scratch(n_owned, dt));  // ghosts
+  if (moved != 0) rebuild_neighbours();
+  compute_forces<true>(dt, near);
   // Second half kick with the new forces.
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < n_owned; ++i) {
-    const std::int32_t sh = ps_.shape[i];
-    ps_.velocity[i] = v_half_[i] + (half * inv_mass_[sh]) * ps_.force[i];
-    const Quat& q = ps_.orientation[i];
-    const Vec3 lb = l_half_[i] + half * (q.conjugate() * ps_.torque[i]);
-    ps_.omega[i] = q * lb.cwiseProduct(inv_inertia_[sh]);
+    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(ps_.shape[i])];
+    ps_.velocity[i] = v_half_[i] + (half * k.inv_mass) * ps_.force[i];
+    ps_.omega[i] =
+        top_omega(l_half_[i] + half * ps_.torque[i], ps_.axis[i], k.inv_transverse, k.inv_axial);
   }
   time_ += dt;
   ++step_count_;

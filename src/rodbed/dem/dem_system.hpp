@@ -65,9 +65,14 @@ class DemSystem {
   void set_gravity(const Vec3& g) { gravity_ = g; }
 
  private:
+  // Forces and torques of the current positions into particles().force/torque. `near` bounds
+  // dt x the fastest surface point (from fill_scratch or the step's fused loop).
   template <bool UpdateHistory>
-  void compute_forces(double dt);
+  void compute_forces(double dt, double near);
+  // The pair loop's compact copies of rods [first, n); returns the speed bound for `near`.
+  double fill_scratch(std::size_t first, double dt);
   void ensure_list();
+  void update_shape_constants();
 
   ParticleStore ps_;
   std::vector<Wall> walls_;
@@ -89,11 +94,14 @@ class DemSystem {
     double inv_transverse, inv_axial, inv_diameter;
     std::int32_t shape;
   };
-  std::vector<double> inv_mass_;   // per shape
-  std::vector<Vec3> inv_inertia_;  // per shape, body axes
+  struct ShapeConstants {  // per shape: reciprocals once, no divisions per rod
+    double inv_mass, inertia_transverse, inertia_axial, inv_transverse, inv_axial;
+    double half_shaft, radius, reach;  // reach: half shaft + radius
+  };
+  std::vector<ShapeConstants> shape_constants_;
   std::vector<BodyGeometry> geom_;
   std::vector<BodyMotion> motion_;
-  std::vector<Vec3> v_half_, l_half_;  // half-step velocity, body-frame angular momentum
+  std::vector<Vec3> v_half_, l_half_;  // half-step velocity, world-frame angular momentum
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
   struct ThreadStats {
     std::size_t contacts_particle = 0, contacts_wall = 0;

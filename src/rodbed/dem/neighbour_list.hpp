@@ -25,6 +25,13 @@ class NeighbourList {
   // True when a cap centre moved by more than skin/2 since the build (then a contact could be
   // missed: a shaft point moves no more than its caps, so a gap changes by at most skin).
   [[nodiscard]] bool needs_rebuild(const ParticleStore& ps, int threads) const;
+  // The same test for one rod at centre r with half axis e = h p (the DEM step calls it while
+  // it moves the rods, instead of a separate pass).
+  [[nodiscard]] bool moved_beyond_skin(std::size_t i, const Vec3& r, const Vec3& e) const {
+    const double limit2 = 0.25 * skin_ * skin_;
+    return (r - e - cap_minus_[i]).squaredNorm() > limit2 ||
+           (r + e - cap_plus_[i]).squaredNorm() > limit2;
+  }
   [[nodiscard]] bool built_for(const ParticleStore& ps) const {
     return built_ && ps.size() == built_ids_.size();
   }

@@ -82,4 +82,48 @@ inline void free_rotation_symmetric(Quat& q, Vec3& L, double inertia_transverse,
   L.x() = -sp * lz + cp * lx;
 }
 
+// The world-frame form of the same flow, used by the DEM step: with the world angular momentum L
+// (constant in free motion), the turn about L is a left multiplication and the spin about the
+// rod axis p a right one. L . p is the same before and after the turn, so p may be the axis at
+// the start of the step. No body-frame conversions, hence cheaper than the form above.
+inline void advance_symmetric_top(Quat& q, const Vec3& L, const Vec3& p, double inv_transverse,
+                                  double inv_axial, double dt) {
+  const double l2 = L.squaredNorm();
+  if (l2 > 0) {
+    const double l = std::sqrt(l2);
+    double s, c;
+    sin_cos(0.5 * l * dt * inv_transverse, s, c);
+    const double k = s / l;
+    q = Quat(c, k * L.x(), k * L.y(), k * L.z()) * q;
+  }
+  double s, c;
+  sin_cos(0.5 * L.dot(p) * (inv_axial - inv_transverse) * dt, s, c);
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();  // q <- q (c, 0, s, 0)
+  q = Quat(c * w - s * y, c * x - s * z, c * y + s * w, c * z + s * x);
+}
+
+// The rod axis R(q) e_y of a unit quaternion, written out (cheaper than q * e_y).
+inline Vec3 rod_axis(const Quat& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  return {2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)};
+}
+
+// Symmetric top with axis p: L = I_t omega + (I_a - I_t)(omega . p) p, and its inverse.
+inline Vec3 top_momentum(const Vec3& omega, const Vec3& p, double i_transverse, double i_axial) {
+  return i_transverse * omega + ((i_axial - i_transverse) * omega.dot(p)) * p;
+}
+inline Vec3 top_omega(const Vec3& L, const Vec3& p, double inv_transverse, double inv_axial) {
+  return inv_transverse * L + ((inv_axial - inv_transverse) * L.dot(p)) * p;
+}
+
+// One Newton step towards |q| = 1: enough after a step's round-off (|q|^2 - 1 ~ 1e-16), and
+// without the square root and division of normalize(); a full normalisation otherwise.
+inline void renormalise(Quat& q) {
+  const double n2 = q.squaredNorm();
+  if (std::abs(n2 - 1.0) < 1e-6)
+    q.coeffs() *= 1.5 - 0.5 * n2;
+  else
+    q.normalize();
+}
+
 }  // namespace rodbed

@@ -49,6 +49,33 @@ TEST(RigidBody, SymmetricTopFlowAgreesWithTheSplittingAndConserves) {
   EXPECT_LT((la - lb).norm() / L0.norm(), 1e-5);
 }
 
+TEST(RigidBody, WorldFrameTopEqualsTheBodyFrameFlow) {
+  // The DEM step's world-frame form against the body-frame form above: the same flow, so the
+  // same orientation and angular momentum to round-off after many steps.
+  const double it = 3.6e-11, ia = 3.7e-12;
+  Quat qa = Quat(Eigen::AngleAxisd(0.9, Vec3(-1, 2, 0.5).normalized()));
+  Quat qb = qa;
+  Vec3 lb = Vec3(it * 300.0, ia * 2000.0, -it * 120.0);  // body frame
+  const Vec3 lw = qa * lb;                               // world frame, constant
+  for (int s = 0; s < 20000; ++s) {
+    advance_symmetric_top(qa, lw, rod_axis(qa), 1.0 / it, 1.0 / ia, 5e-6);
+    renormalise(qa);
+    free_rotation_symmetric(qb, lb, it, ia, 5e-6);
+    qb.normalize();
+  }
+  EXPECT_GT(std::abs(qa.dot(qb)), 1.0 - 1e-12);
+  EXPECT_LT((qb * lb - lw).norm() / lw.norm(), 1e-11);  // round-off over 2e4 steps
+  EXPECT_LT((rod_axis(qa) - qa * Vec3::UnitY()).norm(), 1e-15);
+  EXPECT_NEAR(qa.norm(), 1.0, 1e-15);
+  // omega and L of a symmetric top are each other's inverse maps.
+  const Vec3 p = rod_axis(qa);
+  const Vec3 w(10.0, -3.0, 7.0);
+  EXPECT_LT((top_omega(top_momentum(w, p, it, ia), p, 1.0 / it, 1.0 / ia) - w).norm(), 1e-12);
+  EXPECT_LT(
+      (top_momentum(w, p, it, ia) - qa * Vec3(it, ia, it).cwiseProduct(qa.conjugate() * w)).norm(),
+      1e-12 * it * w.norm());
+}
+
 TEST(RigidBody, SymmetricRodPrecessesAtTheEulerRate) {
   Case c = test::empty_case();
   DemSystem dem(c);
