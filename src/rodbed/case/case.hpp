@@ -95,6 +95,12 @@ struct PackingSpec {
   double max_time = 4.0;                    // s of simulated pouring before giving up
   double dem_step = 1e-5;                   // s (pouring may use a larger step)
   double reference_height = 0.0;            // m, measured packed height (0 = unknown)
+  double friction_particle = -1.0;          // while the rods fall; negative: contact's value
+  double friction_wall = -1.0;              // while the rods fall; negative: contact's value
+  // True when the rods fall with a friction of their own (then settle with the contact's).
+  [[nodiscard]] bool pours_with_own_friction() const {
+    return friction_particle >= 0 || friction_wall >= 0;
+  }
 };
 
 struct OutputSpec {

@@ -275,6 +275,15 @@ std::vector<KeyDef> build_schema() {
           "in rodbed info and is compared with the poured bed. 0 = unknown (voidage 0.45 used).",
           RB_FIELD(double, c.packing.reference_height)));
 
+  add(key("packing.friction_particle", K::Double, "-", d.packing.friction_particle, closed(-1, 10),
+          "Rod-rod friction while the rods fall; the contact value is restored for the final "
+          "settling. Negative: contact.friction_particle throughout.",
+          RB_FIELD(double, c.packing.friction_particle)));
+  add(key("packing.friction_wall", K::Double, "-", d.packing.friction_wall, closed(-1, 10),
+          "Rod-wall friction while the rods fall, as packing.friction_particle. Negative: "
+          "contact.friction_wall throughout.",
+          RB_FIELD(double, c.packing.friction_wall)));
+
   add(key("output.snapshot_interval", K::Double, "s", d.output.snapshot_interval, positive(),
           "Simulated time between ParaView snapshots.",
           RB_FIELD(double, c.output.snapshot_interval)));

@@ -29,6 +29,10 @@ DemSystem::DemSystem(const Case& c)
   set_threads(c.threads);
 }
 
+void DemSystem::set_contact(const ContactSpec& spec) {
+  params_ = make_contact_params(spec, ps_.shapes);
+}
+
 void DemSystem::set_threads(int n) {
   threads_ = n > 0 ? n : omp_get_max_threads();
   thread_force_.resize(static_cast<std::size_t>(threads_));

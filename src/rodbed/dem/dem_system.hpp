@@ -39,6 +39,9 @@ class DemSystem {
   [[nodiscard]] const ParticleStore& particles() const { return ps_; }
   [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
   [[nodiscard]] const ContactParams& contact_params() const { return params_; }
+  // New contact parameters from here on (the packing pours with its own friction); contact
+  // history is kept.
+  void set_contact(const ContactSpec& spec);
 
   // One DEM step: gravity + fluid_force/fluid_torque (held fixed) + contacts, then integrate.
   void step(double dt);

@@ -114,23 +114,36 @@ std::size_t count_outside_box(const ParticleStore& ps, const Vec3& domain) {
   return out;
 }
 
-PourResult pour_and_settle(DemSystem& dem, const Case& c, std::uint64_t seed, double ke_threshold,
-                           double max_time) {
-  PourResult res;
-  res.inserted = insert_on_lattice(dem, c, seed);
-  const double dt = c.packing.dem_step;
+SettleResult settle(DemSystem& dem, double dt, double ke_threshold, double min_time,
+                    double max_time,
+                    const std::function<void(long long steps, double ke_per_rod)>& report) {
+  constexpr int kCheckEvery = 200;
+  SettleResult res;
   const double start = dem.time();
   const double n = std::max<double>(1.0, double(dem.particles().n_owned));
   while (dem.time() - start < max_time) {
-    for (int k = 0; k < 200; ++k) dem.step(dt);
-    res.steps += 200;
+    for (int k = 0; k < kCheckEvery; ++k) dem.step(dt);
+    res.steps += kCheckEvery;
     const DemStats st = dem.stats();
     res.kinetic_per_rod = (st.kinetic_translational + st.kinetic_rotational) / n;
-    if (dem.time() - start > 0.05 && res.kinetic_per_rod < ke_threshold) {
+    if (report) report(res.steps, res.kinetic_per_rod);
+    if (dem.time() - start > min_time && res.kinetic_per_rod < ke_threshold) {
       res.settled = true;
       break;
     }
   }
+  return res;
+}
+
+PourResult pour_and_settle(DemSystem& dem, const Case& c, std::uint64_t seed, double ke_threshold,
+                           double max_time) {
+  PourResult res;
+  res.inserted = insert_on_lattice(dem, c, seed);
+  const double start = dem.time();
+  const SettleResult sr = settle(dem, c.packing.dem_step, ke_threshold, 0.05, max_time);
+  res.steps = sr.steps;
+  res.kinetic_per_rod = sr.kinetic_per_rod;
+  res.settled = sr.settled;
   res.settle_time = dem.time() - start;
   res.max_overlap_fraction = dem.stats().max_overlap_fraction;
   res.outside = count_outside_box(dem.particles(), c.domain);

@@ -28,21 +28,31 @@ PackResult pack_bed(const Case& c, DemSystem& dem, const PackProgress& progress)
   PackResult res;
   res.rods = insert_on_lattice(dem, c, c.seed);
   const double dt = c.packing.dem_step;
-  const double n = std::max(1.0, static_cast<double>(dem.particles().n_owned));
-  constexpr int kCheckEvery = 200;
+  const auto report = [&](long long steps, double ke) {
+    if (progress) progress(dem.time(), steps, ke);
+  };
   // Let the rods fall at least as long as a free fall from the top of the insertion region
   // takes, so a momentarily slow bed is not mistaken for a settled one.
   const double min_time = 0.05;
-  while (dem.time() < c.packing.max_time) {
-    for (int k = 0; k < kCheckEvery; ++k) dem.step(dt);
-    res.steps += kCheckEvery;
-    const DemStats st = dem.stats();
-    res.kinetic_per_rod = (st.kinetic_translational + st.kinetic_rotational) / n;
-    if (progress) progress(dem.time(), res.steps, res.kinetic_per_rod);
-    if (dem.time() > min_time && res.kinetic_per_rod < c.packing.kinetic_energy_threshold) {
-      res.settled = true;
-      break;
-    }
+  const auto run_phase = [&](double max_time) {
+    const SettleResult sr =
+        settle(dem, dt, c.packing.kinetic_energy_threshold, min_time, max_time,
+               [&](long long steps, double ke) { report(res.steps + steps, ke); });
+    res.steps += sr.steps;
+    res.kinetic_per_rod = sr.kinetic_per_rod;
+    return sr.settled;
+  };
+  if (c.packing.pours_with_own_friction()) {
+    ContactSpec pour = c.contact;
+    if (c.packing.friction_particle >= 0) pour.friction_particle = c.packing.friction_particle;
+    if (c.packing.friction_wall >= 0) pour.friction_wall = c.packing.friction_wall;
+    dem.set_contact(pour);
+    const bool fallen = run_phase(c.packing.max_time);
+    dem.set_contact(c.contact);
+    // The case's friction for the final rest: contacts re-stick and the bed settles again.
+    res.settled = fallen && run_phase(c.packing.max_time);  // a budget of its own
+  } else {
+    res.settled = run_phase(c.packing.max_time);
   }
   res.settle_time = dem.time();
   measure_bed(c, dem, res);
