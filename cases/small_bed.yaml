@@ -59,6 +59,10 @@ packing:
   max_time: 4.0
   dem_step: 1.0e-5
   reference_height: 0.106        # measured initial bed height (m)
+  # The rods fall with rod-rod friction 0.3, then settle with contact.friction_particle: with
+  # the Table 6 value throughout the poured bed is 5-7 % taller than the measured height
+  # (docs/validation.md, "Packing by pouring"). -1 pours with the contact value.
+  friction_particle: 0.3
 
 output:
   snapshot_interval: 0.05

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -13,6 +14,8 @@
 #include "commands.hpp"
 #include "rodbed/case/case_loader.hpp"
 #include "rodbed/core/error.hpp"
+#include "rodbed/io/atomic_file.hpp"
+#include "rodbed/io/json_output.hpp"
 #include "subprocess.hpp"
 #include "velocity_list.hpp"
 
@@ -47,8 +50,9 @@ std::vector<std::string> base_args(const std::string& self, const std::string& c
   return a;
 }
 
+// Written whole and renamed into place: sweeps of disjoint velocity lists may share a folder.
 void write_sweep_csv(const fs::path& out, const std::vector<double>& velocities) {
-  std::ofstream csv(out / "sweep.csv");
+  std::ostringstream csv;
   csv << "velocity_m_s,pressure_drop_mean_pa,pressure_drop_std_pa,bed_height_mean_m,"
          "bed_height_std_m,regime\n";
   for (double u : velocities) {
@@ -60,6 +64,7 @@ void write_sweep_csv(const fs::path& out, const std::vector<double>& velocities)
                        j.value("bed_height_mean_m", 0.0), j.value("bed_height_std_m", 0.0),
                        j.value("regime", std::string("unknown")));
   }
+  write_file_atomically((out / "sweep.csv").string(), csv.str());
 }
 
 }  // namespace
@@ -71,7 +76,7 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
   const fs::path out =
       common.out_dir.empty() ? fs::path("runs") / (c.name + "_sweep") : fs::path(common.out_dir);
   fs::create_directories(out);
-  { std::ofstream(out / "case.yaml") << case_to_yaml(c); }
+  write_case_echo(out.string(), case_to_yaml(c));
   const std::string self = self_executable();
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int threads_per_job =
