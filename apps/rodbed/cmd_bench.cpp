@@ -10,7 +10,10 @@
 
 #include "commands.hpp"
 #include "rodbed/case/case_loader.hpp"
+#include "rodbed/cfd/gas_settings.hpp"
+#include "rodbed/cfd/gas_solver.hpp"
 #include "rodbed/core/error.hpp"
+#include "rodbed/coupling/coupler.hpp"
 #include "rodbed/dem/dem_system.hpp"
 #include "rodbed/dem/performance.hpp"
 #include "rodbed/dem/pour.hpp"
@@ -18,11 +21,54 @@
 
 namespace rodbed::app {
 
+namespace {
+
+// OpenFOAM v1912 DPMFoam on the same bed (spheres), particle-steps/s per DEM sub-step
+// (../shared/peers/README.md): what the coupled figure is compared with.
+constexpr double kDpmFoamParticleStepsPerSecond = 2.4e5;
+
+// Whole coupled steps (void fraction, rod forces, one gas step, the DEM sub-steps) on the bed,
+// with the gas started hydrostatic at the case's inlet velocity; opts.steps counts DEM
+// sub-steps, rounded up to whole gas steps.
+int bench_coupled(const Case& c, DemSystem& dem, const BenchOptions& opts) {
+  if (!c.gas.enabled || !c.coupling.enabled)
+    throw InputError("(command line)", "--coupled", "needs gas.enabled and coupling.enabled");
+  GasSolver gas(GasSettings::from_case(c));
+  Coupler coupler(c, dem, gas);
+  gas.initialise_hydrostatic();
+  const int sub = coupler.dem_substeps();
+  const long long macro = std::max<long long>(1, (opts.steps + sub - 1) / sub);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long long m = 0; m < macro; ++m) coupler.step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::size_t rods = dem.particles().n_owned;
+  const double dem_steps = static_cast<double>(macro) * sub;
+  const double psps = dem_steps * static_cast<double>(rods) / wall;
+  std::cout << fmt::format("wall time          {:.3f} s\n", wall);
+  std::cout << fmt::format("gas steps          {} ({} DEM sub-steps each)\n", macro, sub);
+  std::cout << fmt::format(
+      "particle-steps/s   {:.4g} per DEM sub-step, gas and coupling included\n", psps);
+  std::cout << fmt::format("vs DPMFoam         {:.1f}x its {:.2g}\n",
+                           psps / kDpmFoamParticleStepsPerSecond, kDpmFoamParticleStepsPerSecond);
+  std::cout << performance_line(wall, static_cast<long long>(dem_steps), rods) << "\n";
+  if (opts.json) {
+    nlohmann::json j{{"mode", "coupled"},
+                     {"rods", rods},
+                     {"threads", dem.threads()},
+                     {"gas_steps", macro},
+                     {"dem_substeps", sub},
+                     {"wall_s", wall},
+                     {"particle_steps_per_s", psps},
+                     {"ratio_to_dpmfoam", psps / kDpmFoamParticleStepsPerSecond},
+                     {"inlet_velocity_m_per_s", c.gas.inlet_velocity}};
+    std::cout << j.dump() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
 int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
-  if (opts.coupled)
-    throw InputError("(command line)", "--coupled",
-                     "DEM-only timing (coupled timing is not "
-                     "available in this build)");
   Case c = load_case(common.case_file, common.overrides);
   if (common.threads > 0) c.threads = common.threads;
   if (c.threads > 0) omp_set_num_threads(c.threads);
@@ -61,6 +107,7 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
     for (std::size_t i = 0; i < ps.n_owned; ++i) ps.velocity[i] = Vec3(g(rng), g(rng), g(rng));
   }
   dem.rebuild_neighbours();
+  if (opts.coupled) return bench_coupled(c, dem, opts);
   const std::size_t builds0 = dem.neighbour_builds();
   const double dt = c.time.dem_step;
   const auto t0 = std::chrono::steady_clock::now();
