@@ -1,6 +1,8 @@
 // The initial packing as the paper makes it (Mahajan et al. 2018, section 6): randomly oriented,
 // non-overlapping rods are inserted above the floor, fall under gravity without gas and settle
-// until the kinetic energy per rod falls below packing.kinetic_energy_threshold.
+// until the kinetic energy per rod falls below packing.kinetic_energy_threshold. With
+// packing.friction_particle / friction_wall set they fall with that friction, then the case's
+// contact friction is restored and they settle again (each phase within packing.max_time).
 #pragma once
 
 #include <functional>
