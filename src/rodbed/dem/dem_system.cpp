@@ -64,14 +64,8 @@ double DemSystem::fill_scratch(std::size_t first, double dt) {
   geom_.resize(n);
   motion_.resize(n);
   double v2 = 0, w2 = 0;
-  for (std::size_t i = first; i < n; ++i) {
-    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(ps_.shape[i])];
-    geom_[i] = {ps_.position[i], ps_.axis[i], k.half_shaft, k.radius};
-    motion_[i] = {ps_.velocity[i], ps_.omega[i],   k.inv_transverse,
-                  k.inv_axial,     0.5 / k.radius, ps_.shape[i]};
-    v2 = std::max(v2, ps_.velocity[i].squaredNorm());
-    w2 = std::max(w2, ps_.omega[i].squaredNorm() * k.reach * k.reach);
-  }
+  for (std::size_t i = first; i < n; ++i)
+    store_scratch(i, ps_.position[i], ps_.axis[i], ps_.velocity[i], ps_.omega[i], v2, w2);
   return dt * (std::sqrt(v2) + std::sqrt(w2));
 }
 
@@ -275,13 +269,11 @@ void DemSystem::step(double dt) {
   // The same pass fills the pair loop's copies and tests the neighbour list's skin.
   double v2 = 0, w2 = 0;
   int moved = 0;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max       \
-                                                                          : v2, w2) \
-    reduction(|                                                                     \
-              : moved)
+  // clang-format off
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : v2, w2) reduction(| : moved)
+  // clang-format on
   for (std::size_t i = 0; i < n_owned; ++i) {
-    const std::int32_t sh = ps_.shape[i];
-    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(sh)];
+    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(ps_.shape[i])];
     const Vec3 a = ps_.force[i] * k.inv_mass;
     const Vec3 vh = ps_.velocity[i] + half * a;
     const Vec3 r = ps_.position[i] + dt * vh;
@@ -302,10 +294,7 @@ void DemSystem::step(double dt) {
     ps_.omega[i] = w;
     v_half_[i] = vh;
     l_half_[i] = lh;
-    geom_[i] = {r, p, k.half_shaft, k.radius};
-    motion_[i] = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, sh};
-    v2 = std::max(v2, v.squaredNorm());
-    w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
+    store_scratch(i, r, p, v, w, v2, w2);
     moved |= list_.moved_beyond_skin(i, r, k.half_shaft * p) ? 1 : 0;
   }
   double near = dt * (std::sqrt(v2) + std::sqrt(w2));

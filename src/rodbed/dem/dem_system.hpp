@@ -10,6 +10,7 @@
 // step computes the forces of the initial state itself instead of trusting `force`.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -104,6 +105,16 @@ class DemSystem {
   std::vector<ShapeConstants> shape_constants_;
   std::vector<BodyGeometry> geom_;
   std::vector<BodyMotion> motion_;
+  // Rod i's copies for the pair loop, and the running maxima of |v|^2 and (|w| reach)^2.
+  void store_scratch(std::size_t i, const Vec3& r, const Vec3& p, const Vec3& v, const Vec3& w,
+                     double& v2, double& w2) {
+    const std::int32_t sh = ps_.shape[i];
+    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(sh)];
+    geom_[i] = {r, p, k.half_shaft, k.radius};
+    motion_[i] = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, sh};
+    v2 = std::max(v2, v.squaredNorm());
+    w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
+  }
   std::vector<Vec3> v_half_, l_half_;  // half-step velocity, world-frame angular momentum
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
   struct ThreadStats {

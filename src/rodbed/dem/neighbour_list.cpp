@@ -251,19 +251,4 @@ std::vector<ContactRecord> NeighbourList::records() const {
   return out;
 }
 
-bool NeighbourList::needs_rebuild(const ParticleStore& ps, int threads) const {
-  if (!built_for(ps)) return true;
-  const std::size_t n = ps.size();
-  const double limit2 = 0.25 * skin_ * skin_;
-  int exceeded = 0;
-#pragma omp parallel for num_threads(threads) reduction(| : exceeded) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double h = ps.shapes[ps.shape[i]].half_shaft();
-    const Vec3 dm = ps.position[i] - h * ps.axis[i] - cap_minus_[i];
-    const Vec3 dp = ps.position[i] + h * ps.axis[i] - cap_plus_[i];
-    if (dm.squaredNorm() > limit2 || dp.squaredNorm() > limit2) exceeded |= 1;
-  }
-  return exceeded != 0;
-}
-
 }  // namespace rodbed

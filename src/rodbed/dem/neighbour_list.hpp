@@ -22,11 +22,9 @@ class NeighbourList {
              const std::vector<ContactRecord>& carry);
   // The current history as records (only springs that are non-zero or in contact).
   [[nodiscard]] std::vector<ContactRecord> records() const;
-  // True when a cap centre moved by more than skin/2 since the build (then a contact could be
-  // missed: a shaft point moves no more than its caps, so a gap changes by at most skin).
-  [[nodiscard]] bool needs_rebuild(const ParticleStore& ps, int threads) const;
-  // The same test for one rod at centre r with half axis e = h p (the DEM step calls it while
-  // it moves the rods, instead of a separate pass).
+  // True when a cap centre of rod i (now at centre r, half axis e = h p) moved by more than
+  // skin/2 since the build (then a contact could be missed: a shaft point moves no more than its
+  // caps, so a gap changes by at most skin). The DEM step asks it while it moves the rods.
   [[nodiscard]] bool moved_beyond_skin(std::size_t i, const Vec3& r, const Vec3& e) const {
     const double limit2 = 0.25 * skin_ * skin_;
     return (r - e - cap_minus_[i]).squaredNorm() > limit2 ||

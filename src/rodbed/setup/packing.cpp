@@ -28,16 +28,14 @@ PackResult pack_bed(const Case& c, DemSystem& dem, const PackProgress& progress)
   PackResult res;
   res.rods = insert_on_lattice(dem, c, c.seed);
   const double dt = c.packing.dem_step;
-  const auto report = [&](long long steps, double ke) {
-    if (progress) progress(dem.time(), steps, ke);
-  };
   // Let the rods fall at least as long as a free fall from the top of the insertion region
   // takes, so a momentarily slow bed is not mistaken for a settled one.
   const double min_time = 0.05;
   const auto run_phase = [&](double max_time) {
-    const SettleResult sr =
-        settle(dem, dt, c.packing.kinetic_energy_threshold, min_time, max_time,
-               [&](long long steps, double ke) { report(res.steps + steps, ke); });
+    const SettleResult sr = settle(dem, dt, c.packing.kinetic_energy_threshold, min_time, max_time,
+                                   [&](long long steps, double ke) {
+                                     if (progress) progress(dem.time(), res.steps + steps, ke);
+                                   });
     res.steps += sr.steps;
     res.kinetic_per_rod = sr.kinetic_per_rod;
     return sr.settled;
