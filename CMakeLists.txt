@@ -13,7 +13,9 @@ option(RODBED_WERROR "Treat warnings as errors" OFF)
 option(RODBED_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(RODBED_BUILD_TESTS "Build the test suite" ON)
 option(RODBED_BUILD_BENCH "Build the benchmarks" ON)
-option(RODBED_NATIVE "Tune for the build machine (-march=native)" OFF)
+set(RODBED_ARCH "auto" CACHE STRING
+  "Instruction set: auto (x86-64-v3 where the build machine has AVX2 and FMA), x86-64-v3, native, or baseline")
+set_property(CACHE RODBED_ARCH PROPERTY STRINGS auto x86-64-v3 native baseline)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -35,9 +37,9 @@ target_compile_definitions(hypre::hypre INTERFACE OMPI_SKIP_MPICXX MPICH_SKIP_MP
 add_library(rodbed_options INTERFACE)
 target_compile_options(rodbed_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${RODBED_WERROR}>:-Werror>)
-if(RODBED_NATIVE)
-  target_compile_options(rodbed_options INTERFACE -march=native)
-endif()
+include(cmake/InstructionSet.cmake)
+rodbed_instruction_set_flags(RODBED_ARCH_FLAGS)
+target_compile_options(rodbed_options INTERFACE ${RODBED_ARCH_FLAGS})
 if(RODBED_SANITIZE)
   target_compile_options(rodbed_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(rodbed_options INTERFACE -fsanitize=address,undefined)

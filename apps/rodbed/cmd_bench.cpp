@@ -2,6 +2,7 @@
 // or poured first (not timed).
 #include <chrono>
 #include <iostream>
+#include <numeric>
 #include <random>
 
 #include <fmt/format.h>
@@ -66,6 +67,26 @@ int bench_coupled(const Case& c, DemSystem& dem, const BenchOptions& opts) {
   return kExitOk;
 }
 
+// The rods of `ps` in a random order (a bed whose rods have mixed for a long time is stored in
+// no spatial order: measures how much the engine depends on the memory order it is given).
+ParticleStore shuffled(const ParticleStore& ps, std::uint64_t seed) {
+  std::vector<std::size_t> perm(ps.n_owned);
+  std::iota(perm.begin(), perm.end(), std::size_t{0});
+  std::shuffle(perm.begin(), perm.end(), std::mt19937_64(seed));
+  ParticleStore out;
+  out.shapes = ps.shapes;
+  out.reserve(ps.n_owned);
+  for (const std::size_t i : perm) {
+    const std::size_t k = out.add(ps.id[i], ps.shape[i], ps.position[i], ps.orientation[i],
+                                  ps.velocity[i], ps.omega[i]);
+    out.force[k] = ps.force[i];
+    out.torque[k] = ps.torque[i];
+    out.fluid_force[k] = ps.fluid_force[i];
+    out.fluid_torque[k] = ps.fluid_torque[i];
+  }
+  return out;
+}
+
 }  // namespace
 
 int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
@@ -105,6 +126,11 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
     std::mt19937_64 rng(c.seed + 17);
     std::normal_distribution<double> g(0.0, 1.0 / std::sqrt(3.0));  // |v| about 1 m/s
     for (std::size_t i = 0; i < ps.n_owned; ++i) ps.velocity[i] = Vec3(g(rng), g(rng), g(rng));
+  }
+  if (opts.shuffled) {
+    const auto records = dem.export_contacts();  // keyed by global IDs, so order-free
+    dem.particles() = shuffled(ps, c.seed + 23);
+    dem.import_contacts(records);
   }
   dem.rebuild_neighbours();
   if (opts.coupled) return bench_coupled(c, dem, opts);

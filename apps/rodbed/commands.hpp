@@ -27,6 +27,7 @@ struct BenchOptions {
   long long steps = 20000;
   bool json = false;
   bool agitated = false;
+  bool shuffled = false;
   bool coupled = false;
 };
 struct SweepOptions {

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   s_bench->add_flag("--json", bench.json, "Last line: a JSON object with particle_steps_per_s");
   s_bench->add_flag("--agitated", bench.agitated,
                     "Give every rod a random velocity of about 1 m/s first");
+  s_bench->add_flag("--shuffled", bench.shuffled,
+                    "Store the rods in random order first (a well-mixed bed's memory order)");
   s_bench->add_flag("--coupled", bench.coupled, "Time whole coupled steps (gas + coupling + DEM)");
 
   auto* s_sweep = app.add_subcommand("sweep", "Run the case at several gas velocities");

@@ -97,7 +97,7 @@ void DemSystem::compute_forces(double dt, double near) {
     ThreadStats st;
 #pragma omp barrier
     const Chunk ch = thread_chunk(n, t, threads_);
-    for (std::size_t i = ch.begin; i < ch.end; ++i) {
+    for (std::size_t i = ch.begin; i < ch.end; ++i) {  // slots
       const BodyGeometry& gi = geom_[i];
       const BodyMotion& mi = motion_[i];
       const Vec3& ri = gi.position;
@@ -227,9 +227,10 @@ void DemSystem::compute_forces(double dt, double near) {
       const RodShape& s = ps_.shapes[ps_.shape[i]];
       Vec3 f = s.mass * gravity_ + ps_.fluid_force[i];
       Vec3 tq = ps_.fluid_torque[i];
+      const std::size_t slot = list_.slot[i];
       for (int b = 0; b < threads_; ++b) {
-        f += thread_force_[static_cast<std::size_t>(b)][i];
-        tq += thread_torque_[static_cast<std::size_t>(b)][i];
+        f += thread_force_[static_cast<std::size_t>(b)][slot];
+        tq += thread_torque_[static_cast<std::size_t>(b)][slot];
       }
       ps_.force[i] = f;
       ps_.torque[i] = tq;
@@ -299,7 +300,10 @@ void DemSystem::step(double dt) {
   }
   double near = dt * (std::sqrt(v2) + std::sqrt(w2));
   if (n_owned < n) near = std::max(near, fill_scratch(n_owned, dt));  // ghosts
-  if (moved != 0) rebuild_neighbours();
+  if (moved != 0) {
+    rebuild_neighbours();
+    fill_scratch(0, dt);  // the copies move to the new slots (same maxima, so `near` stands)
+  }
   compute_forces<true>(dt, near);
   // Second half kick with the new forces.
 #pragma omp parallel for num_threads(threads_) schedule(static)
@@ -331,10 +335,11 @@ std::vector<int> DemSystem::coordination_numbers() const {
   const std::size_t n_owned = std::min(ps_.n_owned, ps_.size());
   std::vector<int> cn(n_owned, 0);
   if (!list_.built_for(ps_)) return cn;
-  for (std::size_t i = 0; i < ps_.size(); ++i)
-    for (std::uint32_t k = list_.begin[i]; k < list_.begin[i + 1]; ++k) {
+  for (std::size_t a = 0; a < ps_.size(); ++a)
+    for (std::uint32_t k = list_.begin[a]; k < list_.begin[a + 1]; ++k) {
       if (!list_.touching[k]) continue;
-      const std::uint32_t j = list_.partner[k];
+      const std::size_t i = list_.order[a];
+      const std::size_t j = list_.order[list_.partner[k]];
       if (i < n_owned) ++cn[i];
       if (j < n_owned) ++cn[j];
     }

@@ -88,7 +88,8 @@ class DemSystem {
   double time_ = 0;
   long long step_count_ = 0;
 
-  // Per-step scratch (fully rewritten every step; carries nothing between steps).
+  // Per-step scratch (fully rewritten every step; carries nothing between steps), indexed by the
+  // neighbour list's slots (NeighbourList::slot), as are the thread force buffers.
   struct BodyGeometry {  // 64 bytes: what every candidate pair reads
     Vec3 position, axis;
     double half_shaft, radius;
@@ -105,13 +106,15 @@ class DemSystem {
   std::vector<ShapeConstants> shape_constants_;
   std::vector<BodyGeometry> geom_;
   std::vector<BodyMotion> motion_;
-  // Rod i's copies for the pair loop, and the running maxima of |v|^2 and (|w| reach)^2.
+  // Rod i's copies for the pair loop (in its slot), and the running maxima of |v|^2 and (|w|
+  // reach)^2.
   void store_scratch(std::size_t i, const Vec3& r, const Vec3& p, const Vec3& v, const Vec3& w,
                      double& v2, double& w2) {
     const std::int32_t sh = ps_.shape[i];
     const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(sh)];
-    geom_[i] = {r, p, k.half_shaft, k.radius};
-    motion_[i] = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, sh};
+    const std::size_t s = list_.slot[i];
+    geom_[s] = {r, p, k.half_shaft, k.radius};
+    motion_[s] = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, sh};
     v2 = std::max(v2, v.squaredNorm());
     w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
   }

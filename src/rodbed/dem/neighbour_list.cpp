@@ -115,6 +115,8 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   partner.clear();
   wall.clear();
   if (n == 0) {
+    order.clear();
+    slot.clear();
     history.clear();
     touching.clear();
     wall_history.clear();
@@ -126,8 +128,11 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   for (const auto& s : ps.shapes) max_reach = std::max(max_reach, s.total_length());
   CellGrid grid;
   grid.build(ps.position, max_reach + skin);
+  order = grid.items;  // rods by cell
+  slot.resize(n);
+  for (std::size_t a = 0; a < n; ++a) slot[order[a]] = static_cast<std::uint32_t>(a);
 
-  // Each thread collects the partners of a contiguous range of rods; concatenated in order.
+  // Each thread collects the partners of a contiguous range of slots; concatenated in order.
   std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(threads));
   std::vector<std::vector<std::uint32_t>> found_walls(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
@@ -137,7 +142,8 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
     auto& out = found[static_cast<std::size_t>(t)];
     auto& out_w = found_walls[static_cast<std::size_t>(t)];
     std::vector<std::uint32_t> mine;
-    for (std::size_t i = ch.begin; i < ch.end; ++i) {
+    for (std::size_t a = ch.begin; a < ch.end; ++a) {
+      const std::size_t i = order[a];
       const RodShape& si = ps.shapes[ps.shape[i]];
       const Vec3& ri = ps.position[i];
       const int cx = grid.coord(ri[0], grid.origin[0], grid.nx);
@@ -150,7 +156,8 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
             const std::uint32_t c = grid.index(x, y, z);
             for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
               const std::uint32_t j = grid.items[k];
-              if (j <= i) continue;
+              const std::uint32_t b = slot[j];
+              if (b <= a) continue;
               const RodShape& sj = ps.shapes[ps.shape[j]];
               const Vec3 rij = ps.position[j] - ri;
               const double reach = si.radius + sj.radius + skin;
@@ -160,11 +167,11 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
               closest_shaft_parameters(rij, ps.axis[i], si.half_shaft(), ps.axis[j],
                                        sj.half_shaft(), ti, tj);
               const Vec3 d = rij + tj * ps.axis[j] - ti * ps.axis[i];
-              if (d.squaredNorm() < reach * reach) mine.push_back(j);
+              if (d.squaredNorm() < reach * reach) mine.push_back(b);
             }
           }
       std::sort(mine.begin(), mine.end());
-      begin[i + 1] = static_cast<std::uint32_t>(mine.size());
+      begin[a + 1] = static_cast<std::uint32_t>(mine.size());
       out.insert(out.end(), mine.begin(), mine.end());
       std::uint32_t nw = 0;
       for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -175,7 +182,7 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
           ++nw;
         }
       }
-      wall_begin[i + 1] = nw;
+      wall_begin[a + 1] = nw;
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -195,9 +202,9 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   wall_history.assign(2 * wall.size(), Vec3::Zero());
   wall_touching.assign(2 * wall.size(), 0);
   if (!pair_hist.empty()) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = begin[i]; k < begin[i + 1]; ++k) {
-        const std::int64_t a = ps.id[i], b = ps.id[partner[k]];
+    for (std::size_t s = 0; s < n; ++s)
+      for (std::uint32_t k = begin[s]; k < begin[s + 1]; ++k) {
+        const std::int64_t a = ps.id[order[s]], b = ps.id[order[partner[k]]];
         const PairKey key{std::min(a, b), std::max(a, b)};
         auto it = std::lower_bound(pair_hist.begin(), pair_hist.end(), key,
                                    [](const auto& e, const PairKey& q) { return e.first < q; });
@@ -208,10 +215,10 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
       }
   }
   if (!wall_hist.empty()) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = wall_begin[i]; k < wall_begin[i + 1]; ++k)
+    for (std::size_t s = 0; s < n; ++s)
+      for (std::uint32_t k = wall_begin[s]; k < wall_begin[s + 1]; ++k)
         for (std::int32_t e = 0; e < 2; ++e) {
-          const WallKey key{ps.id[i], static_cast<std::int32_t>(wall[k]), e};
+          const WallKey key{ps.id[order[s]], static_cast<std::int32_t>(wall[k]), e};
           auto it = std::lower_bound(wall_hist.begin(), wall_hist.end(), key,
                                      [](const auto& x, const WallKey& q) { return x.first < q; });
           if (it != wall_hist.end() && it->first == key) {
@@ -226,21 +233,22 @@ std::vector<ContactRecord> NeighbourList::records() const {
   std::vector<ContactRecord> out;
   if (!built_) return out;
   const std::size_t n = built_ids_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = begin[i]; k < begin[i + 1]; ++k) {
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::int64_t id_s = built_ids_[order[s]];
+    for (std::uint32_t k = begin[s]; k < begin[s + 1]; ++k) {
       if (!touching[k] && history[k].isZero(0)) continue;
-      const std::int64_t a = built_ids_[i], b = built_ids_[partner[k]];
+      const std::int64_t a = id_s, b = built_ids_[order[partner[k]]];
       ContactRecord r;
       r.id_i = std::min(a, b);
       r.id_j = std::max(a, b);
       r.tangential_displacement = a < b ? history[k] : Vec3(-history[k]);
       out.push_back(r);
     }
-    for (std::uint32_t k = wall_begin[i]; k < wall_begin[i + 1]; ++k)
+    for (std::uint32_t k = wall_begin[s]; k < wall_begin[s + 1]; ++k)
       for (std::int32_t e = 0; e < 2; ++e) {
         if (!wall_touching[2 * k + e] && wall_history[2 * k + e].isZero(0)) continue;
         ContactRecord r;
-        r.id_i = built_ids_[i];
+        r.id_i = id_s;
         r.id_j = -1;
         r.wall = static_cast<std::int32_t>(wall[k]);
         r.end = e;

@@ -35,12 +35,18 @@ class NeighbourList {
   }
   void invalidate() { built_ = false; }
 
-  // Pair list in CSR form: partners of rod i are partner[begin[i] .. begin[i+1]), all j > i.
+  // The lists run over slots, not rod indices: slot a holds rod order[a], rod i sits in slot
+  // slot[i]. Slots follow the cell grid of the build, so rods near in space are near in memory
+  // and the contact loop finds its partners' data in cache.
+  std::vector<std::uint32_t> order;  // slot -> rod index
+  std::vector<std::uint32_t> slot;   // rod index -> slot
+  // Pair list in CSR form over slots: partners of slot a are partner[begin[a] .. begin[a+1]),
+  // all slots b > a.
   std::vector<std::uint32_t> begin;
   std::vector<std::uint32_t> partner;
   std::vector<Vec3> history;           // delta_t of j relative to i, per pair
   std::vector<std::uint8_t> touching;  // overlap > 0 at the last step
-  // Wall list in CSR form: walls in reach of rod i are wall[wall_begin[i] .. wall_begin[i+1]);
+  // Wall list in CSR form: walls in reach of slot a are wall[wall_begin[a] .. wall_begin[a+1]);
   // two history slots per entry (cap at -L/2, cap at +L/2).
   std::vector<std::uint32_t> wall_begin;
   std::vector<std::uint32_t> wall;
