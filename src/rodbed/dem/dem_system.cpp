@@ -38,6 +38,7 @@ void DemSystem::set_threads(int n) {
   thread_force_.resize(static_cast<std::size_t>(threads_));
   thread_torque_.resize(static_cast<std::size_t>(threads_));
   thread_stats_.resize(static_cast<std::size_t>(threads_));
+  thread_pairs_.resize(static_cast<std::size_t>(threads_));
 }
 
 void DemSystem::rebuild_neighbours() {
@@ -97,6 +98,118 @@ void DemSystem::compute_forces(double dt, double near) {
     ThreadStats st;
 #pragma omp barrier
     const Chunk ch = thread_chunk(n, t, threads_);
+    // Pass 1 over the chunk's pairs, one flat loop: closest points and a class per pair. The
+    // classes go to index lists by branch-free appends, so no branch depends on whether a pair
+    // touches (the predictor misses such branches about every other pair).
+    const std::uint32_t k0 = list_.begin[ch.begin], k1 = list_.begin[ch.end];
+    PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
+    const std::size_t np = k1 - k0;
+    work.t_i.resize(np);
+    work.t_j.resize(np);
+    work.touching.resize(np);
+    work.near.resize(np);
+    work.separated.resize(np);
+    std::size_t n_touch = 0, n_near = 0, n_sep = 0;
+    for (std::uint32_t k = k0; k < k1; ++k) {
+      const BodyGeometry& gi = geom_[list_.owner[k]];
+      const BodyGeometry& gj = geom_[list_.partner[k]];
+      const Vec3 rij = gj.position - gi.position;
+      double ti, tj;
+      closest_shaft_parameters(rij, gi.axis, gi.half_shaft, gj.axis, gj.half_shaft, ti, tj);
+      const double dist2 = (rij + tj * gj.axis - ti * gi.axis).squaredNorm();
+      const double rsum = gi.radius + gj.radius;
+      const bool touch = dist2 < rsum * rsum;
+      const bool close =
+          !touch & (dist2 < (rsum + near) * (rsum + near)) & (dist2 > 0);  // no &&: no branch
+      work.t_i[k - k0] = ti;
+      work.t_j[k - k0] = tj;
+      work.touching[n_touch] = k;
+      n_touch += touch ? 1 : 0;
+      work.near[n_near] = k;
+      n_near += close ? 1 : 0;
+      if constexpr (UpdateHistory) {
+        // A spring is zero whenever its flag is, so only pairs that just separated need a reset.
+        work.separated[n_sep] = k;
+        n_sep += (!touch & (list_.touching[k] != 0)) ? 1 : 0;
+        list_.touching[k] = touch ? 1 : 0;
+      }
+    }
+    if constexpr (UpdateHistory)
+      for (std::size_t m = 0; m < n_sep; ++m) list_.history[work.separated[m]].setZero();
+    // Pass 2: touching pairs, the full contact law.
+    for (std::size_t m = 0; m < n_touch; ++m) {
+      const std::uint32_t k = work.touching[m];
+      const std::uint32_t i = list_.owner[k], j = list_.partner[k];
+      const BodyGeometry& gi = geom_[i];
+      const BodyGeometry& gj = geom_[j];
+      const BodyMotion& mi = motion_[i];
+      const BodyMotion& mj = motion_[j];
+      const Vec3& ri = gi.position;
+      const Vec3& pi = gi.axis;
+      const Vec3& pj = gj.axis;
+      const double ti = work.t_i[k - k0], tj = work.t_j[k - k0];
+      const Vec3 d = gj.position - ri + tj * pj - ti * pi;  // s_j - s_i
+      const double rsum = gi.radius + gj.radius;
+      const double dist = std::sqrt(d.squaredNorm());
+      const double overlap = rsum - dist;
+      Vec3 nrm;
+      if (dist > 1e-12 * rsum) {
+        nrm = d * (1.0 / dist);
+      } else {  // shafts intersect: any normal to both axes (model-equations.md 3)
+        nrm = pi.cross(pj);
+        if (nrm.squaredNorm() < 1e-20) nrm = pi.unitOrthogonal();
+        nrm.normalize();
+      }
+      const Vec3 rc = ri + ti * pi + (gi.radius - 0.5 * overlap) * nrm;
+      ContactBody bi;
+      bi.lever = rc - ri;
+      bi.axis = pi;
+      bi.inv_inertia_transverse = mi.inv_transverse;
+      bi.inv_inertia_axial = mi.inv_axial;
+      ContactBody bj;
+      bj.lever = rc - gj.position;
+      bj.axis = pj;
+      bj.inv_inertia_transverse = mj.inv_transverse;
+      bj.inv_inertia_axial = mj.inv_axial;
+      const Vec3 vij =
+          mj.velocity + mj.omega.cross(bj.lever) - mi.velocity - mi.omega.cross(bi.lever);
+      const PairParams& pp = params_.pair[static_cast<std::size_t>(mi.shape) * ns + mj.shape];
+      const ContactOutput out = contact_force<UpdateHistory>(
+          pp, clip, nrm, overlap, vij, mi.omega - mj.omega, bi, bj, list_.history[k], dt);
+      F[i] += out.force_i;
+      F[j] -= out.force_i;
+      T[i] += bi.lever.cross(out.force_i) + out.rolling_i;
+      T[j] += out.rolling_j - bj.lever.cross(out.force_i);
+      st.max_overlap = std::max(st.max_overlap, overlap);
+      st.max_overlap_fraction =
+          std::max(st.max_overlap_fraction, overlap * std::max(mi.inv_diameter, mj.inv_diameter));
+    }
+    st.contacts_particle += n_touch;
+    // Pass 3: gaps that may close within half a step (see near_contact_force).
+    for (std::size_t m = 0; m < n_near; ++m) {
+      const std::uint32_t k = work.near[m];
+      const std::uint32_t i = list_.owner[k], j = list_.partner[k];
+      const BodyGeometry& gi = geom_[i];
+      const BodyGeometry& gj = geom_[j];
+      const BodyMotion& mi = motion_[i];
+      const BodyMotion& mj = motion_[j];
+      const Vec3& ri = gi.position;
+      const double ti = work.t_i[k - k0], tj = work.t_j[k - k0];
+      const Vec3 d = gj.position - ri + tj * gj.axis - ti * gi.axis;
+      const double rsum = gi.radius + gj.radius;
+      const double dist = std::sqrt(d.squaredNorm());
+      const Vec3 nrm = d * (1.0 / dist);
+      const Vec3 rc = ri + ti * gi.axis + gi.radius * nrm;
+      const Vec3 vij =
+          mj.velocity + mj.omega.cross(rc - gj.position) - mi.velocity - mi.omega.cross(rc - ri);
+      const Vec3 f =
+          near_contact_force(params_.pair[static_cast<std::size_t>(mi.shape) * ns + mj.shape], clip,
+                             nrm, rsum - dist, vij, dt);
+      F[i] += f;
+      F[j] -= f;
+      T[i] += (rc - ri).cross(f);
+      T[j] -= (rc - gj.position).cross(f);
+    }
     for (std::size_t i = ch.begin; i < ch.end; ++i) {  // slots
       const BodyGeometry& gi = geom_[i];
       const BodyMotion& mi = motion_[i];
@@ -106,74 +219,7 @@ void DemSystem::compute_forces(double dt, double near) {
       bi.axis = pi;
       bi.inv_inertia_transverse = mi.inv_transverse;
       bi.inv_inertia_axial = mi.inv_axial;
-      const std::size_t row = static_cast<std::size_t>(mi.shape) * ns;
       Vec3 fi = Vec3::Zero(), ti_sum = Vec3::Zero();  // accumulated locally, stored once
-      for (std::uint32_t k = list_.begin[i]; k < list_.begin[i + 1]; ++k) {
-        const std::uint32_t j = list_.partner[k];
-        const BodyGeometry& gj = geom_[j];
-        const Vec3 rij = gj.position - ri;
-        const Vec3& pj = gj.axis;
-        double ti, tj;
-        closest_shaft_parameters(rij, pi, gi.half_shaft, pj, gj.half_shaft, ti, tj);
-        const Vec3 d = rij + tj * pj - ti * pi;  // s_j - s_i
-        const double dist2 = d.squaredNorm();
-        const double rsum = gi.radius + gj.radius;
-        if (dist2 >= rsum * rsum) {
-          if constexpr (UpdateHistory) {
-            if (list_.touching[k] != 0) {  // the spring is zero whenever the flag is
-              list_.history[k].setZero();
-              list_.touching[k] = 0;
-            }
-          }
-          if (dist2 < (rsum + near) * (rsum + near) && dist2 > 0) {
-            const BodyMotion& mj = motion_[j];
-            const double dist = std::sqrt(dist2);
-            const Vec3 nrm = d * (1.0 / dist);
-            const Vec3 rc = ri + ti * pi + gi.radius * nrm;
-            const Vec3 vij = mj.velocity + mj.omega.cross(rc - gj.position) - mi.velocity -
-                             mi.omega.cross(rc - ri);
-            const Vec3 f =
-                near_contact_force(params_.pair[row + mj.shape], clip, nrm, rsum - dist, vij, dt);
-            fi += f;
-            F[j] -= f;
-            ti_sum += (rc - ri).cross(f);
-            T[j] -= (rc - gj.position).cross(f);
-          }
-          continue;
-        }
-        const BodyMotion& mj = motion_[j];
-        const double dist = std::sqrt(dist2);
-        const double overlap = rsum - dist;
-        Vec3 nrm;
-        if (dist > 1e-12 * rsum) {
-          nrm = d * (1.0 / dist);
-        } else {  // shafts intersect: any normal to both axes (model-equations.md 3)
-          nrm = pi.cross(pj);
-          if (nrm.squaredNorm() < 1e-20) nrm = pi.unitOrthogonal();
-          nrm.normalize();
-        }
-        const Vec3 rc = ri + ti * pi + (gi.radius - 0.5 * overlap) * nrm;
-        bi.lever = rc - ri;
-        ContactBody bj;
-        bj.lever = rc - gj.position;
-        bj.axis = pj;
-        bj.inv_inertia_transverse = mj.inv_transverse;
-        bj.inv_inertia_axial = mj.inv_axial;
-        const Vec3 vij =
-            mj.velocity + mj.omega.cross(bj.lever) - mi.velocity - mi.omega.cross(bi.lever);
-        const PairParams& pp = params_.pair[row + mj.shape];
-        const ContactOutput out = contact_force<UpdateHistory>(
-            pp, clip, nrm, overlap, vij, mi.omega - mj.omega, bi, bj, list_.history[k], dt);
-        if constexpr (UpdateHistory) list_.touching[k] = 1;
-        fi += out.force_i;
-        F[j] -= out.force_i;
-        ti_sum += bi.lever.cross(out.force_i) + out.rolling_i;
-        T[j] += out.rolling_j - bj.lever.cross(out.force_i);
-        ++st.contacts_particle;
-        st.max_overlap = std::max(st.max_overlap, overlap);
-        st.max_overlap_fraction =
-            std::max(st.max_overlap_fraction, overlap * std::max(mi.inv_diameter, mj.inv_diameter));
-      }
       // Walls: each cap centre is its own contact (model-equations.md 3).
       const double h = gi.half_shaft;
       const double radius = gi.radius;

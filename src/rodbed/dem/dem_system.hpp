@@ -120,6 +120,13 @@ class DemSystem {
   }
   std::vector<Vec3> v_half_, l_half_;  // half-step velocity, world-frame angular momentum
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  // Per thread: the closest-point parameters of its pairs and the pairs sorted into touching,
+  // near and just separated by the classifying pass (branch-free, see compute_forces).
+  struct PairWork {
+    std::vector<double> t_i, t_j;
+    std::vector<std::uint32_t> touching, near, separated;
+  };
+  std::vector<PairWork> thread_pairs_;
   struct ThreadStats {
     std::size_t contacts_particle = 0, contacts_wall = 0;
     double max_overlap = 0, max_overlap_fraction = 0;

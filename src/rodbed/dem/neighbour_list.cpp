@@ -115,6 +115,7 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   partner.clear();
   wall.clear();
   if (n == 0) {
+    owner.clear();
     order.clear();
     slot.clear();
     history.clear();
@@ -195,6 +196,11 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
     partner.insert(partner.end(), found[t].begin(), found[t].end());
     wall.insert(wall.end(), found_walls[t].begin(), found_walls[t].end());
   }
+
+  owner.resize(partner.size());
+  for (std::size_t a = 0; a < n; ++a)
+    std::fill(owner.begin() + begin[a], owner.begin() + begin[a + 1],
+              static_cast<std::uint32_t>(a));
 
   // Carry the history over by global IDs.
   history.assign(partner.size(), Vec3::Zero());

@@ -44,6 +44,7 @@ class NeighbourList {
   // all slots b > a.
   std::vector<std::uint32_t> begin;
   std::vector<std::uint32_t> partner;
+  std::vector<std::uint32_t> owner;    // the slot a of each pair (flat loops over pairs)
   std::vector<Vec3> history;           // delta_t of j relative to i, per pair
   std::vector<std::uint8_t> touching;  // overlap > 0 at the last step
   // Wall list in CSR form: walls in reach of slot a are wall[wall_begin[a] .. wall_begin[a+1]);
