@@ -1,7 +1,8 @@
 // The Verlet list never misses a contact: in an agitated dense box the set of touching pairs
 // the engine reports equals an O(N^2) brute-force search after every step (2000 rods, 5000
 // steps with a 0.2 mm skin, many rebuilds; about 25 s). Also: bit-identical runs with the same
-// thread count, and a checkpoint-like export/import restart that continues bit-identically.
+// thread count, a checkpoint-like export/import restart that continues bit-identically, and
+// forces that do not depend on the order the rods are stored in.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -136,6 +137,53 @@ TEST(Determinism, CheckpointRestartContinuesBitIdentically) {
   expect_identical(a.particles(), b.particles());
   EXPECT_EQ(a.time(), b.time());
   EXPECT_EQ(a.export_contacts().size(), b.export_contacts().size());
+}
+
+// The contact loop runs over the neighbour list's slots (cell order), not over the order the
+// rods are stored in: storing the same bed in reverse order must give the same forces and
+// torques per rod, up to the round-off of a different summation order.
+TEST(StorageOrder, ForcesDoNotDependOnTheOrderRodsAreStoredIn) {
+  const Case c = dense_box(600, 1);
+  DemSystem a(c);
+  prepare(a, c);
+  for (int s = 0; s < 300; ++s) a.step(5e-6);
+  const ParticleStore& pa = a.particles();
+  ParticleStore reversed;
+  reversed.shapes = pa.shapes;
+  for (std::size_t k = pa.size(); k-- > 0;) {
+    const std::size_t i = reversed.add(pa.id[k], pa.shape[k], pa.position[k], pa.orientation[k],
+                                       pa.velocity[k], pa.omega[k]);
+    reversed.orientation[i] = pa.orientation[k];  // bit for bit, not renormalised
+    reversed.axis[i] = pa.axis[k];
+    reversed.force[i] = pa.force[k];
+    reversed.torque[i] = pa.torque[k];
+  }
+  DemSystem b(c);
+  b.set_gravity(a.gravity());
+  b.particles() = reversed;
+  b.set_time(a.time());
+  b.set_step_count(a.step_count());
+  b.import_contacts(a.export_contacts());
+  a.rebuild_neighbours();
+  a.step(5e-6);
+  b.step(5e-6);
+  ASSERT_EQ(a.stats().contacts_particle, b.stats().contacts_particle);
+  ASSERT_GT(a.stats().contacts_particle, 20u);
+  const ParticleStore& pb = b.particles();
+  const std::size_t n = pa.size();
+  double f_scale = 0, t_scale = 0, f_diff = 0, t_diff = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t j = n - 1 - k;  // the same rod in b
+    ASSERT_EQ(pa.id[k], pb.id[j]);
+    f_scale = std::max(f_scale, pa.force[k].norm());
+    t_scale = std::max(t_scale, pa.torque[k].norm());
+    f_diff = std::max(f_diff, (pa.force[k] - pb.force[j]).norm());
+    t_diff = std::max(t_diff, (pa.torque[k] - pb.torque[j]).norm());
+  }
+  // A few dozen terms per rod, each rounded to 1e-16 relative: 1e-12 leaves a wide margin and
+  // still catches any contact counted twice, missed or given to the wrong rod.
+  EXPECT_LT(f_diff, 1e-12 * f_scale);
+  EXPECT_LT(t_diff, 1e-12 * t_scale);
 }
 
 }  // namespace
