@@ -7,6 +7,7 @@
 
 #include "rodbed/core/error.hpp"
 #include "rodbed/dem/contact_law.hpp"
+#include "rodbed/dem/pair_classify.hpp"
 #include "rodbed/dem/rigid_body.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
 #include "rodbed/shape/closest_points.hpp"
@@ -98,9 +99,10 @@ void DemSystem::compute_forces(double dt, double near) {
     ThreadStats st;
 #pragma omp barrier
     const Chunk ch = thread_chunk(n, t, threads_);
-    // Pass 1 over the chunk's pairs, one flat loop: closest points and a class per pair. The
-    // classes go to index lists by branch-free appends, so no branch depends on whether a pair
-    // touches (the predictor misses such branches about every other pair).
+    // Pass 1 over the chunk's pairs: closest points and a kind per pair (pair_classify.hpp,
+    // four pairs at a time with AVX2). The kinds go to index lists by branch-free appends, so no
+    // branch depends on whether a pair touches (the predictor misses such branches about every
+    // other pair).
     const std::uint32_t k0 = list_.begin[ch.begin], k1 = list_.begin[ch.end];
     PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
     const std::size_t np = k1 - k0;
@@ -109,29 +111,25 @@ void DemSystem::compute_forces(double dt, double near) {
     work.touching.resize(np);
     work.near.resize(np);
     work.separated.resize(np);
+    work.kind.resize(np);
+    static_assert(sizeof(BodyGeometry) == 8 * sizeof(double), "x y z px py pz h R");
+    classify_pairs(reinterpret_cast<const double*>(geom_.data()), list_.owner.data() + k0,
+                   list_.partner.data() + k0, np, near, work.t_i.data(), work.t_j.data(),
+                   work.kind.data());
     std::size_t n_touch = 0, n_near = 0, n_sep = 0;
     for (std::uint32_t k = k0; k < k1; ++k) {
-      const BodyGeometry& gi = geom_[list_.owner[k]];
-      const BodyGeometry& gj = geom_[list_.partner[k]];
-      const Vec3 rij = gj.position - gi.position;
-      double ti, tj;
-      closest_shaft_parameters(rij, gi.axis, gi.half_shaft, gj.axis, gj.half_shaft, ti, tj);
-      const double dist2 = (rij + tj * gj.axis - ti * gi.axis).squaredNorm();
-      const double rsum = gi.radius + gj.radius;
-      const bool touch = dist2 < rsum * rsum;
-      const bool close =
-          !touch & (dist2 < (rsum + near) * (rsum + near)) & (dist2 > 0);  // no &&: no branch
-      work.t_i[k - k0] = ti;
-      work.t_j[k - k0] = tj;
+      // Counts from bits, not comparisons, which the compiler may turn into branches.
+      const unsigned kind = work.kind[k - k0];
+      const unsigned touch = kind >> 1;  // kPairTouching = 2, kPairNear = 1
       work.touching[n_touch] = k;
-      n_touch += touch ? 1 : 0;
+      n_touch += touch;
       work.near[n_near] = k;
-      n_near += close ? 1 : 0;
+      n_near += kind & 1u;
       if constexpr (UpdateHistory) {
         // A spring is zero whenever its flag is, so only pairs that just separated need a reset.
         work.separated[n_sep] = k;
-        n_sep += (!touch & (list_.touching[k] != 0)) ? 1 : 0;
-        list_.touching[k] = touch ? 1 : 0;
+        n_sep += (touch ^ 1u) & list_.touching[k];
+        list_.touching[k] = static_cast<std::uint8_t>(touch);
       }
     }
     if constexpr (UpdateHistory)

@@ -125,6 +125,7 @@ class DemSystem {
   struct PairWork {
     std::vector<double> t_i, t_j;
     std::vector<std::uint32_t> touching, near, separated;
+    std::vector<std::uint8_t> kind;
   };
   std::vector<PairWork> thread_pairs_;
   struct ThreadStats {
