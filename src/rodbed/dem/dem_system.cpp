@@ -134,10 +134,30 @@ void DemSystem::compute_forces(double dt, double near) {
     }
     if constexpr (UpdateHistory)
       for (std::size_t m = 0; m < n_sep; ++m) list_.history[work.separated[m]].setZero();
+    // The closest points of pair k from pass 1's parameters.
+    struct ClosestPoints {
+      std::uint32_t i, j;  // slots
+      double ti;           // along shaft i
+      Vec3 d;              // s_j - s_i
+      double dist, rsum;
+    };
+    const auto closest = [&](std::uint32_t k) {
+      ClosestPoints c;
+      c.i = list_.owner[k];
+      c.j = list_.partner[k];
+      const BodyGeometry& gi = geom_[c.i];
+      const BodyGeometry& gj = geom_[c.j];
+      c.ti = work.t_i[k - k0];
+      c.d = gj.position - gi.position + work.t_j[k - k0] * gj.axis - c.ti * gi.axis;
+      c.dist = std::sqrt(c.d.squaredNorm());
+      c.rsum = gi.radius + gj.radius;
+      return c;
+    };
     // Pass 2: touching pairs, the full contact law.
     for (std::size_t m = 0; m < n_touch; ++m) {
       const std::uint32_t k = work.touching[m];
-      const std::uint32_t i = list_.owner[k], j = list_.partner[k];
+      const ClosestPoints c = closest(k);
+      const std::uint32_t i = c.i, j = c.j;
       const BodyGeometry& gi = geom_[i];
       const BodyGeometry& gj = geom_[j];
       const BodyMotion& mi = motion_[i];
@@ -145,10 +165,8 @@ void DemSystem::compute_forces(double dt, double near) {
       const Vec3& ri = gi.position;
       const Vec3& pi = gi.axis;
       const Vec3& pj = gj.axis;
-      const double ti = work.t_i[k - k0], tj = work.t_j[k - k0];
-      const Vec3 d = gj.position - ri + tj * pj - ti * pi;  // s_j - s_i
-      const double rsum = gi.radius + gj.radius;
-      const double dist = std::sqrt(d.squaredNorm());
+      const double ti = c.ti, rsum = c.rsum, dist = c.dist;
+      const Vec3& d = c.d;
       const double overlap = rsum - dist;
       Vec3 nrm;
       if (dist > 1e-12 * rsum) {
@@ -185,19 +203,16 @@ void DemSystem::compute_forces(double dt, double near) {
     st.contacts_particle += n_touch;
     // Pass 3: gaps that may close within half a step (see near_contact_force).
     for (std::size_t m = 0; m < n_near; ++m) {
-      const std::uint32_t k = work.near[m];
-      const std::uint32_t i = list_.owner[k], j = list_.partner[k];
+      const ClosestPoints c = closest(work.near[m]);
+      const std::uint32_t i = c.i, j = c.j;
       const BodyGeometry& gi = geom_[i];
       const BodyGeometry& gj = geom_[j];
       const BodyMotion& mi = motion_[i];
       const BodyMotion& mj = motion_[j];
       const Vec3& ri = gi.position;
-      const double ti = work.t_i[k - k0], tj = work.t_j[k - k0];
-      const Vec3 d = gj.position - ri + tj * gj.axis - ti * gi.axis;
-      const double rsum = gi.radius + gj.radius;
-      const double dist = std::sqrt(d.squaredNorm());
-      const Vec3 nrm = d * (1.0 / dist);
-      const Vec3 rc = ri + ti * gi.axis + gi.radius * nrm;
+      const double rsum = c.rsum, dist = c.dist;
+      const Vec3 nrm = c.d * (1.0 / dist);
+      const Vec3 rc = ri + c.ti * gi.axis + gi.radius * nrm;
       const Vec3 vij =
           mj.velocity + mj.omega.cross(rc - gj.position) - mi.velocity - mi.omega.cross(rc - ri);
       const Vec3 f =
