@@ -40,6 +40,7 @@ void DemSystem::set_threads(int n) {
   thread_torque_.resize(static_cast<std::size_t>(threads_));
   thread_stats_.resize(static_cast<std::size_t>(threads_));
   thread_pairs_.resize(static_cast<std::size_t>(threads_));
+  thread_written_.resize(static_cast<std::size_t>(threads_));
 }
 
 void DemSystem::rebuild_neighbours() {
@@ -94,11 +95,18 @@ void DemSystem::compute_forces(double dt, double near) {
     const int t = omp_get_thread_num();
     auto& F = thread_force_[static_cast<std::size_t>(t)];
     auto& T = thread_torque_[static_cast<std::size_t>(t)];
-    F.assign(n, Vec3::Zero());
-    T.assign(n, Vec3::Zero());
-    ThreadStats st;
-#pragma omp barrier
     const Chunk ch = thread_chunk(n, t, threads_);
+    // The thread writes only its own slots and its pairs' partners, all at or after its first
+    // slot and, in cell order, not far after its last: only that range is cleared and summed.
+    std::size_t written_end = ch.end;
+    for (std::uint32_t k = list_.begin[ch.begin]; k < list_.begin[ch.end]; ++k)
+      written_end = std::max(written_end, std::size_t{list_.partner[k]} + 1);
+    thread_written_[static_cast<std::size_t>(t)] = {ch.begin, written_end};
+    F.resize(n);
+    T.resize(n);
+    std::fill(F.begin() + ch.begin, F.begin() + written_end, Vec3::Zero());
+    std::fill(T.begin() + ch.begin, T.begin() + written_end, Vec3::Zero());
+    ThreadStats st;
     // Pass 1 over the chunk's pairs: closest points and a kind per pair (pair_classify.hpp,
     // four pairs at a time with AVX2). The kinds go to index lists by branch-free appends, so no
     // branch depends on whether a pair touches (the predictor misses such branches about every
@@ -282,14 +290,16 @@ void DemSystem::compute_forces(double dt, double near) {
 #pragma omp barrier
     // Ordered reduction over the thread buffers: the same sum for the same thread count.
     const Chunk rc = thread_chunk(n, t, threads_);
-    for (std::size_t i = rc.begin; i < rc.end; ++i) {
+    for (std::size_t slot = rc.begin; slot < rc.end; ++slot) {
+      const std::size_t i = list_.order[slot];
       const RodShape& s = ps_.shapes[ps_.shape[i]];
       Vec3 f = s.mass * gravity_ + ps_.fluid_force[i];
       Vec3 tq = ps_.fluid_torque[i];
-      const std::size_t slot = list_.slot[i];
-      for (int b = 0; b < threads_; ++b) {
-        f += thread_force_[static_cast<std::size_t>(b)][slot];
-        tq += thread_torque_[static_cast<std::size_t>(b)][slot];
+      for (std::size_t b = 0; b < thread_written_.size(); ++b) {
+        const auto [first, end] = thread_written_[b];
+        if (slot < first || slot >= end) continue;
+        f += thread_force_[b][slot];
+        tq += thread_torque_[b][slot];
       }
       ps_.force[i] = f;
       ps_.torque[i] = tq;

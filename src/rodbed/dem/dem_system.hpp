@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rodbed/case/case.hpp"
@@ -120,6 +121,7 @@ class DemSystem {
   }
   std::vector<Vec3> v_half_, l_half_;  // half-step velocity, world-frame angular momentum
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  std::vector<std::pair<std::size_t, std::size_t>> thread_written_;  // slots [first, end) written
   // Per thread: the closest-point parameters of its pairs and the pairs sorted into touching,
   // near and just separated by the classifying pass (branch-free, see compute_forces).
   struct PairWork {
