@@ -110,7 +110,7 @@ def main():
                    "plot_coalignment.py": "coalignment.png",
                    "plot_coordination.py": "coordination.png", "plot_snapshot.py": "snapshot.png"}
         found = sorted(f for f in os.listdir(tools) if f.startswith("plot_") and f.endswith(".py"))
-        missing = set(found) - set(scripts) - {"plot_sweep.py"}
+        missing = set(found) - set(scripts) - {"plot_sweep.py", "plot_sweeps_compare.py"}
         if missing:
             raise SystemExit(f"FAIL: no check for {sorted(missing)}")
         for script, png in scripts.items():
@@ -123,6 +123,11 @@ def main():
         subprocess.run([py, os.path.join(tools, "plot_sweep.py"), os.path.join(sweep, "sweep.csv")],
                        check=True)
         check_png(os.path.join(sweep, "sweep.png"))
+        compare = os.path.join(tmp, "compare.png")
+        subprocess.run([py, os.path.join(tools, "plot_sweeps_compare.py"),
+                        "A=" + os.path.join(sweep, "sweep.csv"),
+                        "B=" + os.path.join(sweep, "sweep.csv"), "--out", compare], check=True)
+        check_png(compare)
         subprocess.run([py, os.path.join(tools, "report.py"), sweep], check=True)
         with open(os.path.join(sweep, "report.md"), encoding="utf-8") as f:
             report = f.read()
