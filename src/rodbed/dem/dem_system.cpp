@@ -145,16 +145,24 @@ void DemSystem::compute_forces(double dt, double near) {
     // The closest points of pair k from pass 1's parameters.
     struct ClosestPoints {
       std::uint32_t i, j;  // slots
-      double ti;           // along shaft i
-      Vec3 d;              // s_j - s_i
+      const BodyGeometry* gi;
+      const BodyGeometry* gj;
+      const BodyMotion* mi;
+      const BodyMotion* mj;
+      double ti;  // along shaft i
+      Vec3 d;     // s_j - s_i
       double dist, rsum;
     };
     const auto closest = [&](std::uint32_t k) {
       ClosestPoints c;
       c.i = list_.owner[k];
       c.j = list_.partner[k];
-      const BodyGeometry& gi = geom_[c.i];
-      const BodyGeometry& gj = geom_[c.j];
+      c.gi = &geom_[c.i];
+      c.gj = &geom_[c.j];
+      c.mi = &motion_[c.i];
+      c.mj = &motion_[c.j];
+      const BodyGeometry& gi = *c.gi;
+      const BodyGeometry& gj = *c.gj;
       c.ti = work.t_i[k - k0];
       c.d = gj.position - gi.position + work.t_j[k - k0] * gj.axis - c.ti * gi.axis;
       c.dist = std::sqrt(c.d.squaredNorm());
@@ -166,10 +174,8 @@ void DemSystem::compute_forces(double dt, double near) {
       const std::uint32_t k = work.touching[m];
       const ClosestPoints c = closest(k);
       const std::uint32_t i = c.i, j = c.j;
-      const BodyGeometry& gi = geom_[i];
-      const BodyGeometry& gj = geom_[j];
-      const BodyMotion& mi = motion_[i];
-      const BodyMotion& mj = motion_[j];
+      const BodyGeometry &gi = *c.gi, &gj = *c.gj;
+      const BodyMotion &mi = *c.mi, &mj = *c.mj;
       const Vec3& ri = gi.position;
       const Vec3& pi = gi.axis;
       const Vec3& pj = gj.axis;
@@ -213,10 +219,8 @@ void DemSystem::compute_forces(double dt, double near) {
     for (std::size_t m = 0; m < n_near; ++m) {
       const ClosestPoints c = closest(work.near[m]);
       const std::uint32_t i = c.i, j = c.j;
-      const BodyGeometry& gi = geom_[i];
-      const BodyGeometry& gj = geom_[j];
-      const BodyMotion& mi = motion_[i];
-      const BodyMotion& mj = motion_[j];
+      const BodyGeometry &gi = *c.gi, &gj = *c.gj;
+      const BodyMotion &mi = *c.mi, &mj = *c.mj;
       const Vec3& ri = gi.position;
       const double rsum = c.rsum, dist = c.dist;
       const Vec3 nrm = c.d * (1.0 / dist);
