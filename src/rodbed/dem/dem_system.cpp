@@ -8,6 +8,7 @@
 #include "rodbed/core/error.hpp"
 #include "rodbed/dem/contact_law.hpp"
 #include "rodbed/dem/pair_classify.hpp"
+#include "rodbed/dem/pair_contacts.hpp"
 #include "rodbed/dem/rigid_body.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
 #include "rodbed/shape/closest_points.hpp"
@@ -120,7 +121,6 @@ void DemSystem::compute_forces(double dt, double near) {
     work.near.resize(np);
     work.separated.resize(np);
     work.kind.resize(np);
-    static_assert(sizeof(BodyGeometry) == 8 * sizeof(double), "x y z px py pz h R");
     classify_pairs(reinterpret_cast<const double*>(geom_.data()), list_.owner.data() + k0,
                    list_.partner.data() + k0, np, near, work.t_i.data(), work.t_j.data(),
                    work.kind.data());
@@ -169,51 +169,26 @@ void DemSystem::compute_forces(double dt, double near) {
       c.rsum = gi.radius + gj.radius;
       return c;
     };
-    // Pass 2: touching pairs, the full contact law.
-    for (std::size_t m = 0; m < n_touch; ++m) {
-      const std::uint32_t k = work.touching[m];
-      const ClosestPoints c = closest(k);
-      const std::uint32_t i = c.i, j = c.j;
-      const BodyGeometry &gi = *c.gi, &gj = *c.gj;
-      const BodyMotion &mi = *c.mi, &mj = *c.mj;
-      const Vec3& ri = gi.position;
-      const Vec3& pi = gi.axis;
-      const Vec3& pj = gj.axis;
-      const double ti = c.ti, rsum = c.rsum, dist = c.dist;
-      const Vec3& d = c.d;
-      const double overlap = rsum - dist;
-      Vec3 nrm;
-      if (dist > 1e-12 * rsum) {
-        nrm = d * (1.0 / dist);
-      } else {  // shafts intersect: any normal to both axes (model-equations.md 3)
-        nrm = pi.cross(pj);
-        if (nrm.squaredNorm() < 1e-20) nrm = pi.unitOrthogonal();
-        nrm.normalize();
-      }
-      const Vec3 rc = ri + ti * pi + (gi.radius - 0.5 * overlap) * nrm;
-      ContactBody bi;
-      bi.lever = rc - ri;
-      bi.axis = pi;
-      bi.inv_inertia_transverse = mi.inv_transverse;
-      bi.inv_inertia_axial = mi.inv_axial;
-      ContactBody bj;
-      bj.lever = rc - gj.position;
-      bj.axis = pj;
-      bj.inv_inertia_transverse = mj.inv_transverse;
-      bj.inv_inertia_axial = mj.inv_axial;
-      const Vec3 vij =
-          mj.velocity + mj.omega.cross(bj.lever) - mi.velocity - mi.omega.cross(bi.lever);
-      const PairParams& pp = params_.pair[static_cast<std::size_t>(mi.shape) * ns + mj.shape];
-      const ContactOutput out = contact_force<UpdateHistory>(
-          pp, clip, nrm, overlap, vij, mi.omega - mj.omega, bi, bj, list_.history[k], dt);
-      F[i] += out.force_i;
-      F[j] -= out.force_i;
-      T[i] += bi.lever.cross(out.force_i) + out.rolling_i;
-      T[j] += out.rolling_j - bj.lever.cross(out.force_i);
-      st.max_overlap = std::max(st.max_overlap, overlap);
-      st.max_overlap_fraction =
-          std::max(st.max_overlap_fraction, overlap * std::max(mi.inv_diameter, mj.inv_diameter));
-    }
+    // Pass 2: touching pairs, the full contact law (pair_contacts.hpp, four at a time).
+    TouchingPairs touching;
+    touching.geom = geom_.data();
+    touching.motion = motion_.data();
+    touching.owner = list_.owner.data();
+    touching.partner = list_.partner.data();
+    touching.t_i = work.t_i.data();
+    touching.t_j = work.t_j.data();
+    touching.first_pair = k0;
+    touching.history = list_.history.data();
+    touching.params = params_.pair.data();
+    touching.n_shapes = ns;
+    touching.clip_normal = clip;
+    touching.dt = dt;
+    ForceSums sums;
+    sums.force = F.data();
+    sums.torque = T.data();
+    touching_pair_forces<UpdateHistory>(touching, work.touching.data(), n_touch, sums);
+    st.max_overlap = std::max(st.max_overlap, sums.max_overlap);
+    st.max_overlap_fraction = std::max(st.max_overlap_fraction, sums.max_overlap_fraction);
     st.contacts_particle += n_touch;
     // Pass 3: gaps that may close within half a step (see near_contact_force).
     for (std::size_t m = 0; m < n_near; ++m) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "rodbed/case/case.hpp"
+#include "rodbed/dem/body_records.hpp"
 #include "rodbed/dem/contact_params.hpp"
 #include "rodbed/dem/contact_record.hpp"
 #include "rodbed/dem/neighbour_list.hpp"
@@ -91,15 +92,6 @@ class DemSystem {
 
   // Per-step scratch (fully rewritten every step; carries nothing between steps), indexed by the
   // neighbour list's slots (NeighbourList::slot), as are the thread force buffers.
-  struct BodyGeometry {  // 64 bytes: what every candidate pair reads
-    Vec3 position, axis;
-    double half_shaft, radius;
-  };
-  struct BodyMotion {  // what a touching pair reads
-    Vec3 velocity, omega;
-    double inv_transverse, inv_axial, inv_diameter;
-    std::int32_t shape;
-  };
   struct ShapeConstants {  // per shape: reciprocals once, no divisions per rod
     double inv_mass, inertia_transverse, inertia_axial, inv_transverse, inv_axial;
     double half_shaft, radius, reach;  // reach: half shaft + radius

@@ -1,0 +1,254 @@
+#include "rodbed/dem/pair_contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rodbed/dem/contact_law.hpp"
+#include "rodbed/dem/simd4.hpp"
+
+namespace rodbed {
+
+template <bool UpdateHistory>
+void touching_pair_forces_scalar(const TouchingPairs& in, const std::uint32_t* pairs,
+                                 std::size_t count, ForceSums& out) {
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::uint32_t k = pairs[m];
+    const std::uint32_t i = in.owner[k], j = in.partner[k];
+    const BodyGeometry &gi = in.geom[i], &gj = in.geom[j];
+    const BodyMotion &mi = in.motion[i], &mj = in.motion[j];
+    const Vec3& ri = gi.position;
+    const Vec3& pi = gi.axis;
+    const Vec3& pj = gj.axis;
+    const double ti = in.t_i[k - in.first_pair];
+    const Vec3 d = gj.position - ri + in.t_j[k - in.first_pair] * pj - ti * pi;  // s_j - s_i
+    const double dist = std::sqrt(d.squaredNorm());
+    const double rsum = gi.radius + gj.radius;
+    const double overlap = rsum - dist;
+    Vec3 nrm;
+    if (dist > 1e-12 * rsum) {
+      nrm = d * (1.0 / dist);
+    } else {  // shafts intersect: any normal to both axes (model-equations.md 3)
+      nrm = pi.cross(pj);
+      if (nrm.squaredNorm() < 1e-20) nrm = pi.unitOrthogonal();
+      nrm.normalize();
+    }
+    const Vec3 rc = ri + ti * pi + (gi.radius - 0.5 * overlap) * nrm;
+    ContactBody bi;
+    bi.lever = rc - ri;
+    bi.axis = pi;
+    bi.inv_inertia_transverse = mi.inv_transverse;
+    bi.inv_inertia_axial = mi.inv_axial;
+    ContactBody bj;
+    bj.lever = rc - gj.position;
+    bj.axis = pj;
+    bj.inv_inertia_transverse = mj.inv_transverse;
+    bj.inv_inertia_axial = mj.inv_axial;
+    const Vec3 vij =
+        mj.velocity + mj.omega.cross(bj.lever) - mi.velocity - mi.omega.cross(bi.lever);
+    const PairParams& pp =
+        in.params[static_cast<std::size_t>(mi.shape) * in.n_shapes + std::size_t(mj.shape)];
+    const ContactOutput c = contact_force<UpdateHistory>(
+        pp, in.clip_normal, nrm, overlap, vij, mi.omega - mj.omega, bi, bj, in.history[k], in.dt);
+    out.force[i] += c.force_i;
+    out.force[j] -= c.force_i;
+    out.torque[i] += bi.lever.cross(c.force_i) + c.rolling_i;
+    out.torque[j] += c.rolling_j - bj.lever.cross(c.force_i);
+    out.max_overlap = std::max(out.max_overlap, overlap);
+    out.max_overlap_fraction =
+        std::max(out.max_overlap_fraction, overlap * std::max(mi.inv_diameter, mj.inv_diameter));
+  }
+}
+
+#if defined(__AVX2__) && defined(__FMA__)
+
+namespace {
+
+using namespace simd4;
+
+struct FourBodies {
+  V4 r, p;  // centres, unit axes
+  D4 radius;
+  V4 v, w;  // velocities, angular velocities
+  D4 inv_transverse, inv_axial;
+};
+
+constexpr std::size_t kGeometryStride = sizeof(BodyGeometry) / sizeof(double);
+constexpr std::size_t kMotionStride = sizeof(BodyMotion) / sizeof(double);
+static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whole doubles");
+
+// The records of slots idx[0..3], loaded whole and transposed (no gathers: slow on the AMD cores
+// these runs use).
+FourBodies load_bodies(const TouchingPairs& in, const std::uint32_t* idx) {
+  FourBodies b;
+  D4 half_shaft;
+  const auto* g = reinterpret_cast<const double*>(in.geom);
+  load_transposed(g, kGeometryStride, idx, 0, b.r.x, b.r.y, b.r.z, b.p.x);
+  load_transposed(g, kGeometryStride, idx, 4, b.p.y, b.p.z, half_shaft, b.radius);
+  const auto* m = reinterpret_cast<const double*>(in.motion);
+  load_transposed(m, kMotionStride, idx, 0, b.v.x, b.v.y, b.v.z, b.w.x);
+  load_transposed(m, kMotionStride, idx, 4, b.w.y, b.w.z, b.inv_transverse, b.inv_axial);
+  return b;
+}
+
+// The parameters of the four pairs, one field per register (broadcast when they share a pair
+// of shapes, the usual case).
+struct FourParams {
+  D4 k_n, zeta_n, k_t, zeta_t, mu, mu_roll, omega2_n, omega2_t;
+};
+
+FourParams load_params(const TouchingPairs& in, const std::uint32_t* oi, const std::uint32_t* oj) {
+  const PairParams* p[4];
+  for (int l = 0; l < 4; ++l)
+    p[l] = &in.params[static_cast<std::size_t>(in.motion[oi[l]].shape) * in.n_shapes +
+                      static_cast<std::size_t>(in.motion[oj[l]].shape)];
+  const auto field = [&](double PairParams::*f) {
+    return lanes(p[0]->*f, p[1]->*f, p[2]->*f, p[3]->*f);
+  };
+  if (p[0] == p[1] && p[0] == p[2] && p[0] == p[3]) {
+    const PairParams& q = *p[0];
+    return {splat(q.k_n), splat(q.zeta_n),  splat(q.k_t),      splat(q.zeta_t),
+            splat(q.mu),  splat(q.mu_roll), splat(q.omega2_n), splat(q.omega2_t)};
+  }
+  return {field(&PairParams::k_n),      field(&PairParams::zeta_n),  field(&PairParams::k_t),
+          field(&PairParams::zeta_t),   field(&PairParams::mu),      field(&PairParams::mu_roll),
+          field(&PairParams::omega2_n), field(&PairParams::omega2_t)};
+}
+
+// e . I^-1 e for symmetric tops with unit axes `axis` (ContactBody::inv_inertia_along).
+inline D4 inv_inertia_along(const V4& e, const V4& axis, D4 inv_transverse, D4 inv_axial) {
+  const D4 c = dot(e, axis);
+  return fma((inv_axial - inv_transverse) * c, c, inv_transverse);
+}
+
+// Four pairs through the steps of contact_force() (contact_law.hpp), each branch there a
+// select here. Returns false, having changed nothing, when a pair's shafts intersect.
+template <bool UpdateHistory>
+bool four_pairs(const TouchingPairs& in, const std::uint32_t* k, ForceSums& out) {
+  std::uint32_t oi[4], oj[4];
+  for (int l = 0; l < 4; ++l) {
+    oi[l] = in.owner[k[l]];
+    oj[l] = in.partner[k[l]];
+  }
+  const FourBodies I = load_bodies(in, oi);
+  const FourBodies J = load_bodies(in, oj);
+  const std::uint32_t k0 = in.first_pair;
+  const D4 ti = lanes(in.t_i[k[0] - k0], in.t_i[k[1] - k0], in.t_i[k[2] - k0], in.t_i[k[3] - k0]);
+  const D4 tj = lanes(in.t_j[k[0] - k0], in.t_j[k[1] - k0], in.t_j[k[2] - k0], in.t_j[k[3] - k0]);
+  const V4 d = (J.r - I.r + tj * J.p) - ti * I.p;  // s_j - s_i
+  const D4 dist = sqrt(dot(d, d));
+  const D4 rsum = I.radius + J.radius;
+  if (bits(dist <= splat(1e-12) * rsum) != 0) return false;
+  const D4 overlap = rsum - dist;
+  const V4 n = (splat(1.0) / dist) * d;
+  const V4 rc = I.r + ti * I.p + (I.radius - splat(0.5) * overlap) * n;
+  const V4 lever_i = rc - I.r, lever_j = rc - J.r;
+  const V4 vij = J.v + cross(J.w, lever_j) - I.v - cross(I.w, lever_i);
+  const V4 wij = I.w - J.w;
+  const FourParams P = load_params(in, oi, oj);
+  const D4 dt = splat(in.dt), dt2 = splat(0.5 * in.dt * in.dt), zero4 = zero(), one = splat(1.0);
+
+  // Normal force with the dashpot fraction and spring overlap of a contact that begins or ends
+  // within the kick window (dashpot_fraction, spring_overlap).
+  const D4 vn = dot(vij, n);
+  const D4 a = abs(vn) * dt;
+  const D4 half_a = splat(0.5) * a;
+  const Mask4 whole = overlap >= half_a;
+  const Mask4 none = overlap <= -half_a;
+  const D4 in_contact = select(none, zero4, select(whole, one, splat(0.5) + overlap / a));
+  const D4 s = overlap + half_a;
+  const D4 spring = select(none, zero4, select(whole, overlap, s * s / (splat(2.0) * a)));
+  const D4 damp = in_contact * (one - P.omega2_n * dt2);
+  D4 fn = P.k_n * spring - P.zeta_n * vn * damp;
+  if (in.clip_normal) fn = max(fn, zero4);
+  const D4 fn_abs = abs(fn);
+
+  // Tangential spring turned into the tangent plane keeping its length, then Coulomb's cap.
+  const Vec3 &h0 = in.history[k[0]], &h1 = in.history[k[1]], &h2 = in.history[k[2]],
+             &h3 = in.history[k[3]];
+  const V4 hist{lanes(h0.x(), h1.x(), h2.x(), h3.x()), lanes(h0.y(), h1.y(), h2.y(), h3.y()),
+                lanes(h0.z(), h1.z(), h2.z(), h3.z())};
+  const V4 v_t = vij - vn * n;
+  V4 spring_t = hist - dot(hist, n) * n;
+  const D4 old2 = dot(hist, hist), new2 = dot(spring_t, spring_t);
+  const Mask4 turn = (new2 > zero4) & (new2 != old2);
+  spring_t = select(turn, sqrt(old2 / new2), one) * spring_t;
+  spring_t = spring_t + dt * v_t;
+  const V4 v_td = (in_contact * (one - P.omega2_t * dt2)) * v_t;
+  V4 ft = P.k_t * spring_t + P.zeta_t * v_td;
+  const D4 ft2 = dot(ft, ft);
+  const D4 limit = P.mu * fn_abs;
+  const Mask4 capped = ft2 > limit * limit;
+  const V4 ft_capped = (limit / sqrt(ft2)) * ft;
+  spring_t = select(capped, (one / P.k_t) * (ft_capped - P.zeta_t * v_td), spring_t);
+  ft = select(capped, ft_capped, ft);
+  const V4 force_i = ft - fn * n;
+
+  // Rolling friction, scaled so it cannot reverse omega_ij within the step.
+  const D4 w2 = dot(wij, wij);
+  const D4 w = sqrt(w2);
+  const Mask4 rolls = (P.mu_roll > zero4) & (fn_abs > zero4) & (w2 > zero4);
+  const V4 e = select(rolls, (one / w) * wij, V4{zero4, zero4, zero4});  // finite everywhere
+  const D4 li = sqrt(dot(lever_i, lever_i)), lj = sqrt(dot(lever_j, lever_j));
+  const D4 base = P.mu_roll * fn_abs;
+  const D4 dw = dt * base *
+                (li * inv_inertia_along(e, I.p, I.inv_transverse, I.inv_axial) +
+                 lj * inv_inertia_along(e, J.p, J.inv_transverse, J.inv_axial));
+  const D4 scale = select(dw > w, w / dw, one);
+  const V4 torque_i = cross(lever_i, force_i) + (-(scale * base * li)) * e;
+  const V4 torque_j = (scale * base * lj) * e - cross(lever_j, force_i);
+
+  alignas(32) double f[3][4], ta[3][4], tb[3][4], st[3][4], ov[4];
+  store(f[0], force_i.x), store(f[1], force_i.y), store(f[2], force_i.z);
+  store(ta[0], torque_i.x), store(ta[1], torque_i.y), store(ta[2], torque_i.z);
+  store(tb[0], torque_j.x), store(tb[1], torque_j.y), store(tb[2], torque_j.z);
+  store(ov, overlap);
+  if constexpr (UpdateHistory) {
+    store(st[0], spring_t.x), store(st[1], spring_t.y), store(st[2], spring_t.z);
+  }
+  for (int l = 0; l < 4; ++l) {  // in pair order, as the scalar loop adds them
+    const Vec3 fl(f[0][l], f[1][l], f[2][l]);
+    out.force[oi[l]] += fl;
+    out.force[oj[l]] -= fl;
+    out.torque[oi[l]] += Vec3(ta[0][l], ta[1][l], ta[2][l]);
+    out.torque[oj[l]] += Vec3(tb[0][l], tb[1][l], tb[2][l]);
+    if constexpr (UpdateHistory) in.history[k[l]] = Vec3(st[0][l], st[1][l], st[2][l]);
+    out.max_overlap = std::max(out.max_overlap, ov[l]);
+    out.max_overlap_fraction =
+        std::max(out.max_overlap_fraction,
+                 ov[l] * std::max(in.motion[oi[l]].inv_diameter, in.motion[oj[l]].inv_diameter));
+  }
+  return true;
+}
+
+}  // namespace
+
+template <bool UpdateHistory>
+void touching_pair_forces(const TouchingPairs& in, const std::uint32_t* pairs, std::size_t count,
+                          ForceSums& out) {
+  std::size_t m = 0;
+  for (; m + 4 <= count; m += 4)
+    if (!four_pairs<UpdateHistory>(in, pairs + m, out))
+      touching_pair_forces_scalar<UpdateHistory>(in, pairs + m, 4, out);
+  touching_pair_forces_scalar<UpdateHistory>(in, pairs + m, count - m, out);
+}
+
+#else
+
+template <bool UpdateHistory>
+void touching_pair_forces(const TouchingPairs& in, const std::uint32_t* pairs, std::size_t count,
+                          ForceSums& out) {
+  touching_pair_forces_scalar<UpdateHistory>(in, pairs, count, out);
+}
+
+#endif
+
+template void touching_pair_forces<true>(const TouchingPairs&, const std::uint32_t*, std::size_t,
+                                         ForceSums&);
+template void touching_pair_forces<false>(const TouchingPairs&, const std::uint32_t*, std::size_t,
+                                          ForceSums&);
+template void touching_pair_forces_scalar<true>(const TouchingPairs&, const std::uint32_t*,
+                                                std::size_t, ForceSums&);
+template void touching_pair_forces_scalar<false>(const TouchingPairs&, const std::uint32_t*,
+                                                 std::size_t, ForceSums&);
+
+}  // namespace rodbed

@@ -1,0 +1,50 @@
+// The second pass of the contact loop: the contact law (contact_law.hpp) for the pairs the
+// classifying pass (pair_classify.hpp) found touching, their forces and torques added to one
+// thread's buffers. With AVX2 four pairs go at once; a group with intersecting shafts (no
+// normal from the closest points) goes through the scalar law, as do the last count % 4.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "rodbed/core/types.hpp"
+#include "rodbed/dem/body_records.hpp"
+#include "rodbed/dem/contact_params.hpp"
+
+namespace rodbed {
+
+struct TouchingPairs {
+  const BodyGeometry* geom = nullptr;      // by slot
+  const BodyMotion* motion = nullptr;      // by slot
+  const std::uint32_t* owner = nullptr;    // slot of rod i of pair k
+  const std::uint32_t* partner = nullptr;  // slot of rod j of pair k
+  const double* t_i = nullptr;             // closest-point parameters of pair k at [k - first_pair]
+  const double* t_j = nullptr;
+  std::uint32_t first_pair = 0;
+  Vec3* history = nullptr;             // tangential spring of pair k
+  const PairParams* params = nullptr;  // [shape_i * n_shapes + shape_j]
+  std::size_t n_shapes = 1;
+  bool clip_normal = false;
+  double dt = 0;
+};
+
+// Forces and torques by slot, and the largest overlaps seen.
+struct ForceSums {
+  Vec3* force = nullptr;
+  Vec3* torque = nullptr;
+  double max_overlap = 0;           // (m)
+  double max_overlap_fraction = 0;  // overlap / the smaller diameter
+};
+
+// The pairs pairs[0..count) (indices k), in that order. UpdateHistory: write the tangential
+// springs back (false for the initial force evaluation of a run).
+template <bool UpdateHistory>
+void touching_pair_forces(const TouchingPairs& in, const std::uint32_t* pairs, std::size_t count,
+                          ForceSums& out);
+
+// One pair at a time: the reference of the tests and the path of builds without AVX2.
+template <bool UpdateHistory>
+void touching_pair_forces_scalar(const TouchingPairs& in, const std::uint32_t* pairs,
+                                 std::size_t count, ForceSums& out);
+
+}  // namespace rodbed

@@ -1,0 +1,141 @@
+// Four doubles in one AVX register, with the arithmetic the contact kernels need written as
+// operators, so that a four-at-a-time kernel reads like its scalar reference. Only for
+// translation units built with AVX2 and FMA (RODBED_ARCH, cmake/InstructionSet.cmake).
+#pragma once
+
+#if defined(__AVX2__) && defined(__FMA__)
+
+#include <cstddef>
+#include <cstdint>
+
+#include <immintrin.h>
+
+namespace rodbed::simd4 {
+
+struct D4 {
+  __m256d v;
+};
+struct Mask4 {  // all bits set in the lanes where a comparison holds
+  __m256d m;
+};
+
+inline D4 splat(double x) {
+  return {_mm256_set1_pd(x)};
+}
+inline D4 lanes(double a, double b, double c, double d) {
+  return {_mm256_setr_pd(a, b, c, d)};
+}
+inline D4 zero() {
+  return {_mm256_setzero_pd()};
+}
+inline void store(double* out, D4 a) {
+  _mm256_storeu_pd(out, a.v);
+}
+
+inline D4 operator+(D4 a, D4 b) {
+  return {_mm256_add_pd(a.v, b.v)};
+}
+inline D4 operator-(D4 a, D4 b) {
+  return {_mm256_sub_pd(a.v, b.v)};
+}
+inline D4 operator*(D4 a, D4 b) {
+  return {_mm256_mul_pd(a.v, b.v)};
+}
+inline D4 operator/(D4 a, D4 b) {
+  return {_mm256_div_pd(a.v, b.v)};
+}
+inline D4 operator-(D4 a) {
+  return {_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))};
+}
+inline D4 fma(D4 a, D4 b, D4 c) {
+  return {_mm256_fmadd_pd(a.v, b.v, c.v)};
+}  // a b + c
+inline D4 sqrt(D4 a) {
+  return {_mm256_sqrt_pd(a.v)};
+}
+inline D4 abs(D4 a) {
+  return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)};
+}
+inline D4 min(D4 a, D4 b) {
+  return {_mm256_min_pd(a.v, b.v)};
+}
+inline D4 max(D4 a, D4 b) {
+  return {_mm256_max_pd(a.v, b.v)};
+}
+
+inline Mask4 operator<(D4 a, D4 b) {
+  return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)};
+}
+inline Mask4 operator<=(D4 a, D4 b) {
+  return {_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)};
+}
+inline Mask4 operator>(D4 a, D4 b) {
+  return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)};
+}
+inline Mask4 operator>=(D4 a, D4 b) {
+  return {_mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ)};
+}
+inline Mask4 operator!=(D4 a, D4 b) {
+  return {_mm256_cmp_pd(a.v, b.v, _CMP_NEQ_UQ)};
+}
+inline Mask4 operator&(Mask4 a, Mask4 b) {
+  return {_mm256_and_pd(a.m, b.m)};
+}
+inline int bits(Mask4 a) {
+  return _mm256_movemask_pd(a.m);
+}  // bit l for lane l
+
+// The lanes of `yes` where m holds, of `no` elsewhere.
+inline D4 select(Mask4 m, D4 yes, D4 no) {
+  return {_mm256_blendv_pd(no.v, yes.v, m.m)};
+}
+
+// Four 3-vectors, one component per register.
+struct V4 {
+  D4 x, y, z;
+};
+inline V4 operator+(const V4& a, const V4& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline V4 operator-(const V4& a, const V4& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline V4 operator*(D4 s, const V4& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+inline D4 dot(const V4& a, const V4& b) {
+  return fma(a.z, b.z, fma(a.y, b.y, a.x * b.x));
+}
+inline V4 cross(const V4& a, const V4& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline V4 select(Mask4 m, const V4& yes, const V4& no) {
+  return {select(m, yes.x, no.x), select(m, yes.y, no.y), select(m, yes.z, no.z)};
+}
+
+// Rows (a0 a1 a2 a3), (b0 ..), (c0 ..), (d0 ..) -> columns (a0 b0 c0 d0), (a1 ..), ...
+inline void transpose(D4& a, D4& b, D4& c, D4& d) {
+  const __m256d t0 = _mm256_unpacklo_pd(a.v, b.v);  // a0 b0 a2 b2
+  const __m256d t1 = _mm256_unpackhi_pd(a.v, b.v);  // a1 b1 a3 b3
+  const __m256d t2 = _mm256_unpacklo_pd(c.v, d.v);  // c0 d0 c2 d2
+  const __m256d t3 = _mm256_unpackhi_pd(c.v, d.v);  // c1 d1 c3 d3
+  a.v = _mm256_permute2f128_pd(t0, t2, 0x20);
+  b.v = _mm256_permute2f128_pd(t1, t3, 0x20);
+  c.v = _mm256_permute2f128_pd(t0, t2, 0x31);
+  d.v = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+// Doubles [offset, offset + 4) of the records at base + stride * idx[l], l = 0..3, as four
+// registers holding field offset + f of all four records in register f.
+inline void load_transposed(const double* base, std::size_t stride, const std::uint32_t* idx,
+                            std::size_t offset, D4& f0, D4& f1, D4& f2, D4& f3) {
+  f0.v = _mm256_loadu_pd(base + stride * idx[0] + offset);
+  f1.v = _mm256_loadu_pd(base + stride * idx[1] + offset);
+  f2.v = _mm256_loadu_pd(base + stride * idx[2] + offset);
+  f3.v = _mm256_loadu_pd(base + stride * idx[3] + offset);
+  transpose(f0, f1, f2, f3);
+}
+
+}  // namespace rodbed::simd4
+
+#endif
