@@ -20,7 +20,13 @@ struct BodyMotion {  // what a touching pair reads
   std::int32_t shape;
 };
 
+struct ShapeConstants {  // per shape: reciprocals once, no divisions per rod
+  double inv_mass, inertia_transverse, inertia_axial, inv_transverse, inv_axial;
+  double half_shaft, radius, reach;  // reach: half shaft + radius
+};
+
 static_assert(sizeof(BodyGeometry) == 8 * sizeof(double), "x y z px py pz h R");
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 without padding");
+static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat as x y z w");
 
 }  // namespace rodbed

@@ -7,6 +7,7 @@
 
 #include "rodbed/core/error.hpp"
 #include "rodbed/dem/contact_law.hpp"
+#include "rodbed/dem/kick_drift.hpp"
 #include "rodbed/dem/pair_classify.hpp"
 #include "rodbed/dem/pair_contacts.hpp"
 #include "rodbed/dem/rigid_body.hpp"
@@ -313,38 +314,36 @@ void DemSystem::step(double dt) {
   geom_.resize(n);
   motion_.resize(n);
   const double half = 0.5 * dt;
-  // First half kick and drift (world-frame angular momentum of a symmetric top, see
-  // rigid_body.hpp); the end-of-step velocities are predicted for the velocity-dependent forces.
-  // The same pass fills the pair loop's copies and tests the neighbour list's skin.
+  // First half kick and drift, the predicted end-of-step velocities for the velocity-dependent
+  // forces, the pair loop's copies and the skin test (kick_drift.hpp, four rods at a time).
+  KickDrift kd;
+  kd.position = ps_.position.data();
+  kd.orientation = ps_.orientation.data();
+  kd.axis = ps_.axis.data();
+  kd.velocity = ps_.velocity.data();
+  kd.omega = ps_.omega.data();
+  kd.force = ps_.force.data();
+  kd.torque = ps_.torque.data();
+  kd.shape = ps_.shape.data();
+  kd.shapes = shape_constants_.data();
+  kd.v_half = v_half_.data();
+  kd.l_half = l_half_.data();
+  kd.geom = geom_.data();
+  kd.motion = motion_.data();
+  kd.slot = list_.slot.data();
+  kd.cap_minus = list_.caps_minus_at_build();
+  kd.cap_plus = list_.caps_plus_at_build();
+  kd.skin_limit2 = list_.skin_limit2();
+  kd.dt = dt;
   double v2 = 0, w2 = 0;
   int moved = 0;
-  // clang-format off
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : v2, w2) reduction(| : moved)
-  // clang-format on
-  for (std::size_t i = 0; i < n_owned; ++i) {
-    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(ps_.shape[i])];
-    const Vec3 a = ps_.force[i] * k.inv_mass;
-    const Vec3 vh = ps_.velocity[i] + half * a;
-    const Vec3 r = ps_.position[i] + dt * vh;
-    Quat q = ps_.orientation[i];
-    const Vec3 p0 = rod_axis(q);
-    const Vec3& tq = ps_.torque[i];
-    const Vec3 lh =
-        top_momentum(ps_.omega[i], p0, k.inertia_transverse, k.inertia_axial) + half * tq;
-    advance_symmetric_top(q, lh, p0, k.inv_transverse, k.inv_axial, dt);
-    renormalise(q);
-    const Vec3 p = rod_axis(q);
-    const Vec3 v = vh + half * a;
-    const Vec3 w = top_omega(lh + half * tq, p, k.inv_transverse, k.inv_axial);
-    ps_.position[i] = r;
-    ps_.orientation[i] = q;
-    ps_.axis[i] = p;
-    ps_.velocity[i] = v;
-    ps_.omega[i] = w;
-    v_half_[i] = vh;
-    l_half_[i] = lh;
-    store_scratch(i, r, p, v, w, v2, w2);
-    moved |= list_.moved_beyond_skin(i, r, k.half_shaft * p) ? 1 : 0;
+#pragma omp parallel num_threads(threads_) reduction(max : v2, w2) reduction(| : moved)
+  {
+    const Chunk ch = thread_chunk(n_owned, omp_get_thread_num(), threads_);
+    const KickDriftResult r = kick_drift(kd, ch.begin, ch.end);
+    v2 = r.v2;
+    w2 = r.w2;
+    moved = r.moved ? 1 : 0;
   }
   double near = dt * (std::sqrt(v2) + std::sqrt(w2));
   if (n_owned < n) near = std::max(near, fill_scratch(n_owned, dt));  // ghosts

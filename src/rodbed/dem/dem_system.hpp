@@ -92,10 +92,6 @@ class DemSystem {
 
   // Per-step scratch (fully rewritten every step; carries nothing between steps), indexed by the
   // neighbour list's slots (NeighbourList::slot), as are the thread force buffers.
-  struct ShapeConstants {  // per shape: reciprocals once, no divisions per rod
-    double inv_mass, inertia_transverse, inertia_axial, inv_transverse, inv_axial;
-    double half_shaft, radius, reach;  // reach: half shaft + radius
-  };
   std::vector<ShapeConstants> shape_constants_;
   std::vector<BodyGeometry> geom_;
   std::vector<BodyMotion> motion_;

@@ -26,10 +26,15 @@ class NeighbourList {
   // skin/2 since the build (then a contact could be missed: a shaft point moves no more than its
   // caps, so a gap changes by at most skin). The DEM step asks it while it moves the rods.
   [[nodiscard]] bool moved_beyond_skin(std::size_t i, const Vec3& r, const Vec3& e) const {
-    const double limit2 = 0.25 * skin_ * skin_;
+    const double limit2 = skin_limit2();
     return (r - e - cap_minus_[i]).squaredNorm() > limit2 ||
            (r + e - cap_plus_[i]).squaredNorm() > limit2;
   }
+  // The cap centres at the build, by rod index, and the squared displacement moved_beyond_skin()
+  // allows (for the four-rods-at-a-time step, kick_drift.hpp).
+  [[nodiscard]] const Vec3* caps_minus_at_build() const { return cap_minus_.data(); }
+  [[nodiscard]] const Vec3* caps_plus_at_build() const { return cap_plus_.data(); }
+  [[nodiscard]] double skin_limit2() const { return 0.25 * skin_ * skin_; }
   [[nodiscard]] bool built_for(const ParticleStore& ps) const {
     return built_ && ps.size() == built_ids_.size();
   }

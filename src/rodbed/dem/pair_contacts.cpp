@@ -78,7 +78,8 @@ static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whol
 
 // The records of slots idx[0..3], loaded whole and transposed (no gathers: slow on the AMD cores
 // these runs use).
-FourBodies load_bodies(const TouchingPairs& in, const std::uint32_t* idx) {
+[[gnu::always_inline]] inline FourBodies load_bodies(const TouchingPairs& in,
+                                                     const std::uint32_t* idx) {
   FourBodies b;
   D4 half_shaft;
   const auto* g = reinterpret_cast<const double*>(in.geom);
@@ -96,7 +97,14 @@ struct FourParams {
   D4 k_n, zeta_n, k_t, zeta_t, mu, mu_roll, omega2_n, omega2_t;
 };
 
-FourParams load_params(const TouchingPairs& in, const std::uint32_t* oi, const std::uint32_t* oj) {
+[[gnu::always_inline]] inline FourParams load_params(const TouchingPairs& in,
+                                                     const std::uint32_t* oi,
+                                                     const std::uint32_t* oj) {
+  if (in.n_shapes == 1) {
+    const PairParams& q = in.params[0];
+    return {splat(q.k_n), splat(q.zeta_n),  splat(q.k_t),      splat(q.zeta_t),
+            splat(q.mu),  splat(q.mu_roll), splat(q.omega2_n), splat(q.omega2_t)};
+  }
   const PairParams* p[4];
   for (int l = 0; l < 4; ++l)
     p[l] = &in.params[static_cast<std::size_t>(in.motion[oi[l]].shape) * in.n_shapes +
@@ -197,21 +205,23 @@ bool four_pairs(const TouchingPairs& in, const std::uint32_t* k, ForceSums& out)
   const V4 torque_i = cross(lever_i, force_i) + (-(scale * base * li)) * e;
   const V4 torque_j = (scale * base * lj) * e - cross(lever_j, force_i);
 
-  alignas(32) double f[3][4], ta[3][4], tb[3][4], st[3][4], ov[4];
-  store(f[0], force_i.x), store(f[1], force_i.y), store(f[2], force_i.z);
-  store(ta[0], torque_i.x), store(ta[1], torque_i.y), store(ta[2], torque_i.z);
-  store(tb[0], torque_j.x), store(tb[1], torque_j.y), store(tb[2], torque_j.z);
+  // Back to one register per pair ([x y z .]) and added in pair order, as the scalar loop adds.
+  D4 f[4] = {force_i.x, force_i.y, force_i.z, overlap};
+  D4 ta[4] = {torque_i.x, torque_i.y, torque_i.z, zero4};
+  D4 tb[4] = {torque_j.x, torque_j.y, torque_j.z, zero4};
+  D4 sp[4] = {spring_t.x, spring_t.y, spring_t.z, zero4};
+  transpose(f[0], f[1], f[2], f[3]);
+  transpose(ta[0], ta[1], ta[2], ta[3]);
+  transpose(tb[0], tb[1], tb[2], tb[3]);
+  if constexpr (UpdateHistory) transpose(sp[0], sp[1], sp[2], sp[3]);
+  alignas(32) double ov[4];
   store(ov, overlap);
-  if constexpr (UpdateHistory) {
-    store(st[0], spring_t.x), store(st[1], spring_t.y), store(st[2], spring_t.z);
-  }
-  for (int l = 0; l < 4; ++l) {  // in pair order, as the scalar loop adds them
-    const Vec3 fl(f[0][l], f[1][l], f[2][l]);
-    out.force[oi[l]] += fl;
-    out.force[oj[l]] -= fl;
-    out.torque[oi[l]] += Vec3(ta[0][l], ta[1][l], ta[2][l]);
-    out.torque[oj[l]] += Vec3(tb[0][l], tb[1][l], tb[2][l]);
-    if constexpr (UpdateHistory) in.history[k[l]] = Vec3(st[0][l], st[1][l], st[2][l]);
+  for (int l = 0; l < 4; ++l) {
+    add_row(out.force[oi[l]].data(), f[l]);
+    subtract_row(out.force[oj[l]].data(), f[l]);
+    add_row(out.torque[oi[l]].data(), ta[l]);
+    add_row(out.torque[oj[l]].data(), tb[l]);
+    if constexpr (UpdateHistory) store_row(in.history[k[l]].data(), sp[l]);
     out.max_overlap = std::max(out.max_overlap, ov[l]);
     out.max_overlap_fraction =
         std::max(out.max_overlap_fraction,

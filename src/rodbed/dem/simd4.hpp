@@ -81,9 +81,13 @@ inline Mask4 operator!=(D4 a, D4 b) {
 inline Mask4 operator&(Mask4 a, Mask4 b) {
   return {_mm256_and_pd(a.m, b.m)};
 }
+inline Mask4 operator|(Mask4 a, Mask4 b) {
+  return {_mm256_or_pd(a.m, b.m)};
+}
+// Bit l set where lane l holds.
 inline int bits(Mask4 a) {
   return _mm256_movemask_pd(a.m);
-}  // bit l for lane l
+}
 
 // The lanes of `yes` where m holds, of `no` elsewhere.
 inline D4 select(Mask4 m, D4 yes, D4 no) {
@@ -134,6 +138,41 @@ inline void load_transposed(const double* base, std::size_t stride, const std::u
   f2.v = _mm256_loadu_pd(base + stride * idx[2] + offset);
   f3.v = _mm256_loadu_pd(base + stride * idx[3] + offset);
   transpose(f0, f1, f2, f3);
+}
+
+// Four consecutive 3-vectors (12 doubles from p: x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3) as
+// one register per component, and back: two blends and one lane permutation per register.
+inline V4 load_vec3s(const double* p) {
+  const __m256d a = _mm256_loadu_pd(p), b = _mm256_loadu_pd(p + 4), c = _mm256_loadu_pd(p + 8);
+  const __m256d x = _mm256_blend_pd(_mm256_blend_pd(a, b, 0b0100), c, 0b0010);  // x0 x3 x2 x1
+  const __m256d y = _mm256_blend_pd(_mm256_blend_pd(a, b, 0b1001), c, 0b0100);  // y1 y0 y3 y2
+  const __m256d z = _mm256_blend_pd(_mm256_blend_pd(a, b, 0b0010), c, 0b1001);  // z2 z1 z0 z3
+  return {{_mm256_permute4x64_pd(x, 0x6C)},
+          {_mm256_permute4x64_pd(y, 0xB1)},
+          {_mm256_permute4x64_pd(z, 0xC6)}};
+}
+inline void store_vec3s(double* p, const V4& v) {
+  const __m256d x = _mm256_permute4x64_pd(v.x.v, 0x6C);  // x0 x3 x2 x1
+  const __m256d y = _mm256_permute4x64_pd(v.y.v, 0xB1);  // y1 y0 y3 y2
+  const __m256d z = _mm256_permute4x64_pd(v.z.v, 0xC6);  // z2 z1 z0 z3
+  _mm256_storeu_pd(p, _mm256_blend_pd(_mm256_blend_pd(x, y, 0b0010), z, 0b0100));
+  _mm256_storeu_pd(p + 4, _mm256_blend_pd(_mm256_blend_pd(y, z, 0b0010), x, 0b0100));
+  _mm256_storeu_pd(p + 8, _mm256_blend_pd(_mm256_blend_pd(z, x, 0b0010), y, 0b0100));
+}
+
+// One row [x y z .] of transposed V4 components, added to / subtracted from / stored as the
+// 3-vector at p (the fourth double is left alone).
+inline void add_row(double* p, D4 row) {
+  _mm_storeu_pd(p, _mm_add_pd(_mm_loadu_pd(p), _mm256_castpd256_pd128(row.v)));
+  _mm_store_sd(p + 2, _mm_add_sd(_mm_load_sd(p + 2), _mm256_extractf128_pd(row.v, 1)));
+}
+inline void subtract_row(double* p, D4 row) {
+  _mm_storeu_pd(p, _mm_sub_pd(_mm_loadu_pd(p), _mm256_castpd256_pd128(row.v)));
+  _mm_store_sd(p + 2, _mm_sub_sd(_mm_load_sd(p + 2), _mm256_extractf128_pd(row.v, 1)));
+}
+inline void store_row(double* p, D4 row) {
+  _mm_storeu_pd(p, _mm256_castpd256_pd128(row.v));
+  _mm_store_sd(p + 2, _mm256_extractf128_pd(row.v, 1));
 }
 
 }  // namespace rodbed::simd4

@@ -39,14 +39,14 @@ PairParams pair_params(double k_n, double m_eff, double mu) {
   return p;
 }
 
-Bed make_bed() {
+Bed make_bed(int n_shapes = 2) {
   Bed b;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> box(0.0, 6e-3), g(-1.0, 1.0), u01(0.0, 1.0);
   const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, u01(rng)); };
   const auto random_unit = [&] { return Vec3(g(rng), g(rng), g(rng)).normalized(); };
   for (int i = 0; i < 300; ++i) {
-    const int shape = i % 2;
+    const int shape = i % n_shapes;
     const double radius = shape == 0 ? 0.75e-3 : 0.5e-3;
     const double h = shape == 0 ? 2.25e-3 : 1.5e-3;
     b.geom.push_back({Vec3(box(rng), box(rng), box(rng)), random_unit(), h, radius});
@@ -78,6 +78,7 @@ Bed make_bed() {
   }
   b.params = {pair_params(6000, 1e-4, 0.58), pair_params(4000, 0.7e-4, 0.4),
               pair_params(4000, 0.7e-4, 0.4), pair_params(3000, 0.5e-4, 0.3)};
+  if (n_shapes == 1) b.params.resize(1);
   return b;
 }
 
@@ -101,7 +102,7 @@ Result run(const Bed& b, bool clip, bool four_at_once) {
   in.t_j = b.t_j.data();
   in.history = r.history.data();
   in.params = b.params.data();
-  in.n_shapes = 2;
+  in.n_shapes = b.params.size() == 1 ? 1 : 2;
   in.clip_normal = clip;
   in.dt = b.dt;
   ForceSums sums;
@@ -144,8 +145,8 @@ TEST(PairContacts, TheSampleCoversEveryBranchOfTheLaw) {
 }
 
 template <bool UpdateHistory>
-void expect_agreement(bool clip) {
-  const Bed b = make_bed();
+void expect_agreement(bool clip, int n_shapes = 2) {
+  const Bed b = make_bed(n_shapes);
   const Result four = run<UpdateHistory>(b, clip, true);
   const Result ref = run<UpdateHistory>(b, clip, false);
   // Fused multiply-adds in another order change each result by a few ulps of the terms that
@@ -168,6 +169,7 @@ TEST(PairContacts, FourAtOnceAgreesWithTheScalarLaw) {
   expect_agreement<true>(false);
   expect_agreement<true>(true);
   expect_agreement<false>(false);
+  expect_agreement<true>(false, 1);  // one shape: the parameters are broadcast
 }
 
 TEST(PairContacts, WithoutHistoryUpdateTheSpringsAreLeftAlone) {
