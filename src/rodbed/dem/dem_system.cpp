@@ -270,8 +270,10 @@ void DemSystem::compute_forces(double dt, double near) {
 #pragma omp barrier
     // Ordered reduction over the thread buffers: the same sum for the same thread count.
     const Chunk rc = thread_chunk(n, t, threads_);
-    for (std::size_t slot = rc.begin; slot < rc.end; ++slot) {
-      const std::size_t i = list_.order[slot];
+    // By rod index, so the rods' arrays stream through the cache (by slot they would be read in
+    // the cell order's permutation, which the prefetcher cannot follow).
+    for (std::size_t i = rc.begin; i < rc.end; ++i) {
+      const std::size_t slot = list_.slot[i];
       const RodShape& s = ps_.shapes[ps_.shape[i]];
       Vec3 f = s.mass * gravity_ + ps_.fluid_force[i];
       Vec3 tq = ps_.fluid_torque[i];
@@ -313,7 +315,6 @@ void DemSystem::step(double dt) {
   l_half_.resize(n);
   geom_.resize(n);
   motion_.resize(n);
-  const double half = 0.5 * dt;
   // First half kick and drift, the predicted end-of-step velocities for the velocity-dependent
   // forces, the pair loop's copies and the skin test (kick_drift.hpp, four rods at a time).
   KickDrift kd;
@@ -353,12 +354,10 @@ void DemSystem::step(double dt) {
   }
   compute_forces<true>(dt, near);
   // Second half kick with the new forces.
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t i = 0; i < n_owned; ++i) {
-    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(ps_.shape[i])];
-    ps_.velocity[i] = v_half_[i] + (half * k.inv_mass) * ps_.force[i];
-    ps_.omega[i] =
-        top_omega(l_half_[i] + half * ps_.torque[i], ps_.axis[i], k.inv_transverse, k.inv_axial);
+#pragma omp parallel num_threads(threads_)
+  {
+    const Chunk ch = thread_chunk(n_owned, omp_get_thread_num(), threads_);
+    second_half_kick(kd, ch.begin, ch.end);
   }
   time_ += dt;
   ++step_count_;

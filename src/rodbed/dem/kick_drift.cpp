@@ -50,6 +50,16 @@ KickDriftResult kick_drift_scalar(const KickDrift& in, std::size_t begin, std::s
   return res;
 }
 
+void second_half_kick_scalar(const KickDrift& in, std::size_t begin, std::size_t end) {
+  const double half = 0.5 * in.dt;
+  for (std::size_t i = begin; i < end; ++i) {
+    const ShapeConstants& k = in.shapes[static_cast<std::size_t>(in.shape[i])];
+    in.velocity[i] = in.v_half[i] + (half * k.inv_mass) * in.force[i];
+    in.omega[i] =
+        top_omega(in.l_half[i] + half * in.torque[i], in.axis[i], k.inv_transverse, k.inv_axial);
+  }
+}
+
 #if defined(__AVX2__) && defined(__FMA__)
 
 namespace {
@@ -209,10 +219,30 @@ KickDriftResult kick_drift(const KickDrift& in, std::size_t begin, std::size_t e
   return res;
 }
 
+void second_half_kick(const KickDrift& in, std::size_t begin, std::size_t end) {
+  const D4 half = splat(0.5 * in.dt);
+  std::size_t i = begin;
+  for (; i + 4 <= end; i += 4) {
+    const FourShapes K = load_shapes(in, i);
+    const V4 v =
+        load_vec3s(in.v_half[i].data()) + (half * K.inv_mass) * load_vec3s(in.force[i].data());
+    const V4 l = load_vec3s(in.l_half[i].data()) + half * load_vec3s(in.torque[i].data());
+    const V4 p = load_vec3s(in.axis[i].data());
+    const V4 w = K.inv_transverse * l + ((K.inv_axial - K.inv_transverse) * dot(l, p)) * p;
+    store_vec3s(in.velocity[i].data(), v);
+    store_vec3s(in.omega[i].data(), w);
+  }
+  second_half_kick_scalar(in, i, end);
+}
+
 #else
 
 KickDriftResult kick_drift(const KickDrift& in, std::size_t begin, std::size_t end) {
   return kick_drift_scalar(in, begin, end);
+}
+
+void second_half_kick(const KickDrift& in, std::size_t begin, std::size_t end) {
+  second_half_kick_scalar(in, begin, end);
 }
 
 #endif

@@ -49,4 +49,10 @@ KickDriftResult kick_drift(const KickDrift& in, std::size_t begin, std::size_t e
 // One rod at a time: the reference of the tests and the path of builds without AVX2.
 KickDriftResult kick_drift_scalar(const KickDrift& in, std::size_t begin, std::size_t end);
 
+// The second half kick of rods [begin, end) with the new force and torque: velocity and omega
+// from the half-step velocity and angular momentum (fields used: velocity, omega, v_half,
+// l_half, force, torque, axis, shape, shapes, dt).
+void second_half_kick(const KickDrift& in, std::size_t begin, std::size_t end);
+void second_half_kick_scalar(const KickDrift& in, std::size_t begin, std::size_t end);
+
 }  // namespace rodbed

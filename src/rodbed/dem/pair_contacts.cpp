@@ -94,32 +94,35 @@ static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whol
 // The parameters of the four pairs, one field per register (broadcast when they share a pair
 // of shapes, the usual case).
 struct FourParams {
-  D4 k_n, zeta_n, k_t, zeta_t, mu, mu_roll, omega2_n, omega2_t;
+  D4 k_n, zeta_n, k_t, zeta_t, mu, mu_roll, omega2_n, omega2_t, inv_k_t;
 };
+
+inline FourParams broadcast(const PairParams& q) {
+  return {splat(q.k_n),     splat(q.zeta_n),   splat(q.k_t),      splat(q.zeta_t),   splat(q.mu),
+          splat(q.mu_roll), splat(q.omega2_n), splat(q.omega2_t), splat(1.0 / q.k_t)};
+}
 
 [[gnu::always_inline]] inline FourParams load_params(const TouchingPairs& in,
                                                      const std::uint32_t* oi,
                                                      const std::uint32_t* oj) {
-  if (in.n_shapes == 1) {
-    const PairParams& q = in.params[0];
-    return {splat(q.k_n), splat(q.zeta_n),  splat(q.k_t),      splat(q.zeta_t),
-            splat(q.mu),  splat(q.mu_roll), splat(q.omega2_n), splat(q.omega2_t)};
-  }
+  if (in.n_shapes == 1) return broadcast(in.params[0]);
   const PairParams* p[4];
   for (int l = 0; l < 4; ++l)
     p[l] = &in.params[static_cast<std::size_t>(in.motion[oi[l]].shape) * in.n_shapes +
                       static_cast<std::size_t>(in.motion[oj[l]].shape)];
+  if (p[0] == p[1] && p[0] == p[2] && p[0] == p[3]) return broadcast(*p[0]);
   const auto field = [&](double PairParams::*f) {
     return lanes(p[0]->*f, p[1]->*f, p[2]->*f, p[3]->*f);
   };
-  if (p[0] == p[1] && p[0] == p[2] && p[0] == p[3]) {
-    const PairParams& q = *p[0];
-    return {splat(q.k_n), splat(q.zeta_n),  splat(q.k_t),      splat(q.zeta_t),
-            splat(q.mu),  splat(q.mu_roll), splat(q.omega2_n), splat(q.omega2_t)};
-  }
-  return {field(&PairParams::k_n),      field(&PairParams::zeta_n),  field(&PairParams::k_t),
-          field(&PairParams::zeta_t),   field(&PairParams::mu),      field(&PairParams::mu_roll),
-          field(&PairParams::omega2_n), field(&PairParams::omega2_t)};
+  return {field(&PairParams::k_n),
+          field(&PairParams::zeta_n),
+          field(&PairParams::k_t),
+          field(&PairParams::zeta_t),
+          field(&PairParams::mu),
+          field(&PairParams::mu_roll),
+          field(&PairParams::omega2_n),
+          field(&PairParams::omega2_t),
+          lanes(1.0 / p[0]->k_t, 1.0 / p[1]->k_t, 1.0 / p[2]->k_t, 1.0 / p[3]->k_t)};
 }
 
 // e . I^-1 e for symmetric tops with unit axes `axis` (ContactBody::inv_inertia_along).
@@ -162,9 +165,10 @@ bool four_pairs(const TouchingPairs& in, const std::uint32_t* k, ForceSums& out)
   const D4 half_a = splat(0.5) * a;
   const Mask4 whole = overlap >= half_a;
   const Mask4 none = overlap <= -half_a;
-  const D4 in_contact = select(none, zero4, select(whole, one, splat(0.5) + overlap / a));
+  const D4 inv_a = one / a;  // infinite for a = 0, where `whole` holds
+  const D4 in_contact = select(none, zero4, select(whole, one, fma(overlap, inv_a, splat(0.5))));
   const D4 s = overlap + half_a;
-  const D4 spring = select(none, zero4, select(whole, overlap, s * s / (splat(2.0) * a)));
+  const D4 spring = select(none, zero4, select(whole, overlap, s * s * (splat(0.5) * inv_a)));
   const D4 damp = in_contact * (one - P.omega2_n * dt2);
   D4 fn = P.k_n * spring - P.zeta_n * vn * damp;
   if (in.clip_normal) fn = max(fn, zero4);
@@ -187,7 +191,7 @@ bool four_pairs(const TouchingPairs& in, const std::uint32_t* k, ForceSums& out)
   const D4 limit = P.mu * fn_abs;
   const Mask4 capped = ft2 > limit * limit;
   const V4 ft_capped = (limit / sqrt(ft2)) * ft;
-  spring_t = select(capped, (one / P.k_t) * (ft_capped - P.zeta_t * v_td), spring_t);
+  spring_t = select(capped, P.inv_k_t * (ft_capped - P.zeta_t * v_td), spring_t);
   ft = select(capped, ft_capped, ft);
   const V4 force_i = ft - fn * n;
 

@@ -140,6 +140,30 @@ TEST(KickDrift, FourAtOnceAgreesWithTheScalarStep) {
   EXPECT_TRUE(rr.moved);
 }
 
+TEST(KickDrift, SecondHalfKickFourAtOnceAgreesWithTheScalarOne) {
+  const double dt = 5e-6, skin = 0.3e-3;
+  const std::size_t n = 1023;
+  Rods rods = make_rods(n, skin);
+  kick_drift_scalar(rods.view(dt, skin), 0, n);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> g(-1.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {  // the step's new forces
+    rods.force[i] = 1e-3 * Vec3(g(rng), g(rng), g(rng));
+    rods.torque[i] = 1e-6 * Vec3(g(rng), g(rng), g(rng));
+  }
+  Rods four = rods, ref = rods;
+  second_half_kick(four.view(dt, skin), 0, n);
+  second_half_kick_scalar(ref.view(dt, skin), 0, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    expect_near(four.velocity[i], ref.velocity[i], 1e-14 * std::max(1.0, ref.velocity[i].norm()),
+                "velocity", i);
+    expect_near(four.omega[i], ref.omega[i], 1e-12 * std::max(1.0, ref.omega[i].norm()), "omega",
+                i);
+    // and the kick did something: the new force changed the velocity
+    EXPECT_GT((four.velocity[i] - rods.v_half[i]).norm(), 0.0);
+  }
+}
+
 TEST(KickDrift, NoRodBeyondTheSkinReportsNoMove) {
   const double dt = 5e-6, skin = 0.3e-3;
   const std::size_t n = 64;
