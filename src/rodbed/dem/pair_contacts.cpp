@@ -65,9 +65,11 @@ namespace {
 
 using namespace simd4;
 
-struct FourBodies {
+struct FourGeometry {
   V4 r, p;  // centres, unit axes
   D4 radius;
+};
+struct FourMotion {
   V4 v, w;  // velocities, angular velocities
   D4 inv_transverse, inv_axial;
 };
@@ -77,14 +79,20 @@ constexpr std::size_t kMotionStride = sizeof(BodyMotion) / sizeof(double);
 static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whole doubles");
 
 // The records of slots idx[0..3], loaded whole and transposed (no gathers: slow on the AMD cores
-// these runs use).
-[[gnu::always_inline]] inline FourBodies load_bodies(const TouchingPairs& in,
-                                                     const std::uint32_t* idx) {
-  FourBodies b;
+// these runs use). Geometry and motion separately, each where it is first needed, so fewer
+// registers are live at once.
+[[gnu::always_inline]] inline FourGeometry load_geometry(const TouchingPairs& in,
+                                                         const std::uint32_t* idx) {
+  FourGeometry b;
   D4 half_shaft;
   const auto* g = reinterpret_cast<const double*>(in.geom);
   load_transposed(g, kGeometryStride, idx, 0, b.r.x, b.r.y, b.r.z, b.p.x);
   load_transposed(g, kGeometryStride, idx, 4, b.p.y, b.p.z, half_shaft, b.radius);
+  return b;
+}
+[[gnu::always_inline]] inline FourMotion load_motion(const TouchingPairs& in,
+                                                     const std::uint32_t* idx) {
+  FourMotion b;
   const auto* m = reinterpret_cast<const double*>(in.motion);
   load_transposed(m, kMotionStride, idx, 0, b.v.x, b.v.y, b.v.z, b.w.x);
   load_transposed(m, kMotionStride, idx, 4, b.w.y, b.w.z, b.inv_transverse, b.inv_axial);
@@ -140,8 +148,8 @@ bool four_pairs(const TouchingPairs& in, const std::uint32_t* k, ForceSums& out)
     oi[l] = in.owner[k[l]];
     oj[l] = in.partner[k[l]];
   }
-  const FourBodies I = load_bodies(in, oi);
-  const FourBodies J = load_bodies(in, oj);
+  const FourGeometry I = load_geometry(in, oi);
+  const FourGeometry J = load_geometry(in, oj);
   const std::uint32_t k0 = in.first_pair;
   const D4 ti = lanes(in.t_i[k[0] - k0], in.t_i[k[1] - k0], in.t_i[k[2] - k0], in.t_i[k[3] - k0]);
   const D4 tj = lanes(in.t_j[k[0] - k0], in.t_j[k[1] - k0], in.t_j[k[2] - k0], in.t_j[k[3] - k0]);
@@ -153,8 +161,10 @@ bool four_pairs(const TouchingPairs& in, const std::uint32_t* k, ForceSums& out)
   const V4 n = (splat(1.0) / dist) * d;
   const V4 rc = I.r + ti * I.p + (I.radius - splat(0.5) * overlap) * n;
   const V4 lever_i = rc - I.r, lever_j = rc - J.r;
-  const V4 vij = J.v + cross(J.w, lever_j) - I.v - cross(I.w, lever_i);
-  const V4 wij = I.w - J.w;
+  const FourMotion MI = load_motion(in, oi);
+  const FourMotion MJ = load_motion(in, oj);
+  const V4 vij = MJ.v + cross(MJ.w, lever_j) - MI.v - cross(MI.w, lever_i);
+  const V4 wij = MI.w - MJ.w;
   const FourParams P = load_params(in, oi, oj);
   const D4 dt = splat(in.dt), dt2 = splat(0.5 * in.dt * in.dt), zero4 = zero(), one = splat(1.0);
 
@@ -203,8 +213,8 @@ bool four_pairs(const TouchingPairs& in, const std::uint32_t* k, ForceSums& out)
   const D4 li = sqrt(dot(lever_i, lever_i)), lj = sqrt(dot(lever_j, lever_j));
   const D4 base = P.mu_roll * fn_abs;
   const D4 dw = dt * base *
-                (li * inv_inertia_along(e, I.p, I.inv_transverse, I.inv_axial) +
-                 lj * inv_inertia_along(e, J.p, J.inv_transverse, J.inv_axial));
+                (li * inv_inertia_along(e, I.p, MI.inv_transverse, MI.inv_axial) +
+                 lj * inv_inertia_along(e, J.p, MJ.inv_transverse, MJ.inv_axial));
   const D4 scale = select(dw > w, w / dw, one);
   const V4 torque_i = cross(lever_i, force_i) + (-(scale * base * li)) * e;
   const V4 torque_j = (scale * base * lj) * e - cross(lever_j, force_i);
