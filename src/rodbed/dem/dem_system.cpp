@@ -84,6 +84,27 @@ void DemSystem::update_shape_constants() {
   }
 }
 
+void DemSystem::update_force_chunks() {
+  const auto nt = static_cast<std::size_t>(threads_);
+  if (force_chunks_.size() == nt + 1 && force_chunks_build_ == list_.builds()) return;
+  const std::size_t n = list_.begin.empty() ? 0 : list_.begin.size() - 1;
+  // Work up to slot s, in units of about 25 instructions (callgrind): a rod's own share (walls,
+  // clearing, summing) 1, a listed pair (classifying) 2, a touching pair (contact law) 9.
+  std::vector<std::size_t> work(n + 1, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    std::size_t w = 1;
+    for (std::uint32_t k = list_.begin[s]; k < list_.begin[s + 1]; ++k)
+      w += 2 + 9 * std::size_t{list_.touching[k]};
+    work[s + 1] = work[s] + w;
+  }
+  force_chunks_.assign(nt + 1, n);
+  force_chunks_[0] = 0;
+  for (std::size_t t = 1; t < nt; ++t)
+    force_chunks_[t] = static_cast<std::size_t>(
+        std::lower_bound(work.begin(), work.end(), work[n] * t / nt) - work.begin());
+  force_chunks_build_ = list_.builds();
+}
+
 // `near`: gaps below it may close within half a step, so their dashpot share is applied (see
 // near_contact_force); a pure filter, so any bound >= dt x the largest surface-point speed gives
 // the same forces.
@@ -92,12 +113,14 @@ void DemSystem::compute_forces(double dt, double near) {
   const std::size_t n = ps_.size();
   const bool clip = params_.clip_normal_force;
   const std::size_t ns = params_.n_shapes;
+  update_force_chunks();
 #pragma omp parallel num_threads(threads_)
   {
     const int t = omp_get_thread_num();
     auto& F = thread_force_[static_cast<std::size_t>(t)];
     auto& T = thread_torque_[static_cast<std::size_t>(t)];
-    const Chunk ch = thread_chunk(n, t, threads_);
+    const Chunk ch{force_chunks_[static_cast<std::size_t>(t)],
+                   force_chunks_[static_cast<std::size_t>(t) + 1]};
     // The thread writes only its own slots and its pairs' partners, all at or after its first
     // slot and, in cell order, not far after its last: only that range is cleared and summed.
     std::size_t written_end = ch.end;

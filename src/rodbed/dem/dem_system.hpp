@@ -93,6 +93,13 @@ class DemSystem {
   // Per-step scratch (fully rewritten every step; carries nothing between steps), indexed by the
   // neighbour list's slots (NeighbourList::slot), as are the thread force buffers.
   std::vector<ShapeConstants> shape_constants_;
+  // Per thread, the slots [bounds[t], bounds[t + 1]) of the contact loop, of about equal work
+  // (the dense bottom of a bed has more contacts per rod than its surface). Set at each
+  // neighbour-list build from its pairs and carried contacts, so the same state gives the same
+  // chunks (bit-identical runs and restarts).
+  std::vector<std::size_t> force_chunks_;
+  std::size_t force_chunks_build_ = 0;
+  void update_force_chunks();
   std::vector<BodyGeometry> geom_;
   std::vector<BodyMotion> motion_;
   // Rod i's copies for the pair loop (in its slot), and the running maxima of |v|^2 and (|w|
