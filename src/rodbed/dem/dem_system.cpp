@@ -145,19 +145,25 @@ void DemSystem::compute_forces(double dt, double near) {
     work.near.resize(np);
     work.separated.resize(np);
     work.kind.resize(np);
-    PairLists lists;
-    lists.first = k0;
-    lists.touching = work.touching.data();
-    lists.near = work.near.data();
-    if constexpr (UpdateHistory) {
-      // A spring is zero whenever its flag is, so only pairs that just separated need a reset.
-      lists.was_touching = list_.touching.data() + k0;
-      lists.separated = work.separated.data();
-    }
     classify_pairs(reinterpret_cast<const double*>(geom_.data()), list_.owner.data() + k0,
                    list_.partner.data() + k0, np, near, work.t_i.data(), work.t_j.data(),
-                   work.kind.data(), &lists);
-    const std::size_t n_touch = lists.n_touching, n_near = lists.n_near, n_sep = lists.n_separated;
+                   work.kind.data());
+    std::size_t n_touch = 0, n_near = 0, n_sep = 0;
+    for (std::uint32_t k = k0; k < k1; ++k) {
+      // Counts from bits, not comparisons, which the compiler may turn into branches.
+      const unsigned kind = work.kind[k - k0];
+      const unsigned touch = kind >> 1;  // kPairTouching = 2, kPairNear = 1
+      work.touching[n_touch] = k;
+      n_touch += touch;
+      work.near[n_near] = k;
+      n_near += kind & 1u;
+      if constexpr (UpdateHistory) {
+        // A spring is zero whenever its flag is, so only pairs that just separated need a reset.
+        work.separated[n_sep] = k;
+        n_sep += (touch ^ 1u) & list_.touching[k];
+        list_.touching[k] = static_cast<std::uint8_t>(touch);
+      }
+    }
     if constexpr (UpdateHistory)
       for (std::size_t m = 0; m < n_sep; ++m) list_.history[work.separated[m]].setZero();
     // The closest points of pair k from pass 1's parameters.

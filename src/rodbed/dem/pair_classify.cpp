@@ -19,26 +19,11 @@ inline std::uint8_t pair_kind(bool touch, bool close) {
   return static_cast<std::uint8_t>(2 * int{touch} + int{close && !touch});
 }
 
-// Pair k of kind `kind` onto the lists: every entry is written, the counts step by 0 or 1.
-inline void append(PairLists& lists, std::size_t k, std::uint8_t kind) {
-  const auto index = static_cast<std::uint32_t>(lists.first + k);
-  const unsigned touch = kind >> 1u;
-  lists.touching[lists.n_touching] = index;
-  lists.n_touching += touch;
-  lists.near[lists.n_near] = index;
-  lists.n_near += kind & 1u;
-  if (lists.was_touching != nullptr) {
-    lists.separated[lists.n_separated] = index;
-    lists.n_separated += (touch ^ 1u) & lists.was_touching[k];
-    lists.was_touching[k] = static_cast<std::uint8_t>(touch);
-  }
-}
-
 }  // namespace
 
 void classify_pairs_scalar(const double* geom, const std::uint32_t* owner,
                            const std::uint32_t* partner, std::size_t count, double near_gap,
-                           double* t_i, double* t_j, std::uint8_t* kind, PairLists* lists) {
+                           double* t_i, double* t_j, std::uint8_t* kind) {
   for (std::size_t k = 0; k < count; ++k) {
     const double* gi = geom + 8 * std::size_t{owner[k]};
     const double* gj = geom + 8 * std::size_t{partner[k]};
@@ -52,7 +37,6 @@ void classify_pairs_scalar(const double* geom, const std::uint32_t* owner,
     t_i[k] = ti;
     t_j[k] = tj;
     kind[k] = pair_kind(dist2 < rsum * rsum, (dist2 < reach * reach) & (dist2 > 0));
-    if (lists != nullptr) append(*lists, k, kind[k]);
   }
 }
 
@@ -100,13 +84,11 @@ inline __m256d clamp(__m256d x, __m256d h) {
 // (crossing and parallel shafts) computed and one selected per lane.
 void classify_pairs(const double* geom, const std::uint32_t* owner, const std::uint32_t* partner,
                     std::size_t count, double near_gap, double* t_i, double* t_j,
-                    std::uint8_t* kind, PairLists* lists) {
+                    std::uint8_t* kind) {
   const __m256d one = _mm256_set1_pd(1.0), half = _mm256_set1_pd(0.5);
   const __m256d zero = _mm256_setzero_pd();
   const __m256d threshold = _mm256_set1_pd(kParallelThreshold);
   const __m256d gap = _mm256_set1_pd(near_gap);
-  // A local copy: its counts stay in registers (stores through the byte flags could alias them).
-  PairLists sorted = lists != nullptr ? *lists : PairLists{};
   std::size_t k = 0;
   for (; k + 4 <= count; k += 4) {
     const FourRods I = load_four(geom, owner + k);
@@ -150,28 +132,17 @@ void classify_pairs(const double* geom, const std::uint32_t* owner, const std::u
     _mm256_storeu_pd(t_j + k, u);
     for (int l = 0; l < 4; ++l)
       kind[k + l] = pair_kind(((touch >> l) & 1) != 0, ((close >> l) & 1) != 0);
-    if (lists != nullptr)
-      for (std::size_t l = 0; l < 4; ++l) append(sorted, k + l, kind[k + l]);
   }
-  // The tail: the scalar pass on the remaining pairs, with the lists' indices and flags moved on.
-  PairLists tail = sorted;
-  tail.first = sorted.first + static_cast<std::uint32_t>(k);
-  if (tail.was_touching != nullptr) tail.was_touching += k;
   classify_pairs_scalar(geom, owner + k, partner + k, count - k, near_gap, t_i + k, t_j + k,
-                        kind + k, lists != nullptr ? &tail : nullptr);
-  if (lists != nullptr) {
-    lists->n_touching = tail.n_touching;
-    lists->n_near = tail.n_near;
-    lists->n_separated = tail.n_separated;
-  }
+                        kind + k);
 }
 
 #else
 
 void classify_pairs(const double* geom, const std::uint32_t* owner, const std::uint32_t* partner,
                     std::size_t count, double near_gap, double* t_i, double* t_j,
-                    std::uint8_t* kind, PairLists* lists) {
-  classify_pairs_scalar(geom, owner, partner, count, near_gap, t_i, t_j, kind, lists);
+                    std::uint8_t* kind) {
+  classify_pairs_scalar(geom, owner, partner, count, near_gap, t_i, t_j, kind);
 }
 
 #endif

@@ -12,34 +12,18 @@ namespace rodbed {
 
 enum PairKind : std::uint8_t { kPairApart = 0, kPairNear = 1, kPairTouching = 2 };
 
-// The pairs sorted by kind as they are classified, by branch-free appends (whether a pair
-// touches is a coin toss for the branch predictor). Indices are first + k.
-struct PairLists {
-  std::uint32_t first = 0;
-  std::uint32_t* touching = nullptr;  // room for count entries each
-  std::uint32_t* near = nullptr;
-  std::size_t n_touching = 0, n_near = 0;
-  // Optional (null: left alone): per pair whether it touched at the last step, updated to now,
-  // and the pairs that touched then and do not now (their springs are reset).
-  std::uint8_t* was_touching = nullptr;  // [k]
-  std::uint32_t* separated = nullptr;
-  std::size_t n_separated = 0;
-};
-
 // `geom`: per rod 8 doubles x y z px py pz h R (centre, unit axis, half shaft, radius), indexed
 // by the entries of owner/partner. Pair k gets t_i[k], t_j[k] (closest-point parameters along
 // the shafts, lengths) and kind[k]: touching when the shaft distance is below R_i + R_j, near
 // when it is below R_i + R_j + near_gap and not zero.
-// With `lists`, the pairs are also appended to its lists.
 void classify_pairs(const double* geom, const std::uint32_t* owner, const std::uint32_t* partner,
                     std::size_t count, double near_gap, double* t_i, double* t_j,
-                    std::uint8_t* kind, PairLists* lists = nullptr);
+                    std::uint8_t* kind);
 
 // The same with the scalar closest_shaft_parameters() for every pair (the reference of the
 // tests, and the path of builds without AVX2).
 void classify_pairs_scalar(const double* geom, const std::uint32_t* owner,
                            const std::uint32_t* partner, std::size_t count, double near_gap,
-                           double* t_i, double* t_j, std::uint8_t* kind,
-                           PairLists* lists = nullptr);
+                           double* t_i, double* t_j, std::uint8_t* kind);
 
 }  // namespace rodbed

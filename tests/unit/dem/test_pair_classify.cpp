@@ -82,58 +82,5 @@ TEST(PairClassify, FourAtOnceAgreesWithTheScalarClosestPoints) {
   EXPECT_GT(counts[kPairApart], 1000u);
 }
 
-// The lists filled while classifying: the pairs of each kind in order, and the pairs whose
-// touching flag goes from 1 to 0, for the four-at-once and the scalar pass.
-TEST(PairClassify, ListsHoldThePairsOfEachKindAndThoseThatSeparated) {
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> box(0.0, 6e-3), g(-1.0, 1.0);
-  Rods rods;
-  for (int i = 0; i < 120; ++i)
-    rods.add(Vec3(box(rng), box(rng), box(rng)), Vec3(g(rng), g(rng), g(rng)), 2.25e-3, 0.75e-3);
-  const auto n = static_cast<std::uint32_t>(rods.geom.size() / 8);
-  std::vector<std::uint32_t> owner, partner;
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t j = i + 1; j < n; ++j) {
-      owner.push_back(i);
-      partner.push_back(j);
-    }
-  const std::size_t m = owner.size() - 2;  // not a multiple of four
-  const std::uint32_t first = 1000;        // the chunk's first pair
-  for (const bool four : {true, false}) {
-    std::vector<double> ti(m), tj(m);
-    std::vector<std::uint8_t> kind(m), flags(m);
-    for (std::size_t k = 0; k < m; ++k) flags[k] = static_cast<std::uint8_t>(k % 3 == 0);
-    const std::vector<std::uint8_t> flags_before = flags;
-    std::vector<std::uint32_t> touching(m), near(m), separated(m);
-    PairLists lists;
-    lists.first = first;
-    lists.touching = touching.data();
-    lists.near = near.data();
-    lists.was_touching = flags.data();
-    lists.separated = separated.data();
-    (four ? classify_pairs : classify_pairs_scalar)(rods.geom.data(), owner.data(), partner.data(),
-                                                    m, 0.2e-3, ti.data(), tj.data(), kind.data(),
-                                                    &lists);
-    std::vector<std::uint32_t> want_touching, want_near, want_separated;
-    for (std::size_t k = 0; k < m; ++k) {
-      const auto index = static_cast<std::uint32_t>(first + k);
-      if (kind[k] == kPairTouching) want_touching.push_back(index);
-      if (kind[k] == kPairNear) want_near.push_back(index);
-      if (flags_before[k] != 0 && kind[k] != kPairTouching) want_separated.push_back(index);
-      EXPECT_EQ(flags[k], kind[k] == kPairTouching ? 1 : 0) << "pair " << k;
-    }
-    ASSERT_EQ(lists.n_touching, want_touching.size());
-    ASSERT_EQ(lists.n_near, want_near.size());
-    ASSERT_EQ(lists.n_separated, want_separated.size());
-    EXPECT_GT(want_touching.size(), 100u);
-    EXPECT_GT(want_near.size(), 10u);
-    EXPECT_GT(want_separated.size(), 100u);
-    for (std::size_t q = 0; q < want_touching.size(); ++q) EXPECT_EQ(touching[q], want_touching[q]);
-    for (std::size_t q = 0; q < want_near.size(); ++q) EXPECT_EQ(near[q], want_near[q]);
-    for (std::size_t q = 0; q < want_separated.size(); ++q)
-      EXPECT_EQ(separated[q], want_separated[q]);
-  }
-}
-
 }  // namespace
 }  // namespace rodbed
