@@ -80,9 +80,10 @@ Rods make_rods(std::size_t n, double skin) {
     rods.torque.push_back(at_rest ? Vec3(Vec3::Zero()) : Vec3(log_uniform(1e-9, 1e-3) * unit()));
     // Caps at the build: most within the skin, some beyond it.
     const double moved = i % 13 == 0 ? 0.6 * skin : 0.1 * skin;
-    rods.cap_minus.push_back(rods.position.back() - k.half_shaft * rods.axis.back() +
-                             moved * unit());
-    rods.cap_plus.push_back(rods.position.back() + k.half_shaft * rods.axis.back());
+    const Vec3 minus = rods.position.back() - k.half_shaft * rods.axis.back() + moved * unit();
+    const Vec3 plus = rods.position.back() + k.half_shaft * rods.axis.back();
+    rods.cap_minus.push_back(minus);
+    rods.cap_plus.push_back(plus);
   }
   rods.v_half.assign(n, Vec3::Zero());
   rods.l_half.assign(n, Vec3::Zero());
