@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -103,6 +105,28 @@ TEST(RunDriver, ContinuedRunIsBitIdenticalToUninterruptedRun) {
   // The continued run reads its earlier samples back from the CSV, written with 9 digits.
   const double dpa = sa["pressure_drop_mean_pa"].get<double>();
   EXPECT_NEAR(sb["pressure_drop_mean_pa"].get<double>(), dpa, 1e-8 * std::abs(dpa));
+}
+
+// A continued run rewrites its time series: one with other columns is refused, not overwritten.
+TEST(RunDriver, ContinuingIntoAForeignTimeSeriesIsAnError) {
+  Case c = column_case();
+  const fs::path root = fresh_dir("foreign_series");
+  const std::string packed = lattice_state(c, root);
+  Case first = c;
+  first.time.end = 0.005;
+  run_simulation(first, {(root / "part").string(), packed, true});
+  const std::string series = (root / "part" / "timeseries.csv").string();
+  std::ofstream(series) << "time_s,something_else\n0,1\n";
+  try {
+    run_simulation(c, {(root / "part").string(), (root / "part" / "checkpoint.h5").string(), true});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("timeseries.csv"), std::string::npos) << e.what();
+  }
+  std::ifstream in(series);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "time_s,something_else") << "the file must be left as it was";
 }
 
 TEST(RunDriver, FailedGuardStopsWithLastGoodState) {

@@ -25,13 +25,13 @@ struct GasFields {
 
   explicit GasFields(const Grid& g = Grid());
   [[nodiscard]] std::size_t u_index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i + (grid.n[0] + 1) * (j + grid.n[1] * k));
+    return linear_index(i, j, k, grid.n[0] + 1, grid.n[1]);
   }
   [[nodiscard]] std::size_t v_index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i + grid.n[0] * (j + (grid.n[1] + 1) * k));
+    return linear_index(i, j, k, grid.n[0], grid.n[1] + 1);
   }
   [[nodiscard]] std::size_t w_index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i + grid.n[0] * (j + grid.n[1] * k));
+    return linear_index(i, j, k, grid.n[0], grid.n[1]);
   }
   // Interstitial gas velocity at the centre of cell (i, j, k), averaged from its faces.
   [[nodiscard]] Vec3 cell_velocity(int i, int j, int k) const;

@@ -9,6 +9,12 @@
 
 namespace rodbed {
 
+// i + ni (j + nj k), computed in std::size_t so that large grids do not overflow int.
+[[nodiscard]] inline std::size_t linear_index(int i, int j, int k, int ni, int nj) {
+  const auto z = [](int x) { return static_cast<std::size_t>(x); };
+  return z(i) + z(ni) * (z(j) + z(nj) * z(k));
+}
+
 struct Grid {
   std::array<int, 3> n{1, 1, 1};
   Vec3 length = Vec3::Ones();
@@ -27,7 +33,7 @@ struct Grid {
            static_cast<std::size_t>(n[2]);
   }
   [[nodiscard]] std::size_t index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i + n[0] * (j + n[1] * k));
+    return linear_index(i, j, k, n[0], n[1]);
   }
   // Cell that contains point x (clamped to the grid, so points on the boundary belong to it).
   [[nodiscard]] std::array<int, 3> locate(const Vec3& x) const;

@@ -3,6 +3,7 @@
 // doubles: the four-at-a-time kernels load them whole and transpose them in registers.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "rodbed/core/types.hpp"
@@ -24,6 +25,17 @@ struct ShapeConstants {  // per shape: reciprocals once, no divisions per rod
   double inv_mass, inertia_transverse, inertia_axial, inv_transverse, inv_axial;
   double half_shaft, radius, reach;  // reach: half shaft + radius
 };
+
+// Rod copies for the pair loop from its state and shape; raises the running maxima of |v|^2
+// and (|w| reach)^2 that bound how far a surface point moves in a step.
+inline void store_body_records(const ShapeConstants& k, std::int32_t shape, const Vec3& r,
+                               const Vec3& p, const Vec3& v, const Vec3& w, BodyGeometry& geom,
+                               BodyMotion& motion, double& v2, double& w2) {
+  geom = {r, p, k.half_shaft, k.radius};
+  motion = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, shape};
+  v2 = std::max(v2, v.squaredNorm());
+  w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
+}
 
 static_assert(sizeof(BodyGeometry) == 8 * sizeof(double), "x y z px py pz h R");
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 without padding");

@@ -166,33 +166,6 @@ void DemSystem::compute_forces(double dt, double near) {
     }
     if constexpr (UpdateHistory)
       for (std::size_t m = 0; m < n_sep; ++m) list_.history[work.separated[m]].setZero();
-    // The closest points of pair k from pass 1's parameters.
-    struct ClosestPoints {
-      std::uint32_t i, j;  // slots
-      const BodyGeometry* gi;
-      const BodyGeometry* gj;
-      const BodyMotion* mi;
-      const BodyMotion* mj;
-      double ti;  // along shaft i
-      Vec3 d;     // s_j - s_i
-      double dist, rsum;
-    };
-    const auto closest = [&](std::uint32_t k) {
-      ClosestPoints c;
-      c.i = list_.owner[k];
-      c.j = list_.partner[k];
-      c.gi = &geom_[c.i];
-      c.gj = &geom_[c.j];
-      c.mi = &motion_[c.i];
-      c.mj = &motion_[c.j];
-      const BodyGeometry& gi = *c.gi;
-      const BodyGeometry& gj = *c.gj;
-      c.ti = work.t_i[k - k0];
-      c.d = gj.position - gi.position + work.t_j[k - k0] * gj.axis - c.ti * gi.axis;
-      c.dist = std::sqrt(c.d.squaredNorm());
-      c.rsum = gi.radius + gj.radius;
-      return c;
-    };
     // Pass 2: touching pairs, the full contact law (pair_contacts.hpp, four at a time).
     TouchingPairs touching;
     touching.geom = geom_.data();
@@ -216,14 +189,16 @@ void DemSystem::compute_forces(double dt, double near) {
     st.contacts_particle += n_touch;
     // Pass 3: gaps that may close within half a step (see near_contact_force).
     for (std::size_t m = 0; m < n_near; ++m) {
-      const ClosestPoints c = closest(work.near[m]);
-      const std::uint32_t i = c.i, j = c.j;
-      const BodyGeometry &gi = *c.gi, &gj = *c.gj;
-      const BodyMotion &mi = *c.mi, &mj = *c.mj;
+      const std::uint32_t k = work.near[m];
+      const std::uint32_t i = list_.owner[k], j = list_.partner[k];  // slots
+      const BodyGeometry &gi = geom_[i], &gj = geom_[j];
+      const BodyMotion &mi = motion_[i], &mj = motion_[j];
       const Vec3& ri = gi.position;
-      const double rsum = c.rsum, dist = c.dist;
-      const Vec3 nrm = c.d * (1.0 / dist);
-      const Vec3 rc = ri + c.ti * gi.axis + gi.radius * nrm;
+      const double ti = work.t_i[k - k0];
+      const Vec3 d = gj.position - ri + work.t_j[k - k0] * gj.axis - ti * gi.axis;  // s_j - s_i
+      const double dist = std::sqrt(d.squaredNorm()), rsum = gi.radius + gj.radius;
+      const Vec3 nrm = d * (1.0 / dist);
+      const Vec3 rc = ri + ti * gi.axis + gi.radius * nrm;
       const Vec3 vij =
           mj.velocity + mj.omega.cross(rc - gj.position) - mi.velocity - mi.omega.cross(rc - ri);
       const Vec3 f =

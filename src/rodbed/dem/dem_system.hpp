@@ -107,12 +107,9 @@ class DemSystem {
   void store_scratch(std::size_t i, const Vec3& r, const Vec3& p, const Vec3& v, const Vec3& w,
                      double& v2, double& w2) {
     const std::int32_t sh = ps_.shape[i];
-    const ShapeConstants& k = shape_constants_[static_cast<std::size_t>(sh)];
     const std::size_t s = list_.slot[i];
-    geom_[s] = {r, p, k.half_shaft, k.radius};
-    motion_[s] = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, sh};
-    v2 = std::max(v2, v.squaredNorm());
-    w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
+    store_body_records(shape_constants_[static_cast<std::size_t>(sh)], sh, r, p, v, w, geom_[s],
+                       motion_[s], v2, w2);
   }
   std::vector<Vec3> v_half_, l_half_;  // half-step velocity, world-frame angular momentum
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;

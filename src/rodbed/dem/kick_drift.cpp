@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rodbed/dem/neighbour_list.hpp"
 #include "rodbed/dem/rigid_body.hpp"
 #include "rodbed/dem/simd4.hpp"
 
@@ -33,13 +34,9 @@ void kick_drift_one(const KickDrift& in, std::size_t i, KickDriftResult& res) {
   in.v_half[i] = vh;
   in.l_half[i] = lh;
   const std::size_t s = in.slot[i];
-  in.geom[s] = {r, p, k.half_shaft, k.radius};
-  in.motion[s] = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, in.shape[i]};
-  res.v2 = std::max(res.v2, v.squaredNorm());
-  res.w2 = std::max(res.w2, w.squaredNorm() * k.reach * k.reach);
-  const Vec3 e = k.half_shaft * p;
-  res.moved = res.moved || (r - e - in.cap_minus[i]).squaredNorm() > in.skin_limit2 ||
-              (r + e - in.cap_plus[i]).squaredNorm() > in.skin_limit2;
+  store_body_records(k, in.shape[i], r, p, v, w, in.geom[s], in.motion[s], res.v2, res.w2);
+  res.moved = res.moved || caps_moved_beyond(r, k.half_shaft * p, in.cap_minus[i], in.cap_plus[i],
+                                             in.skin_limit2);
 }
 
 }  // namespace

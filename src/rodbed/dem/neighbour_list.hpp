@@ -13,6 +13,12 @@
 
 namespace rodbed {
 
+// True when a cap centre (r -+ e) is farther than sqrt(limit2) from where it was at the build.
+[[nodiscard]] inline bool caps_moved_beyond(const Vec3& r, const Vec3& e, const Vec3& cap_minus,
+                                            const Vec3& cap_plus, double limit2) {
+  return (r - e - cap_minus).squaredNorm() > limit2 || (r + e - cap_plus).squaredNorm() > limit2;
+}
+
 class NeighbourList {
  public:
   // Rebuilds the lists for the rods in `ps`: pairs whose shaft distance is below R_i + R_j +
@@ -26,9 +32,7 @@ class NeighbourList {
   // skin/2 since the build (then a contact could be missed: a shaft point moves no more than its
   // caps, so a gap changes by at most skin). The DEM step asks it while it moves the rods.
   [[nodiscard]] bool moved_beyond_skin(std::size_t i, const Vec3& r, const Vec3& e) const {
-    const double limit2 = skin_limit2();
-    return (r - e - cap_minus_[i]).squaredNorm() > limit2 ||
-           (r + e - cap_plus_[i]).squaredNorm() > limit2;
+    return caps_moved_beyond(r, e, cap_minus_[i], cap_plus_[i], skin_limit2());
   }
   // The cap centres at the build, by rod index, and the squared displacement moved_beyond_skin()
   // allows (for the four-rods-at-a-time step, kick_drift.hpp).

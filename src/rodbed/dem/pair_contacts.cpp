@@ -83,20 +83,15 @@ static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whol
 // registers are live at once.
 [[gnu::always_inline]] inline FourGeometry load_geometry(const TouchingPairs& in,
                                                          const std::uint32_t* idx) {
-  FourGeometry b;
-  D4 half_shaft;
-  const auto* g = reinterpret_cast<const double*>(in.geom);
-  load_transposed(g, kGeometryStride, idx, 0, b.r.x, b.r.y, b.r.z, b.p.x);
-  load_transposed(g, kGeometryStride, idx, 4, b.p.y, b.p.z, half_shaft, b.radius);
-  return b;
+  D4 f[8];  // x y z px py pz h R
+  load_transposed8(reinterpret_cast<const double*>(in.geom), kGeometryStride, idx, f);
+  return {{f[0], f[1], f[2]}, {f[3], f[4], f[5]}, f[7]};
 }
 [[gnu::always_inline]] inline FourMotion load_motion(const TouchingPairs& in,
                                                      const std::uint32_t* idx) {
-  FourMotion b;
-  const auto* m = reinterpret_cast<const double*>(in.motion);
-  load_transposed(m, kMotionStride, idx, 0, b.v.x, b.v.y, b.v.z, b.w.x);
-  load_transposed(m, kMotionStride, idx, 4, b.w.y, b.w.z, b.inv_transverse, b.inv_axial);
-  return b;
+  D4 f[8];  // vx vy vz wx wy wz 1/I_t 1/I_a
+  load_transposed8(reinterpret_cast<const double*>(in.motion), kMotionStride, idx, f);
+  return {{f[0], f[1], f[2]}, {f[3], f[4], f[5]}, f[6], f[7]};
 }
 
 // The parameters of the four pairs, one field per register (broadcast when they share a pair

@@ -50,6 +50,12 @@ inline D4 operator-(D4 a) {
 inline D4 fma(D4 a, D4 b, D4 c) {
   return {_mm256_fmadd_pd(a.v, b.v, c.v)};
 }  // a b + c
+inline D4 fms(D4 a, D4 b, D4 c) {
+  return {_mm256_fmsub_pd(a.v, b.v, c.v)};
+}  // a b - c
+inline D4 fnma(D4 a, D4 b, D4 c) {
+  return {_mm256_fnmadd_pd(a.v, b.v, c.v)};
+}  // c - a b
 inline D4 sqrt(D4 a) {
   return {_mm256_sqrt_pd(a.v)};
 }
@@ -129,15 +135,21 @@ inline void transpose(D4& a, D4& b, D4& c, D4& d) {
   d.v = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-// Doubles [offset, offset + 4) of the records at base + stride * idx[l], l = 0..3, as four
-// registers holding field offset + f of all four records in register f.
-inline void load_transposed(const double* base, std::size_t stride, const std::uint32_t* idx,
-                            std::size_t offset, D4& f0, D4& f1, D4& f2, D4& f3) {
-  f0.v = _mm256_loadu_pd(base + stride * idx[0] + offset);
-  f1.v = _mm256_loadu_pd(base + stride * idx[1] + offset);
-  f2.v = _mm256_loadu_pd(base + stride * idx[2] + offset);
-  f3.v = _mm256_loadu_pd(base + stride * idx[3] + offset);
-  transpose(f0, f1, f2, f3);
+// Doubles [0, 8) of the records at base + stride * idx[l], l = 0..3, as eight registers holding
+// field f of all four records in f[f]. The record addresses are formed once: stores of vector
+// registers may alias anything (may_alias), so idx would be read again after each one.
+inline void load_transposed8(const double* base, std::size_t stride, const std::uint32_t* idx,
+                             D4 (&f)[8]) {
+  const double* r0 = base + stride * idx[0];
+  const double* r1 = base + stride * idx[1];
+  const double* r2 = base + stride * idx[2];
+  const double* r3 = base + stride * idx[3];
+  f[0].v = _mm256_loadu_pd(r0), f[1].v = _mm256_loadu_pd(r1);
+  f[2].v = _mm256_loadu_pd(r2), f[3].v = _mm256_loadu_pd(r3);
+  f[4].v = _mm256_loadu_pd(r0 + 4), f[5].v = _mm256_loadu_pd(r1 + 4);
+  f[6].v = _mm256_loadu_pd(r2 + 4), f[7].v = _mm256_loadu_pd(r3 + 4);
+  transpose(f[0], f[1], f[2], f[3]);
+  transpose(f[4], f[5], f[6], f[7]);
 }
 
 // Four consecutive 3-vectors (12 doubles from p: x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3) as

@@ -3,13 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include <fmt/format.h>
 
+#include "rodbed/analysis/csv_table.hpp"
 #include "rodbed/analysis/rod_view.hpp"
 #include "rodbed/analysis/solids_profile.hpp"
 #include "rodbed/analysis/window_stats.hpp"
@@ -64,19 +63,20 @@ struct GoodState {
 };
 
 // Rows of an existing time series up to time t (a continued run rewrites what came after).
+// A series with other columns (another rodbed version) is an error: it would be overwritten.
 std::vector<std::vector<double>> read_rows_until(const std::string& path, double t,
-                                                 std::size_t columns) {
+                                                 const std::vector<std::string>& columns) {
   std::vector<std::vector<double>> rows;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ','))
-      row.push_back(cell.empty() ? std::nan("") : std::strtod(cell.c_str(), nullptr));
-    if (row.size() != columns || row[0] > t + 1e-12) break;
+  if (!fs::exists(path)) return rows;
+  const analysis::CsvTable table = analysis::read_csv(path);
+  if (table.names != columns)
+    throw InputError(
+        fmt::format("{}: its columns are not the {} this version writes; continue "
+                    "into a new --out folder",
+                    path, columns.size()));
+  for (std::size_t r = 0; r < table.rows() && table.columns[0][r] <= t + 1e-12; ++r) {
+    std::vector<double> row(columns.size());
+    for (std::size_t c = 0; c < columns.size(); ++c) row[c] = table.columns[c][r];
     rows.push_back(std::move(row));
   }
   return rows;
@@ -145,7 +145,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
 
   const std::string ts_path = (out / "timeseries.csv").string();
   std::vector<std::vector<double>> history;
-  if (continuing) history = read_rows_until(ts_path, dem.time(), kColumns.size());
+  if (continuing) history = read_rows_until(ts_path, dem.time(), kColumns);
   TimeSeriesWriter series(ts_path, kColumns, TimeSeriesWriter::Mode::truncate);
   for (const auto& row : history) series.write_row(row);
   std::unique_ptr<SnapshotWriter> snapshots;
