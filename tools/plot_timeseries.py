@@ -35,6 +35,16 @@ def main():
         ax1.set_title(f"U0 = {s['velocity_m_s'][0]:.2f} m/s, regime: {s['regime'][0]}")
         ax1.legend(fontsize=8, loc="best")
         ax2.legend(fontsize=8, loc="best")
+    frames_path = os.path.join(a.analysis, "bed_height_frames.csv")
+    if os.path.exists(frames_path):  # the snapshots' heights: the paper's rule and 95 % of solids
+        h = read_table(frames_path)
+        ax2.plot(h["time_s"], 1e3 * h["bed_height_max_gradient_m"], "o", ms=3, color="tab:orange",
+                 label="snapshots, steepest fall of solids fraction")
+        q = [c for c in h if c.endswith("pct_solids_m")]
+        if q:
+            ax2.plot(h["time_s"], 1e3 * h[q[0]], "s", ms=3, color="tab:green",
+                     label=f"snapshots, {q[0].split('_')[2].replace('pct', ' %')} of solids below")
+        ax2.legend(fontsize=8, loc="best")
     if np.all(np.isnan(ts["bed_height_m"])):
         ax2.text(0.5, 0.5, "no bed height recorded", transform=ax2.transAxes, ha="center")
     save(fig, a.out)

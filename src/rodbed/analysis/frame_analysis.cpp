@@ -8,6 +8,8 @@
 #include "rodbed/analysis/csv_table.hpp"
 #include "rodbed/analysis/solids_profile.hpp"
 
+#include <fmt/format.h>
+
 namespace rodbed::analysis {
 
 namespace {
@@ -96,6 +98,8 @@ void FrameAnalysis::add(const RodFrame& frame) {
   for (std::size_t k = 0; k < profile_sum_.size(); ++k)
     profile_sum_[k] += profile.solids_fraction[k];
   profile_bin_ = profile.bin;
+  heights_.push_back(
+      {frame.time, bed_height(profile), solids_height(profile, settings_.solids_height_fraction)});
   ++frames_;
 }
 
@@ -164,6 +168,14 @@ void FrameAnalysis::write(const std::string& dir) const {
              static_cast<double>(s.rods), s.cn3d, s.cn2d, s.vz});
     }
     f.close();
+  }
+  {
+    CsvWriter w(
+        dir + "/bed_height_frames.csv",
+        {"time_s", "bed_height_max_gradient_m",
+         fmt::format("bed_height_{:g}pct_solids_m", 100 * settings_.solids_height_fraction)});
+    for (const FrameHeights& h : heights_) w.row({h.time, h.max_gradient, h.solids});
+    w.close();
   }
   {
     CsvWriter w(dir + "/solids_profile.csv", {"z_m", "solids_fraction"});

@@ -7,6 +7,8 @@
 //   coordination_sections.csv  CN (3D and 2D) and v_z per section of half the bed width
 //   coordination_frames.csv    the same per frame (the points of Figs 23-24)
 //   solids_profile.csv         the time-averaged phi_s(z)
+//   bed_height_frames.csv      per frame: the paper's bed height (steepest fall of phi_s) and
+//                              the height below which solids_height_fraction of the solids lie
 #pragma once
 
 #include <string>
@@ -27,6 +29,7 @@ struct FrameAnalysisSettings {
   int orientation_bins = 36;  // 5 degrees
   double coalignment_range_rod_lengths = 2.0;
   int coalignment_bins = 24;
+  double solids_height_fraction = 0.95;
 };
 
 class FrameAnalysis {
@@ -51,6 +54,10 @@ class FrameAnalysis {
   CoalignmentAccumulator align_all_, align_side_, align_centre_;
   std::vector<SectionSample> sections_;
   std::vector<double> profile_sum_;
+  struct FrameHeights {
+    double time, max_gradient, solids;
+  };
+  std::vector<FrameHeights> heights_;
   double profile_bin_ = 0;
   std::size_t frames_ = 0;
 };

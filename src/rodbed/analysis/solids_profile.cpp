@@ -6,6 +6,8 @@
 #include "rodbed/core/constants.hpp"
 #include "rodbed/core/error.hpp"
 
+#include <fmt/format.h>
+
 namespace rodbed::analysis {
 
 namespace {
@@ -167,6 +169,23 @@ double bed_height(const BedProfile& profile, const BedHeightOptions& options) {
     }
   }
   return z;
+}
+
+double solids_height(const BedProfile& profile, double fraction) {
+  if (!(fraction > 0 && fraction <= 1))
+    throw InputError(fmt::format("solids_height: fraction {} is outside (0, 1]", fraction));
+  double total = 0;
+  for (double phi : profile.solids_fraction) total += phi;
+  if (!(total > 0)) return 0;
+  const double target = fraction * total;
+  double below = 0;
+  for (std::size_t k = 0; k < profile.solids_fraction.size(); ++k) {
+    const double phi = profile.solids_fraction[k];
+    if (phi > 0 && below + phi >= target)
+      return (static_cast<double>(k) + (target - below) / phi) * profile.bin;
+    below += phi;
+  }
+  return static_cast<double>(profile.solids_fraction.size()) * profile.bin;
 }
 
 double mean_solids_fraction_below(const BedProfile& profile, double height) {

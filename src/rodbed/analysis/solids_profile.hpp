@@ -36,6 +36,11 @@ struct BedHeightOptions {
 // through the three largest gradients. 0 for an empty profile.
 double bed_height(const BedProfile& profile, const BedHeightOptions& options = {});
 
+// The height below which `fraction` (0 < fraction <= 1) of the profile's solids lie, linear
+// within a bin. Unlike bed_height() it moves smoothly with a rising slug instead of jumping
+// between the slug's top and the layer left on the distributor. 0 for an empty profile.
+double solids_height(const BedProfile& profile, double fraction);
+
 // Mean of phi_s over [0, height]: the bed's mean solids fraction.
 double mean_solids_fraction_below(const BedProfile& profile, double height);
 

@@ -100,6 +100,17 @@ TEST(RunAnalysis, TablesOfAWindowOfFrames) {
   EXPECT_TRUE(fs::exists(tmp.path / "snapshot_rods.csv"));
   EXPECT_TRUE(fs::exists(tmp.path / "coalignment.csv"));
   EXPECT_TRUE(fs::exists(tmp.path / "solids_profile.csv"));
+
+  // Per frame: the surface of the 40 layers (59.4 mm) by the steepest fall, and 95 % of the
+  // solids below 0.95 of it (the layers are evenly spaced).
+  const CsvTable h = read_csv((tmp.path / "bed_height_frames.csv").string());
+  ASSERT_EQ(h.rows(), 3u);
+  EXPECT_NEAR(h.column("time_s")[0], 0.1, 1e-12);
+  const double top = 40 * 1.485e-3;
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(h.column("bed_height_max_gradient_m")[k], top, c.output.profile_bin) << k;
+    EXPECT_NEAR(h.column("bed_height_95pct_solids_m")[k], 0.95 * top, c.output.profile_bin) << k;
+  }
 }
 
 TEST(RunAnalysis, NoFramesInTheWindowUsesAllWithANote) {

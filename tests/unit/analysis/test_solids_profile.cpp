@@ -2,6 +2,7 @@
 
 #include "rod_lattice.hpp"
 #include "rodbed/analysis/solids_profile.hpp"
+#include "rodbed/core/error.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
 namespace rodbed::analysis {
@@ -51,6 +52,31 @@ TEST(SolidsProfile, UniformSlabGivesItsHeightAndSolidsFraction) {
   EXPECT_NEAR(mean_solids_fraction_below(p, height), phi, 1e-12);
   const double solids = static_cast<double>(slab.size()) * rod_volume();
   EXPECT_NEAR(profile_volume(p, kDomain), solids, 1e-12 * solids);
+}
+
+TEST(SolidsProfile, SolidsHeightOfAUniformSlabIsItsFractionOfTheHeight) {
+  const int layers = 40;
+  const BedProfile p = solids_fraction_profile(view_of(flat_slab(layers)), kDomain, kD);
+  // phi is constant below the top, so the volume below z grows linearly: z_f = f h.
+  EXPECT_NEAR(solids_height(p, 0.95), 0.95 * layers * kD, 1e-12);
+  EXPECT_NEAR(solids_height(p, 0.5), 0.5 * layers * kD, 1e-12);
+  EXPECT_NEAR(solids_height(p, 1.0), layers * kD, 1e-12);
+  EXPECT_THROW((void)solids_height(p, 0.0), InputError);
+  EXPECT_THROW((void)solids_height(p, 1.5), InputError);
+  EXPECT_EQ(solids_height(BedProfile{}, 0.95), 0.0);
+}
+
+TEST(SolidsProfile, SolidsHeightOfALiftedSlugLiesInsideTheSlug) {
+  // 10 layers on the distributor and a slug of 20 layers lifted to [60, 80] d_p: 95 % of the
+  // solids (28.5 layers) lie below 60 + 18.5 = 78.5 d_p.
+  RodFrame f = flat_slab(10);
+  const RodFrame slug = flat_slab(20);
+  for (std::size_t i = 0; i < slug.size(); ++i) {
+    const Vec3 c = slug.position[i] + Vec3(0, 0, 60 * kD);
+    test::add_rod(f, c, slug.axis[i], kD, kL);
+  }
+  const BedProfile p = solids_fraction_profile(view_of(f), kDomain, kD);
+  EXPECT_NEAR(solids_height(p, 0.95), 78.5 * kD, 1e-12);
 }
 
 TEST(SolidsProfile, BedHeightIgnoresTheDenseFloorLayer) {
