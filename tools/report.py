@@ -65,6 +65,16 @@ def bed_top(run):
     return h if np.isfinite(h) and h > 0 else np.inf
 
 
+def solids_height(run):
+    """Mean and std over the snapshots of the height below which 95 % of the solids lie
+    (bed_height_frames.csv), or None for an analysis without it."""
+    t = table_or_none(run, "bed_height_frames.csv")
+    q = [c for c in t if c.endswith("pct_solids_m")] if t is not None else []
+    if not q or len(t[q[0]]) == 0:
+        return None
+    return float(np.mean(t[q[0]])), float(np.std(t[q[0]]))
+
+
 def thirds(table, column, run):
     """Mean of a mass_flux.csv column in the central third and the two outer columns of cells,
     over the bed region (below the mean bed height)."""
@@ -254,13 +264,18 @@ def main():
                        check=True, stdout=subprocess.DEVNULL)
         md += ["## Velocity sweep", "", f"![sweep]({os.path.relpath(png, REPORT_DIR)})", ""]
         t = read_table(sweep_csv)
-        md += ["| U0 (m/s) | dP mean (Pa) | dP std (Pa) | h mean (mm) | h std (mm) | regime |",
-               "|---|---|---|---|---|---|"]
+        heights = {round(u, 6): solids_height(run) for u, run in runs}
+        md += ["| U0 (m/s) | dP mean (Pa) | dP std (Pa) | h mean (mm) | h std (mm) | "
+               "h, 95 % of solids below (mm) | regime |",
+               "|---|---|---|---|---|---|---|"]
         for i in np.argsort(t["velocity_m_s"]):
+            h95 = heights.get(round(float(t["velocity_m_s"][i]), 6))
+            h95_text = f"{1e3 * h95[0]:.1f} +- {1e3 * h95[1]:.1f}" if h95 else "-"
             md.append(f"| {t['velocity_m_s'][i]:.2f} | {t['pressure_drop_mean_pa'][i]:.1f} | "
                       f"{t['pressure_drop_std_pa'][i]:.1f} | {1e3 * t['bed_height_mean_m'][i]:.1f} | "
-                      f"{1e3 * t['bed_height_std_m'][i]:.1f} | {t['regime'][i]} |")
-        md.append("")
+                      f"{1e3 * t['bed_height_std_m'][i]:.1f} | {h95_text} | {t['regime'][i]} |")
+        md += ["", "h: the paper's bed height (steepest fall of the solids fraction) from the time "
+               "series; the 95 % height from the rod snapshots of the window (mean +- std).", ""]
     md += ["## Statements of the paper and what the results show", ""]
     fluid = fluidised(runs)
     checks = {1: check_voidage(runs) or not_applicable(runs, fluid),

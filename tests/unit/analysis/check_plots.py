@@ -105,6 +105,10 @@ def main():
         for u in velocities:
             make_run(os.path.join(sweep, f"U_{u:.3f}"), u, rng)
         run = os.path.join(sweep, f"U_{velocities[-1]:.3f}")
+        # Two snapshots' bed heights: 95 % of the solids below 120 and 140 mm -> 130 +- 10 mm.
+        write(os.path.join(run, "analysis", "bed_height_frames.csv"),
+              ["time_s", "bed_height_max_gradient_m", "bed_height_95pct_solids_m"],
+              [[1.0, 0.11, 0.12], [1.5, 0.15, 0.14]])
         scripts = {"plot_timeseries.py": "timeseries.png", "plot_mass_flux.py": "mass_flux.png",
                    "plot_orientation.py": "orientation_pdf.png",
                    "plot_coalignment.py": "coalignment.png",
@@ -134,7 +138,7 @@ def main():
         # The synthetic run circulates up the centre (cos profile) and its PDF peaks at lying.
         check_png(os.path.join(sweep, "orientation_by_velocity.png"))
         for needle in ("![sweep](sweep.png)", "mass_flux.png", "orientation_by_velocity.png", "U0 = 2.60 m/s: vertical mass flux",
-                       "PDF peak at", "-> holds"):
+                       "PDF peak at", "-> holds", "| 130.0 +- 10.0 |"):
             if needle not in report:
                 raise SystemExit(f"FAIL: report.md lacks {needle!r}")
         print("ok: report.md")
