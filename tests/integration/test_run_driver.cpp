@@ -37,7 +37,7 @@ threads: 1
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rodbed_test_" + name);
+  fs::path d = fs::temp_directory_path() / ("rodbed_test_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -47,7 +47,7 @@ std::string lattice_state(const Case& c, const fs::path& dir) {
   // Poured for 0.1 s, still moving: the bed has contacts with history and keeps changing.
   DemSystem dem(c);
   pour_and_settle(dem, c, 7, 0.0, 0.1);
-  const std::string path = (dir / "packed.h5").string();
+  std::string path = (dir / "packed.h5").string();
   save_state(path, kStatePacked, c, dem, nullptr, 0);
   return path;
 }
@@ -56,6 +56,8 @@ template <class T>
 void expect_bit_equal(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
   ASSERT_EQ(a.size(), b.size()) << what;
   for (std::size_t i = 0; i < a.size(); ++i)
+    // Bit patterns on purpose: a restart must reproduce every bit, signed zeros included.
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof(T)), 0) << what << " differs at " << i;
 }
 
@@ -89,6 +91,7 @@ TEST(RunDriver, ContinuedRunIsBitIdenticalToUninterruptedRun) {
     EXPECT_EQ(a.contacts[i].id_i, b.contacts[i].id_i);
     EXPECT_EQ(a.contacts[i].id_j, b.contacts[i].id_j);
     EXPECT_EQ(a.contacts[i].wall, b.contacts[i].wall);
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     EXPECT_EQ(std::memcmp(&a.contacts[i].tangential_displacement,
                           &b.contacts[i].tangential_displacement, sizeof(Vec3)),
               0);

@@ -80,7 +80,7 @@ void FrameAnalysis::add(const RodFrame& frame) {
     orientation_[near_side ? 1 : 2].pdf.add(r.alpha_deg);
     const int s =
         std::clamp(static_cast<int>(std::floor(r.z / section_height_)), 0, n_sections - 1);
-    orientation_[static_cast<std::size_t>(3 + s)].pdf.add(r.alpha_deg);
+    orientation_[3 + static_cast<std::size_t>(s)].pdf.add(r.alpha_deg);
   }
   align_all_.add(wall);
   align_side_.add(side);

@@ -16,7 +16,7 @@ struct FrontViewGrid {
   [[nodiscard]] std::size_t cells() const { return static_cast<std::size_t>(nx) * nz; }
   [[nodiscard]] double cell_volume() const { return dx() * dz() * depth; }
   [[nodiscard]] std::size_t index(int i, int k) const {
-    return static_cast<std::size_t>(i + nx * k);
+    return static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * static_cast<std::size_t>(k);
   }
   // Cell of a point, clamped to the grid.
   [[nodiscard]] std::size_t locate(double x, double z) const {
