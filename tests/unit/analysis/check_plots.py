@@ -120,6 +120,17 @@ def main():
         for script, png in scripts.items():
             subprocess.run([py, os.path.join(tools, script), run], check=True)
             check_png(os.path.join(run, "analysis", png))
+        # gather_sweep.py: one row per analysed run, by velocity, in the sweep's columns.
+        subprocess.run([py, os.path.join(tools, "gather_sweep.py"), sweep], check=True)
+        with open(os.path.join(sweep, "sweep.csv"), encoding="utf-8") as f:
+            gathered = [ln.rstrip("\n").split(",") for ln in f]
+        if (gathered[0] != ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa",
+                            "bed_height_mean_m", "bed_height_std_m", "regime"]
+                or [r[0] for r in gathered[1:]] != ["0.6", "2.6"]
+                or [r[5] for r in gathered[1:]] != ["packed", "bubbling"]
+                or abs(float(gathered[1][3]) - 0.106) > 1e-12):
+            raise SystemExit(f"FAIL: gather_sweep.py wrote {gathered}")
+        print("ok: gather_sweep.py")
         write(os.path.join(sweep, "sweep.csv"),
               ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa",
                "bed_height_mean_m", "bed_height_std_m", "regime"],
