@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from plotkit import need, plt, read_table, run_args, save
+from plotkit import need, plt, read_table, run_args, save, solids_height_column
 
 
 def main():
@@ -40,10 +40,10 @@ def main():
         h = read_table(frames_path)
         ax2.plot(h["time_s"], 1e3 * h["bed_height_max_gradient_m"], "o", ms=3, color="tab:orange",
                  label="snapshots, steepest fall of solids fraction")
-        q = [c for c in h if c.endswith("pct_solids_m")]
-        if q:
-            ax2.plot(h["time_s"], 1e3 * h[q[0]], "s", ms=3, color="tab:green",
-                     label=f"snapshots, {q[0].split('_')[2].replace('pct', ' %')} of solids below")
+        column, percent = solids_height_column(h)
+        if column:
+            ax2.plot(h["time_s"], 1e3 * h[column], "s", ms=3, color="tab:green",
+                     label=f"snapshots, {percent} % of solids below")
         ax2.legend(fontsize=8, loc="best")
     if np.all(np.isnan(ts["bed_height_m"])):
         ax2.text(0.5, 0.5, "no bed height recorded", transform=ax2.transAxes, ha="center")

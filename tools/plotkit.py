@@ -65,3 +65,12 @@ def save(fig, path):
     fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
     print(f"wrote {path}")
+
+
+def solids_height_column(table):
+    """The column of bed_height_frames.csv with the height below which a share of the solids lie
+    (`bed_height_<P>pct_solids_m`) and P as text, or (None, None) when the table has none."""
+    for name in table:
+        if name.startswith("bed_height_") and name.endswith("pct_solids_m"):
+            return name, name[len("bed_height_"):-len("pct_solids_m")]
+    return None, None

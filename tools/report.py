@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from plotkit import plt, read_table, save
+from plotkit import plt, read_table, save, solids_height_column
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FIGURES = ("timeseries.png", "snapshot.png", "mass_flux.png", "orientation_pdf.png",
@@ -69,10 +69,10 @@ def solids_height(run):
     """Mean and std over the snapshots of the height below which 95 % of the solids lie
     (bed_height_frames.csv), or None for an analysis without it."""
     t = table_or_none(run, "bed_height_frames.csv")
-    q = [c for c in t if c.endswith("pct_solids_m")] if t is not None else []
-    if not q or len(t[q[0]]) == 0:
+    column = solids_height_column(t)[0] if t is not None else None
+    if column is None or len(t[column]) == 0:
         return None
-    return float(np.mean(t[q[0]])), float(np.std(t[q[0]]))
+    return float(np.mean(t[column])), float(np.std(t[column]))
 
 
 def thirds(table, column, run):
