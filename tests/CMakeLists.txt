@@ -46,4 +46,7 @@ set_tests_properties(cli.bad_cases cli.help_version_info PROPERTIES LABELS cli)
 add_test(NAME tools.plots
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/check_plots.py
                  ${PROJECT_SOURCE_DIR}/tools)
-set_tests_properties(tools.plots PROPERTIES LABELS tools)
+add_test(NAME tools.batch_means
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/check_batch_means.py
+                 ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(tools.plots tools.batch_means PROPERTIES LABELS tools)

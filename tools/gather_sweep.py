@@ -12,7 +12,17 @@ import os
 from plotkit import read_table
 
 COLUMNS = ("velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa", "bed_height_mean_m",
-           "bed_height_std_m", "regime")
+           "bed_height_std_m", "regime", "pressure_drop_se_pa", "pressure_drop_se_reliable",
+           "bed_height_se_m", "bed_height_se_reliable")
+
+
+def field(value):
+    """A table field: strings as they are, numbers as %.9g, NaN (or absent) empty."""
+    if isinstance(value, str):
+        return value
+    if value != value:  # NaN: a summary.csv from before the standard errors, or none computed
+        return ""
+    return f"{value:.9g}"
 
 
 def main():
@@ -24,7 +34,7 @@ def main():
         path = os.path.join(a.sweep_dir, d, "analysis", "summary.csv")
         if os.path.exists(path):
             s = read_table(path)
-            rows.append([s[c][0] for c in COLUMNS])
+            rows.append([s[c][0] if c in s else float("nan") for c in COLUMNS])
     if not rows:
         raise SystemExit(f"{a.sweep_dir}: no */analysis/summary.csv (run `rodbed analyse` first)")
     rows.sort(key=lambda r: float(r[0]))
@@ -32,7 +42,7 @@ def main():
     with open(out, "w", encoding="utf-8") as f:
         f.write(",".join(COLUMNS) + "\n")
         for r in rows:
-            f.write(",".join(f"{v:.9g}" if not isinstance(v, str) else v for v in r) + "\n")
+            f.write(",".join(field(v) for v in r) + "\n")
     print(f"wrote {out} ({len(rows)} velocities)")
 
 

@@ -13,6 +13,7 @@ import sys
 
 import numpy as np
 
+from batch_means import batch_means_error
 from plotkit import plt, read_table, save, solids_height_column
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -38,6 +39,41 @@ STATEMENTS = {
     8: "Fluidised plateau: the pressure drop carries the bed weight per area (+-3 %, "
        "validation-targets.md 3.8); the comparison with experiment needs the measured curves.",
 }
+
+
+def number(table, column, i=0):
+    """table[column][i] as a float; NaN where the column is absent (tables of older versions)."""
+    if table is None or column not in table or len(table[column]) <= i:
+        return float("nan")
+    try:
+        return float(table[column][i])
+    except ValueError:
+        return float("nan")
+
+
+def se_text(se, reliable, scale=1.0, digits=1):
+    """A standard error for a table: '-' when there is none, marked when unreliable."""
+    if not np.isfinite(se):
+        return "-"
+    return f"{scale * se:.{digits}f}" + ("" if reliable else " (unreliable)")
+
+
+def tau_text(summary):
+    tau = number(summary, "pressure_drop_autocorrelation_time_s")
+    return f"; autocorrelation time of the pressure drop {tau:.3g} s" if np.isfinite(tau) else ""
+
+
+def judge(margin, se, reliable):
+    """The verdict on a statement that holds when MARGIN > 0, from mean +- 2 SE
+    (docs/model.md section 16): holds when even margin - 2 SE > 0, does not hold when even
+    margin + 2 SE < 0, cannot tell otherwise or without a reliable standard error."""
+    if not np.isfinite(se) or not reliable:
+        return "cannot tell (no reliable standard error: the window is too short)"
+    if margin - 2 * se > 0:
+        return "holds"
+    if margin + 2 * se < 0:
+        return "does not hold"
+    return "cannot tell (within 2 SE)"
 
 
 def runs_of(sweep_dir):
@@ -66,13 +102,13 @@ def bed_top(run):
 
 
 def solids_height(run):
-    """Mean and std over the snapshots of the height below which 95 % of the solids lie
-    (bed_height_frames.csv), or None for an analysis without it."""
+    """Mean, std and batch-means error over the snapshots of the height below which 95 % of the
+    solids lie (bed_height_frames.csv), or None for an analysis without it."""
     t = table_or_none(run, "bed_height_frames.csv")
     column = solids_height_column(t)[0] if t is not None else None
     if column is None or len(t[column]) == 0:
         return None
-    return float(np.mean(t[column])), float(np.std(t[column]))
+    return float(np.mean(t[column])), float(np.std(t[column])), batch_means_error(t[column])
 
 
 def thirds(table, column, run):
@@ -110,7 +146,8 @@ def check_voidage(runs):
             continue
         c, o = thirds(m, "solids_fraction", run)
         lines.append(f"U0 = {u:.2f} m/s: mean voidage centre {1 - c:.3f}, side walls {1 - o:.3f}"
-                     f" -> {'holds' if 1 - c > 1 - o else 'does not hold'}")
+                     f" -> {'holds' if 1 - c > 1 - o else 'does not hold'} on the means (the map "
+                     "is time-averaged: no standard error)")
     return lines
 
 
@@ -124,7 +161,8 @@ def check_circulation(runs):
     c, o = thirds(m, "mass_flux_z_kg_m2_s", run)
     ok = c > 0 > o
     return [f"U0 = {u:.2f} m/s: vertical mass flux centre {c:.3g}, side walls {o:.3g} kg/m2/s "
-            f"-> {'holds' if ok else 'does not hold'}"]
+            f"-> {'holds' if ok else 'does not hold'} on the means (the map is time-averaged: "
+            "no standard error)"]
 
 
 def check_orientation(runs):
@@ -180,13 +218,28 @@ def check_coordination(runs):
         if up.size == 0 or down.size == 0:
             lines.append(f"U0 = {u:.2f} m/s: not enough moving sections above the lowest one")
             continue
+        # Per snapshot: rising minus falling mean CN; its standard error over the snapshots.
+        diffs = []
+        for t in np.unique(f["time_s"]):
+            frame = upper & (f["time_s"] == t)
+            fu, fd = f["cn2d"][frame & (f["vz_m_s"] > 0)], f["cn2d"][frame & (f["vz_m_s"] < 0)]
+            if fu.size and fd.size:
+                diffs.append(np.mean(fu) - np.mean(fd))
+        e = batch_means_error(diffs) if diffs else {"se": np.nan, "reliable": False}
+        margin = float(np.mean(diffs)) if diffs else np.nan
         lines.append(f"U0 = {u:.2f} m/s, sections above the lowest: mean 2D CN rising "
-                     f"{np.mean(up):.2f}, falling {np.mean(down):.2f} -> "
-                     f"{'holds' if np.mean(up) > np.mean(down) else 'does not hold'}")
+                     f"{np.mean(up):.2f}, falling {np.mean(down):.2f}; per snapshot rising minus "
+                     f"falling {margin:.2f} (SE {se_text(e['se'], e['reliable'], digits=2)}, "
+                     f"{len(diffs)} snapshots) -> {judge(margin, e['se'], e['reliable'])}")
     return lines
 
 
+PLATEAU_TOLERANCE = 0.03  # validation-targets.md 3.8
+
+
 def check_plateau(sweep_csv, runs):
+    """Within +-3 % of the bed weight, judged on mean +- 2 SE; and whether the weight itself lies
+    inside mean +- 2 SE."""
     if not runs:
         return []
     weight = float(read_table(os.path.join(runs[0][1], "analysis", "summary.csv"))["bed_weight_pa"][0])
@@ -194,16 +247,23 @@ def check_plateau(sweep_csv, runs):
     source = read_table(sweep_csv) if os.path.exists(sweep_csv) else None
     rows = []
     if source is not None:
-        rows = list(zip(source["velocity_m_s"], source["pressure_drop_mean_pa"], source["regime"]))
+        for i in range(len(source["velocity_m_s"])):
+            rows.append((source["velocity_m_s"][i], source["pressure_drop_mean_pa"][i],
+                         source["regime"][i], number(source, "pressure_drop_se_pa", i),
+                         number(source, "pressure_drop_se_reliable", i) == 1))
     else:
         for u, run in runs:
             s = read_table(os.path.join(run, "analysis", "summary.csv"))
-            rows.append((u, s["pressure_drop_mean_pa"][0], s["regime"][0]))
-    for u, dp, regime in rows:
+            rows.append((u, s["pressure_drop_mean_pa"][0], s["regime"][0],
+                         number(s, "pressure_drop_se_pa"), number(s, "pressure_drop_se_reliable") == 1))
+    for u, dp, regime, se, reliable in rows:
         if str(regime) in ("fluidised", "bubbling"):
             dev = dp / weight - 1
-            lines.append(f"U0 = {u:.2f} m/s ({regime}): {dp:.0f} Pa = weight {100 * dev:+.1f} % "
-                         f"-> {'holds' if abs(dev) <= 0.03 else 'does not hold'}")
+            margin = PLATEAU_TOLERANCE * weight - abs(dp - weight)
+            inside = (f"; the weight is {'inside' if abs(dp - weight) <= 2 * se else 'outside'} "
+                      "mean +- 2 SE" if np.isfinite(se) and reliable else "")
+            lines.append(f"U0 = {u:.2f} m/s ({regime}): {dp:.0f} Pa (SE {se_text(se, reliable, digits=0)})"
+                         f" = weight {100 * dev:+.1f} %{inside} -> {judge(margin, se, reliable)}")
     return lines or ["no fluidised velocity in the sweep"]
 
 
@@ -265,17 +325,26 @@ def main():
         md += ["## Velocity sweep", "", f"![sweep]({os.path.relpath(png, REPORT_DIR)})", ""]
         t = read_table(sweep_csv)
         heights = {round(u, 6): solids_height(run) for u, run in runs}
-        md += ["| U0 (m/s) | dP mean (Pa) | dP std (Pa) | h mean (mm) | h std (mm) | "
-               "h, 95 % of solids below (mm) | regime |",
-               "|---|---|---|---|---|---|---|"]
+        md += ["| U0 (m/s) | dP mean (Pa) | dP SE (Pa) | dP std (Pa) | h mean (mm) | h SE (mm) | "
+               "h std (mm) | h, 95 % of solids below (mm) | its SE (mm) | regime |",
+               "|---|---|---|---|---|---|---|---|---|---|"]
         for i in np.argsort(t["velocity_m_s"]):
             h95 = heights.get(round(float(t["velocity_m_s"][i]), 6))
             h95_text = f"{1e3 * h95[0]:.1f} +- {1e3 * h95[1]:.1f}" if h95 else "-"
-            md.append(f"| {t['velocity_m_s'][i]:.2f} | {t['pressure_drop_mean_pa'][i]:.1f} | "
+            h95_se = se_text(h95[2]["se"], h95[2]["reliable"], 1e3) if h95 else "-"
+            dp_se = se_text(number(t, "pressure_drop_se_pa", i),
+                            number(t, "pressure_drop_se_reliable", i) == 1)
+            h_se = se_text(number(t, "bed_height_se_m", i),
+                           number(t, "bed_height_se_reliable", i) == 1, 1e3)
+            md.append(f"| {t['velocity_m_s'][i]:.2f} | {t['pressure_drop_mean_pa'][i]:.1f} | {dp_se} | "
                       f"{t['pressure_drop_std_pa'][i]:.1f} | {1e3 * t['bed_height_mean_m'][i]:.1f} | "
-                      f"{1e3 * t['bed_height_std_m'][i]:.1f} | {h95_text} | {t['regime'][i]} |")
+                      f"{h_se} | {1e3 * t['bed_height_std_m'][i]:.1f} | {h95_text} | {h95_se} | "
+                      f"{t['regime'][i]} |")
         md += ["", "h: the paper's bed height (steepest fall of the solids fraction) from the time "
-               "series; the 95 % height from the rod snapshots of the window (mean +- std).", ""]
+               "series; the 95 % height from the rod snapshots of the window (mean +- std). SE: "
+               "standard error of the mean from batch means, batches of 5 integrated "
+               "autocorrelation times (docs/model.md section 16); '(unreliable)' where the window "
+               "holds fewer than 20 of them, '-' where none was computed.", ""]
     md += ["## Statements of the paper and what the results show", ""]
     fluid = fluidised(runs)
     checks = {1: check_voidage(runs) or not_applicable(runs, fluid),
@@ -296,11 +365,13 @@ def main():
     for u, run in runs:
         md += [f"## U0 = {u:.2f} m/s ({os.path.relpath(run, REPORT_DIR)})", ""]
         s = read_table(os.path.join(run, "analysis", "summary.csv"))
+        dp_se = se_text(number(s, "pressure_drop_se_pa"), number(s, "pressure_drop_se_reliable") == 1)
+        h_se = se_text(number(s, "bed_height_se_m"), number(s, "bed_height_se_reliable") == 1, 1e3)
         md += [f"Window {s['window_start_s'][0]:.3g}-{s['window_end_s'][0]:.3g} s: pressure drop "
-               f"{s['pressure_drop_mean_pa'][0]:.1f} +- {s['pressure_drop_std_pa'][0]:.1f} Pa "
-               f"(bed weight {s['bed_weight_pa'][0]:.1f} Pa), bed height "
-               f"{1e3 * s['bed_height_mean_m'][0]:.1f} +- {1e3 * s['bed_height_std_m'][0]:.1f} mm, "
-               f"regime {s['regime'][0]}.", ""]
+               f"{s['pressure_drop_mean_pa'][0]:.1f} Pa (SE {dp_se}, std "
+               f"{s['pressure_drop_std_pa'][0]:.1f}; bed weight {s['bed_weight_pa'][0]:.1f} Pa), "
+               f"bed height {1e3 * s['bed_height_mean_m'][0]:.1f} mm (SE {h_se}, std "
+               f"{1e3 * s['bed_height_std_m'][0]:.1f}), regime {s['regime'][0]}{tau_text(s)}.", ""]
         md += figure_rows(run) + [""]
     with open(out, "w", encoding="utf-8") as f:
         f.write("\n".join(md) + "\n")

@@ -12,6 +12,8 @@
 #include <optional>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "commands.hpp"
 #include "rodbed/analysis/run_analysis.hpp"
 #include "rodbed/case/case_loader.hpp"
@@ -31,7 +33,7 @@ std::optional<fs::path> find_tools_dir() {
   if (env != nullptr && fs::exists(fs::path(env) / "plot_timeseries.py")) return fs::path(env);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (fs::path start : {ec ? fs::current_path() : exe.parent_path(), fs::current_path()}) {
+  for (const fs::path& start : {ec ? fs::current_path() : exe.parent_path(), fs::current_path()}) {
     for (fs::path p = start; !p.empty(); p = p.parent_path()) {
       if (fs::exists(p / "tools" / "plot_timeseries.py")) return p / "tools";
       if (fs::exists(p / "share" / "rodbed" / "tools" / "plot_timeseries.py")) {
@@ -110,12 +112,18 @@ int analyse_one_run(const fs::path& run_dir, bool quiet) {
   if (!quiet) {
     if (report.summary) {
       const auto& s = *report.summary;
+      auto with_error = [](const analysis::WindowStats& w, double scale, int decimals) {
+        return fmt::format("{:.{}f} +- {:.{}f} (standard error{}; std {:.{}f})", scale * w.mean,
+                           decimals, scale * w.mean_error.standard_error, decimals,
+                           w.mean_error.reliable ? "" : ", unreliable", scale * w.std_dev,
+                           decimals);
+      };
       std::printf(
-          "window %.4g-%.4g s (%zu samples): pressure drop %.1f +- %.1f Pa (bed weight "
-          "%.1f Pa), bed height %.4f +- %.4f m, regime %s\n",
-          s.window_start, s.window_end, s.pressure_drop.samples, s.pressure_drop.mean,
-          s.pressure_drop.std_dev, s.bed_weight, s.bed_height.mean, s.bed_height.std_dev,
-          analysis::regime_name(s.regime).c_str());
+          "window %.4g-%.4g s (%zu samples): pressure drop %s Pa (bed weight %.1f Pa), "
+          "bed height %s mm, regime %s\n",
+          s.window_start, s.window_end, s.pressure_drop.samples,
+          with_error(s.pressure_drop, 1.0, 1).c_str(), s.bed_weight,
+          with_error(s.bed_height, 1e3, 1).c_str(), analysis::regime_name(s.regime).c_str());
     }
     std::printf("%zu rod snapshots analysed (%.4g-%.4g s); tables in %s\n", report.frames_used,
                 report.frames_from, report.frames_to, out_dir.string().c_str());

@@ -1,12 +1,33 @@
+#include <cmath>
 #include <iostream>
+#include <string>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "rodbed/sim/run_driver.hpp"
 #include "run_setup.hpp"
 
 namespace rodbed::app {
+
+namespace {
+
+// "MEAN +- SE (std STD)" of a summary.json mean, scaled; the SE marked when unreliable.
+std::string mean_with_error(const nlohmann::json& summary, const std::string& name,
+                            const std::string& unit, int decimals, double scale) {
+  auto number = [&](const std::string& key) {
+    const auto it = summary.find(key);
+    return it != summary.end() && it->is_number() ? it->get<double>() * scale : std::nan("");
+  };
+  const bool reliable = summary.value(name + "_se_reliable", false);
+  return fmt::format("{:.{}f} +- {:.{}f} (standard error{}; std {:.{}f})",
+                     number(name + "_mean_" + unit), decimals, number(name + "_se_" + unit),
+                     decimals, reliable ? "" : ", unreliable: window too short",
+                     number(name + "_std_" + unit), decimals);
+}
+
+}  // namespace
 
 int cmd_run(const CommonOptions& common, const RunOptions& opts) {
   const Case c = load_for_command(common);
@@ -17,12 +38,11 @@ int cmd_run(const CommonOptions& common, const RunOptions& opts) {
   const auto summary = run_simulation(c, config);
   std::cout << fmt::format("run: results in {} (summary.json, timeseries.csv, snapshots/)\n",
                            config.out_dir);
-  if (summary.contains("pressure_drop_mean_pa"))
-    std::cout << fmt::format(
-        "run: pressure drop {:.1f} +- {:.1f} Pa, bed height {:.4f} +- {:.4f} m\n",
-        summary["pressure_drop_mean_pa"].get<double>(),
-        summary["pressure_drop_std_pa"].get<double>(), summary["bed_height_mean_m"].get<double>(),
-        summary["bed_height_std_m"].get<double>());
+  if (summary.contains("pressure_drop_mean_pa")) {
+    std::cout << "run: pressure drop " << mean_with_error(summary, "pressure_drop", "pa", 1, 1.0)
+              << " Pa, bed height " << mean_with_error(summary, "bed_height", "m", 1, 1e3)
+              << " mm\n";
+  }
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // rodbed sweep: the case at several gas velocities, each a `rodbed run` process started from
 // one packed bed. A velocity whose run finished (summary.json with status "completed") is not
 // rerun, so an interrupted sweep resumes where it stopped.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -44,25 +45,45 @@ std::vector<std::string> base_args(const std::string& self, const std::string& c
                                    const CommonOptions& common) {
   std::vector<std::string> a{self, command, common.case_file, "--quiet"};
   for (const auto& o : common.overrides) {
-    a.push_back("--set");
+    a.emplace_back("--set");
     a.push_back(o);
   }
   return a;
 }
 
+// A number of summary.json, NaN when absent or null (a run without gas, an older version).
+double number_or_nan(const nlohmann::json& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
+
+// %.9g, or an empty field (pandas and tools/plotkit.py read it as NaN).
+std::string field(double v) {
+  return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string();
+}
+
 // Written whole and renamed into place: sweeps of disjoint velocity lists may share a folder.
+// The standard-error columns follow the older ones, so tables of earlier versions still read.
 void write_sweep_csv(const fs::path& out, const std::vector<double>& velocities) {
   std::ostringstream csv;
   csv << "velocity_m_s,pressure_drop_mean_pa,pressure_drop_std_pa,bed_height_mean_m,"
-         "bed_height_std_m,regime\n";
+         "bed_height_std_m,regime,pressure_drop_se_pa,pressure_drop_se_reliable,"
+         "bed_height_se_m,bed_height_se_reliable\n";
   for (double u : velocities) {
     std::ifstream in(out / velocity_dir_name(u) / "summary.json");
     if (!in) continue;
     const auto j = nlohmann::json::parse(in);
-    csv << fmt::format("{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", u,
-                       j.value("pressure_drop_mean_pa", 0.0), j.value("pressure_drop_std_pa", 0.0),
-                       j.value("bed_height_mean_m", 0.0), j.value("bed_height_std_m", 0.0),
-                       j.value("regime", std::string("unknown")));
+    auto reliable = [&j](const std::string& key) {
+      const auto it = j.find(key);
+      return it == j.end() || !it->is_boolean() ? std::string() : std::string(*it ? "1" : "0");
+    };
+    csv << fmt::format(
+        "{:.6g},{},{},{},{},{},{},{},{},{}\n", u, field(number_or_nan(j, "pressure_drop_mean_pa")),
+        field(number_or_nan(j, "pressure_drop_std_pa")),
+        field(number_or_nan(j, "bed_height_mean_m")), field(number_or_nan(j, "bed_height_std_m")),
+        j.value("regime", std::string("unknown")), field(number_or_nan(j, "pressure_drop_se_pa")),
+        reliable("pressure_drop_se_reliable"), field(number_or_nan(j, "bed_height_se_m")),
+        reliable("bed_height_se_reliable"));
   }
   write_file_atomically((out / "sweep.csv").string(), csv.str());
 }

@@ -108,6 +108,18 @@ TEST(RunDriver, ContinuedRunIsBitIdenticalToUninterruptedRun) {
   // The continued run reads its earlier samples back from the CSV, written with 9 digits.
   const double dpa = sa["pressure_drop_mean_pa"].get<double>();
   EXPECT_NEAR(sb["pressure_drop_mean_pa"].get<double>(), dpa, 1e-8 * std::abs(dpa));
+  // The standard error next to each mean, the same for the continued run (a null SE: NaN).
+  // Rounding the samples to 9 digits moves it by at most about 1e-9 of the mean.
+  for (const std::string name : {"pressure_drop", "bed_height"}) {
+    const std::string key = name + (name == "bed_height" ? "_se_m" : "_se_pa");
+    const double mean = sa[name + (name == "bed_height" ? "_mean_m" : "_mean_pa")].get<double>();
+    ASSERT_TRUE(sa.contains(key)) << key;
+    ASSERT_EQ(sa[key].is_number(), sb[key].is_number()) << key;
+    if (sa[key].is_number()) {
+      EXPECT_NEAR(sb[key].get<double>(), sa[key].get<double>(), 1e-7 * std::abs(mean)) << key;
+    }
+  }
+  EXPECT_EQ(sa["pressure_drop_se_reliable"], sb["pressure_drop_se_reliable"]);
 }
 
 // A continued run rewrites its time series: one with other columns is refused, not overwritten.

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "rodbed/analysis/rod_voidage.hpp"
 #include "rodbed/analysis/snapshot_tables.hpp"
@@ -16,9 +17,11 @@ RunAnalysisReport analyse_run(const Case& c, const RunSources& sources, const st
   if (sources.timeseries != nullptr) {
     report.summary = summarise_timeseries(*sources.timeseries, c);
     if (!report.summary->note.empty()) report.notes.push_back(report.summary->note);
+    for (std::string& n : standard_error_notes(*report.summary))
+      report.notes.push_back(std::move(n));
     write_summary_csv(out_dir + "/summary.csv", *report.summary);
   } else {
-    report.notes.push_back("no time series: pressure drop and bed height not summarised");
+    report.notes.emplace_back("no time series: pressure drop and bed height not summarised");
   }
 
   std::vector<std::size_t> chosen;
@@ -27,11 +30,11 @@ RunAnalysisReport analyse_run(const Case& c, const RunSources& sources, const st
     if (t >= c.time.average_start && t <= c.time.end + 1e-12) chosen.push_back(f);
   }
   if (chosen.empty() && !sources.rod_frame_times.empty()) {
-    report.notes.push_back("no rod snapshot inside the measuring window: all snapshots used");
+    report.notes.emplace_back("no rod snapshot inside the measuring window: all snapshots used");
     for (std::size_t f = 0; f < sources.rod_frame_times.size(); ++f) chosen.push_back(f);
   }
   if (chosen.empty()) {
-    report.notes.push_back("no rod snapshots: maps, orientation and coordination not computed");
+    report.notes.emplace_back("no rod snapshots: maps, orientation and coordination not computed");
     return report;
   }
 

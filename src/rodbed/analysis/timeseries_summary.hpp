@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "rodbed/analysis/csv_table.hpp"
 #include "rodbed/analysis/window_stats.hpp"
@@ -26,7 +27,11 @@ struct TimeseriesSummary {
 // Needs columns time_s, pressure_drop_pa, bed_height_m.
 TimeseriesSummary summarise_timeseries(const CsvTable& series, const Case& c);
 
-// summary.csv: one header line and one row (the columns of a sweep's table plus the window).
+// One note per mean whose standard error is unreliable (the window too short for it).
+std::vector<std::string> standard_error_notes(const TimeseriesSummary& s);
+
+// summary.csv: one header line and one row (the columns of a sweep's table, the window, and
+// each mean's standard error, autocorrelation time and reliability as 1 or 0).
 void write_summary_csv(const std::string& path, const TimeseriesSummary& s);
 
 }  // namespace rodbed::analysis

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "rodbed/core/error.hpp"
 
@@ -14,9 +15,16 @@ WindowStats window_stats(std::span<const double> time, std::span<const double> v
   }
   WindowStats s;
   double sum = 0;
+  std::vector<double> inside;
+  double first_time = 0, last_time = 0;
   for (std::size_t i = 0; i < time.size(); ++i) {
     if (time[i] < t0 || time[i] > t1 || !std::isfinite(value[i])) continue;
-    if (s.samples == 0) s.min = s.max = value[i];
+    if (s.samples == 0) {
+      s.min = s.max = value[i];
+      first_time = time[i];
+    }
+    last_time = time[i];
+    inside.push_back(value[i]);
     s.min = std::min(s.min, value[i]);
     s.max = std::max(s.max, value[i]);
     sum += value[i];
@@ -30,6 +38,9 @@ WindowStats window_stats(std::span<const double> time, std::span<const double> v
     squares += (value[i] - s.mean) * (value[i] - s.mean);
   }
   s.std_dev = std::sqrt(squares / static_cast<double>(s.samples));
+  s.mean_error = batch_means_error(inside);
+  if (s.samples > 1)
+    s.sample_interval = (last_time - first_time) / static_cast<double>(s.samples - 1);
   return s;
 }
 

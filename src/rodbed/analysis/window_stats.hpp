@@ -5,6 +5,8 @@
 #include <span>
 #include <string>
 
+#include "rodbed/analysis/batch_means.hpp"
+
 namespace rodbed::analysis {
 
 struct WindowStats {
@@ -12,10 +14,14 @@ struct WindowStats {
   double std_dev = 0;  // population standard deviation of the fluctuations about the mean
   double min = 0, max = 0;
   std::size_t samples = 0;
+  MeanError mean_error;        // standard error of the mean from batch means
+  double sample_interval = 0;  // mean time between the samples (s): tau in s = tau * this
+  [[nodiscard]] double autocorrelation_time_s() const { return mean_error.tau * sample_interval; }
 };
 
 // Over the samples with t0 <= time <= t1 (all samples equally weighted: the series is written
-// at a fixed interval). Non-finite values are skipped. samples = 0 when none fall inside.
+// at a fixed interval). Non-finite values are skipped. samples = 0 when none fall inside. The
+// standard error treats the samples inside as one series (batch_means.hpp).
 WindowStats window_stats(std::span<const double> time, std::span<const double> value, double t0,
                          double t1);
 

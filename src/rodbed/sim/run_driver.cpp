@@ -278,17 +278,27 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
   const auto dps = analysis::window_stats(t, dp, t0, t1);
   const auto hs = analysis::window_stats(t, h, t0, t1);
   const CaseInfo info = compute_case_info(c);
+  // Standard error of each mean from batch means (docs/model.md section 16); NaN -> null.
+  auto put_error = [&summary](const std::string& name, const std::string& unit,
+                              const analysis::WindowStats& s) {
+    summary[name + "_se_" + unit] = s.mean_error.standard_error;
+    summary[name + "_autocorrelation_time_s"] = s.autocorrelation_time_s();
+    summary[name + "_se_reliable"] = s.mean_error.reliable;
+    if (!s.mean_error.reliable) summary[name + "_se_note"] = s.mean_error.reason;
+  };
   summary["averaging_window_s"] = {t0, t1};
   summary["samples"] = dps.samples;
   if (gas) {
     summary["pressure_drop_mean_pa"] = dps.mean;
     summary["pressure_drop_std_pa"] = dps.std_dev;
+    put_error("pressure_drop", "pa", dps);
     summary["regime"] = analysis::regime_name(
         analysis::classify_regime(dps.mean, dps.std_dev, info.pressure_drop_buoyant));
   }
   summary["bed_weight_pa"] = info.pressure_drop_buoyant;
   summary["bed_height_mean_m"] = hs.mean;
   summary["bed_height_std_m"] = hs.std_dev;
+  put_error("bed_height", "m", hs);
   const long long dem_steps_run = (macro_done - first_macro) * sub_steps;
   const double n = static_cast<double>(dem.particles().n_owned);
   summary["performance"] = {

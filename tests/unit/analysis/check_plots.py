@@ -7,6 +7,7 @@ usage: check_plots.py TOOLS_DIR"""
 import os
 import subprocess
 import sys
+import shutil
 import tempfile
 
 import numpy as np
@@ -31,11 +32,16 @@ def make_run(run, u, rng):
     write(os.path.join(run, "timeseries.csv"), ["time_s", "pressure_drop_pa", "bed_height_m"],
           zip(t, np.broadcast_to(dp, t.shape), np.broadcast_to(h, t.shape)))
     regime = "bubbling" if u > 1 else "packed"
-    write(os.path.join(a, "summary.csv"),
-          ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa", "bed_height_mean_m",
-           "bed_height_std_m", "regime", "window_start_s", "window_end_s", "samples",
-           "bed_weight_pa"],
-          [[u, np.mean(dp), np.std(dp), 0.106, 0.01, regime, 1.0, 2.0, 1000, 766.7]])
+    columns = ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa", "bed_height_mean_m",
+               "bed_height_std_m", "regime", "window_start_s", "window_end_s", "samples",
+               "bed_weight_pa"]
+    row = [u, np.mean(dp), np.std(dp), 0.106, 0.01, regime, 1.0, 2.0, 1000, 766.7]
+    if u > 1:  # the bubbling run with standard errors, the packed one as an older version wrote
+        columns += ["pressure_drop_se_pa", "pressure_drop_autocorrelation_time_s",
+                    "pressure_drop_se_reliable", "bed_height_se_m",
+                    "bed_height_autocorrelation_time_s", "bed_height_se_reliable"]
+        row += [1.0, 0.001, 1, 0.0005, 0.001, 1]
+    write(os.path.join(a, "summary.csv"), columns, [row])
     nx, nz = 12, 120
     rows = []
     for k in range(nz):
@@ -125,16 +131,27 @@ def main():
         with open(os.path.join(sweep, "sweep.csv"), encoding="utf-8") as f:
             gathered = [ln.rstrip("\n").split(",") for ln in f]
         if (gathered[0] != ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa",
-                            "bed_height_mean_m", "bed_height_std_m", "regime"]
+                            "bed_height_mean_m", "bed_height_std_m", "regime",
+                            "pressure_drop_se_pa", "pressure_drop_se_reliable", "bed_height_se_m",
+                            "bed_height_se_reliable"]
                 or [r[0] for r in gathered[1:]] != ["0.6", "2.6"]
                 or [r[5] for r in gathered[1:]] != ["packed", "bubbling"]
-                or abs(float(gathered[1][3]) - 0.106) > 1e-12):
+                or abs(float(gathered[1][3]) - 0.106) > 1e-12
+                or gathered[1][6:] != ["", "", "", ""]
+                or gathered[2][6:] != ["1", "1", "0.0005", "1"]):
             raise SystemExit(f"FAIL: gather_sweep.py wrote {gathered}")
         print("ok: gather_sweep.py")
+        # The plateau (766.7 Pa +- 3 %, 23 Pa) judged on mean +- 2 SE: inside, outside, across
+        # the edge, and with an unreliable SE.
         write(os.path.join(sweep, "sweep.csv"),
               ["velocity_m_s", "pressure_drop_mean_pa", "pressure_drop_std_pa",
-               "bed_height_mean_m", "bed_height_std_m", "regime"],
-              [[0.6, 450.0, 1.0, 0.106, 0.0001, "packed"], [2.6, 760.0, 60.0, 0.13, 0.01, "bubbling"]])
+               "bed_height_mean_m", "bed_height_std_m", "regime", "pressure_drop_se_pa",
+               "pressure_drop_se_reliable", "bed_height_se_m", "bed_height_se_reliable"],
+              [[0.6, 450.0, 1.0, 0.106, 0.0001, "packed", np.nan, np.nan, np.nan, np.nan],
+               [2.6, 760.0, 60.0, 0.13, 0.01, "bubbling", 2.0, 1, 0.001, 1],
+               [3.0, 700.0, 60.0, 0.13, 0.01, "bubbling", 5.0, 1, 0.001, 1],
+               [3.4, 740.0, 60.0, 0.13, 0.01, "bubbling", 5.0, 1, 0.001, 1],
+               [3.8, 760.0, 60.0, 0.13, 0.01, "bubbling", 2.0, 0, 0.001, 0]])
         subprocess.run([py, os.path.join(tools, "plot_sweep.py"), os.path.join(sweep, "sweep.csv")],
                        check=True)
         check_png(os.path.join(sweep, "sweep.png"))
@@ -149,8 +166,19 @@ def main():
         # The synthetic run circulates up the centre (cos profile) and its PDF peaks at lying.
         check_png(os.path.join(sweep, "orientation_by_velocity.png"))
         for needle in ("![sweep](sweep.png)", "mass_flux.png", "orientation_by_velocity.png", "U0 = 2.60 m/s: vertical mass flux",
-                       "PDF peak at", "-> holds", "| 130.0 +- 10.0 |"):
+                       "PDF peak at", "-> holds", "| 130.0 +- 10.0 |",
+                       "U0 = 2.60 m/s (bubbling): 760 Pa (SE 2) = weight -0.9 %; the weight is "
+                       "outside mean +- 2 SE -> holds",
+                       "U0 = 3.00 m/s (bubbling): 700 Pa (SE 5) = weight -8.7 %; the weight is "
+                       "outside mean +- 2 SE -> does not hold",
+                       "U0 = 3.40 m/s (bubbling): 740 Pa (SE 5) = weight -3.5 %; the weight is "
+                       "outside mean +- 2 SE -> cannot tell (within 2 SE)",
+                       "U0 = 3.80 m/s (bubbling): 760 Pa (SE 2 (unreliable)) = weight -0.9 % -> "
+                       "cannot tell (no reliable standard error",
+                       "| 2.60 | 760.0 | 2.0 | 60.0 | 130.0 | 1.0 |",
+                       "Pa (SE 1.0, std", "(SE 0.5, std 10.0), regime bubbling"):
             if needle not in report:
+                shutil.copy(os.path.join(sweep, "report.md"), "/tmp/failed_report.md")
                 raise SystemExit(f"FAIL: report.md lacks {needle!r}")
         print("ok: report.md")
 

@@ -40,6 +40,34 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
+TEST(RunAnalysis, ShortWindowGivesAnUnreliableStandardErrorAndSaysSo) {
+  // A swing of period 0.4 s seen over a 0.2 s window: its autocorrelation never decays.
+  const Case c = load_case(std::string(RODBED_SOURCE_DIR) + "/cases/small_bed.yaml",
+                           {"time.average_start=0.1", "time.end=0.3"});
+  CsvTable series;
+  series.names = {"time_s", "pressure_drop_pa", "bed_height_m"};
+  series.columns.resize(3);
+  for (int i = 0; i <= 300; ++i) {
+    const double t = 1e-3 * i;
+    series.columns[0].push_back(t);
+    series.columns[1].push_back(766.0 + 50.0 * std::sin(2 * M_PI * t / 0.4));
+    series.columns[2].push_back(0.1 + 0.01 * std::sin(2 * M_PI * t / 0.4));
+  }
+  RunSources src;
+  src.timeseries = &series;
+  TempDir tmp;
+  const RunAnalysisReport r = analyse_run(c, src, tmp.path.string());
+  ASSERT_TRUE(r.summary.has_value());
+  EXPECT_FALSE(r.summary->pressure_drop.mean_error.reliable);
+  int notes = 0;
+  for (const std::string& n : r.notes)
+    notes += n.find("standard error unreliable") != std::string::npos;
+  EXPECT_EQ(notes, 2) << "one note each for the pressure drop and the bed height";
+  const CsvTable summary = read_csv((tmp.path / "summary.csv").string());
+  EXPECT_EQ(summary.column("pressure_drop_se_reliable")[0], 0.0);
+  EXPECT_EQ(summary.column("bed_height_se_reliable")[0], 0.0);
+}
+
 TEST(RunAnalysis, TablesOfAWindowOfFrames) {
   const Case c = load_case(std::string(RODBED_SOURCE_DIR) + "/cases/small_bed.yaml",
                            {"time.average_start=0.1", "time.end=0.3"});
@@ -68,7 +96,12 @@ TEST(RunAnalysis, TablesOfAWindowOfFrames) {
   EXPECT_NEAR(r.summary->pressure_drop.mean, 700.0 + 100.0 * p, 1e-9);
   EXPECT_NEAR(r.summary->pressure_drop.std_dev, 100.0 * std::sqrt(p * (1 - p)), 1e-9);
   EXPECT_EQ(r.summary->regime, Regime::bubbling);  // carried, swinging by 6.5 % of the weight
-  EXPECT_EQ(read_csv((tmp.path / "summary.csv").string()).rows(), 1u);
+  const CsvTable summary = read_csv((tmp.path / "summary.csv").string());
+  EXPECT_EQ(summary.rows(), 1u);
+  // A constant bed height has no error (but rounding); the older columns stay where they were.
+  EXPECT_LT(summary.column("bed_height_se_m")[0], 1e-12 * 0.06);
+  EXPECT_EQ(summary.column("bed_height_se_reliable")[0], 1.0);
+  EXPECT_EQ(summary.names[9], "bed_weight_pa");
 
   // Eq. 32 on the 12 x 120 front-view grid: a centre cell in the bed holds rods rising at 0.2.
   const CsvTable m = read_csv((tmp.path / "mass_flux.csv").string());
