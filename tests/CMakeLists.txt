@@ -7,6 +7,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Unit tests: one executable per subsystem folder under tests/unit/<subsystem>/.
 # Integration tests (short physical runs) live in tests/integration/ and are labelled.
+# Extra arguments are further test properties.
 function(rodbed_test_dir dir libs label)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)
@@ -18,7 +19,7 @@ function(rodbed_test_dir dir libs label)
   target_link_libraries(${exe} PRIVATE ${libs} GTest::gtest hypre::hypre rodbed_options)
   target_compile_definitions(${exe} PRIVATE RODBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             RODBED_BINARY="$<TARGET_FILE:rodbed>")
-  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} ${ARGN} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 include(GoogleTest)
@@ -32,6 +33,10 @@ rodbed_test_dir(unit/io rodbed_io unit)
 rodbed_test_dir(unit/analysis rodbed_analysis unit)
 rodbed_test_dir(unit/setup rodbed_setup unit)
 rodbed_test_dir(integration rodbed_sim integration)
+# Fault injection: damaged checkpoints, full disks, failed writes (docs/faults.md). OpenMP
+# threads sleep rather than spin at barriers, so the two-thread runs keep their speed on a
+# loaded machine.
+rodbed_test_dir(faults rodbed_sim faults ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 
 # Command-line tests: malformed case files must give exit code 2 and name the file and key.
 add_test(NAME cli.bad_cases

@@ -64,6 +64,34 @@ std::vector<ContactRecord> DemSystem::export_contacts() const {
   return list_.records();
 }
 
+NeighbourReference DemSystem::neighbour_reference() const {
+  NeighbourReference ref;
+  if (!list_.built_for(ps_)) return ref;
+  ref.position = list_.positions_at_build();
+  ref.axis = list_.axes_at_build();
+  if (force_chunks_build_ == list_.builds())
+    ref.force_chunks.assign(force_chunks_.begin(), force_chunks_.end());
+  return ref;
+}
+
+void DemSystem::restore_neighbours(const std::vector<ContactRecord>& records,
+                                   const NeighbourReference& ref) {
+  if (ref.position.size() != ps_.size() || ref.axis.size() != ps_.size()) {
+    list_.build(ps_, walls_, skin_, threads_, records);
+    return;
+  }
+  ParticleStore at_build = ps_;
+  at_build.position = ref.position;
+  at_build.axis = ref.axis;
+  list_.build(at_build, walls_, skin_, threads_, records);
+  // The thread split was chosen from the contacts at that build, not today's: keep it (it
+  // decides how the force sums are grouped). For another thread count it is chosen afresh.
+  if (ref.force_chunks.size() == static_cast<std::size_t>(threads_) + 1) {
+    force_chunks_.assign(ref.force_chunks.begin(), ref.force_chunks.end());
+    force_chunks_build_ = list_.builds();
+  }
+}
+
 double DemSystem::fill_scratch(std::size_t first, double dt) {
   const std::size_t n = ps_.size();
   geom_.resize(n);

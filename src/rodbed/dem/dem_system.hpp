@@ -4,10 +4,12 @@
 //
 // State that determines the future of a run is all visible: the ParticleStore arrays (including
 // force and torque of the last step, used by the first half kick), the contact records, time and
-// step count. The neighbour list (and the positions at its build) is the only other state; it is
-// rebuilt from the current positions by rebuild_neighbours(), so calling rebuild_neighbours()
-// at the same point of two runs makes them continue identically. At step_count() == 0 the first
-// step computes the forces of the initial state itself instead of trusting `force`.
+// step count, and the neighbour list's reference (neighbour_reference(): the positions and axes
+// of its last build, from which its pairs, their order and the skin test follow). Saving reads
+// them and changes nothing; restore_neighbours() rebuilds the very list they describe, so a run
+// continued from saved state is bit-identical to the uninterrupted one, wherever it stopped. At
+// step_count() == 0 the first step computes the forces of the initial state itself instead of
+// trusting `force`.
 #pragma once
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include "rodbed/dem/contact_params.hpp"
 #include "rodbed/dem/contact_record.hpp"
 #include "rodbed/dem/neighbour_list.hpp"
+#include "rodbed/dem/neighbour_reference.hpp"
 #include "rodbed/dem/particles.hpp"
 #include "rodbed/dem/walls.hpp"
 
@@ -59,9 +62,16 @@ class DemSystem {
   [[nodiscard]] std::vector<int> coordination_numbers() const;
   [[nodiscard]] std::vector<ContactRecord> export_contacts() const;
   void import_contacts(const std::vector<ContactRecord>& records);
-  // Rebuild the neighbour list now from the current positions (after rods were added or moved,
-  // before checkpoints and after restarts). History is carried over.
+  // Rebuild the neighbour list now from the current positions (after rods were added or moved
+  // by hand). History is carried over. Not for saving or restoring state: see below.
   void rebuild_neighbours();
+  // What the neighbour list was built from, by the store's present order (a reorder of the
+  // store must permute it alike); empty before the first build.
+  [[nodiscard]] NeighbourReference neighbour_reference() const;
+  // Builds the neighbour list that REF describes (the rods' present order kept, no reorder),
+  // with history from RECORDS: the list a saved run had. Without a reference for these rods
+  // (older checkpoints, a packed bed from elsewhere) it builds from the current positions.
+  void restore_neighbours(const std::vector<ContactRecord>& records, const NeighbourReference& ref);
 
   [[nodiscard]] int threads() const { return threads_; }
   void set_threads(int n);

@@ -86,6 +86,8 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   built_ = true;
   ++builds_;
   built_ids_ = ps.id;
+  built_position_ = ps.position;
+  built_axis_ = ps.axis;
   cap_minus_.resize(n);
   cap_plus_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -64,6 +64,9 @@ class NeighbourList {
   std::vector<std::uint8_t> wall_touching;
 
   [[nodiscard]] std::size_t builds() const { return builds_; }
+  // The rods' positions and axes the last build was made from, by rod index.
+  [[nodiscard]] const std::vector<Vec3>& positions_at_build() const { return built_position_; }
+  [[nodiscard]] const std::vector<Vec3>& axes_at_build() const { return built_axis_; }
 
  private:
   bool built_ = false;
@@ -71,6 +74,7 @@ class NeighbourList {
   std::size_t builds_ = 0;
   std::vector<std::int64_t> built_ids_;     // global IDs at the build (maps history to records)
   std::vector<Vec3> cap_minus_, cap_plus_;  // cap centres at the build
+  std::vector<Vec3> built_position_, built_axis_;
 };
 
 }  // namespace rodbed

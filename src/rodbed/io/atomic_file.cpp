@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "rodbed/core/error.hpp"
+#include "rodbed/io/file_writes.hpp"
 
 namespace rodbed {
 
@@ -65,18 +66,12 @@ void write_file_atomically(const std::string& path, std::string_view content) {
   const std::string temporary = temporary_path_for(path);
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw RunError("cannot write " + temporary + " (for " + path + "): " + errno_text());
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = errno_text();
-      ::close(fd);
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw RunError("cannot write " + temporary + " (for " + path + "): " + why);
-    }
-    done += static_cast<std::size_t>(n);
+  if (const int error = write_fully(fd, temporary, content); error != 0) {
+    ::close(fd);
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw RunError("cannot write " + temporary + " (for " + path + "): " + std::strerror(error) +
+                   "; " + path + " is left as it was");
   }
   if (::close(fd) != 0) {
     const std::string why = errno_text();

@@ -5,6 +5,9 @@
 //   /shapes     the shape table, one row per shape
 //   /particles  the store's arrays (all rows, ghosts included) and n_owned; orientation is w,x,y,z
 //   /contacts   the contact records
+//   /neighbours (when the rods had a neighbour list) position and axis of every rod at the
+//               list's last build and the contact loop's thread split (force_chunks); older
+//               files have none
 //   /gas        (only when the run has gas) grid and every GasFields array
 // Doubles are stored as IEEE 64-bit, so they read back bit for bit. The file is written to
 // PATH.tmp and renamed over PATH only when complete.
@@ -18,6 +21,7 @@
 
 #include "rodbed/cfd/gas_fields.hpp"
 #include "rodbed/dem/contact_record.hpp"
+#include "rodbed/dem/neighbour_reference.hpp"
 #include "rodbed/dem/particles.hpp"
 
 namespace rodbed {
@@ -42,6 +46,7 @@ struct Checkpoint {
   CheckpointMeta meta;
   ParticleStore particles;
   std::vector<ContactRecord> contacts;
+  NeighbourReference neighbours;  // empty when the file has none
   std::optional<GasFields> gas;
 };
 
@@ -49,10 +54,11 @@ struct Checkpoint {
 // leaving any previous file at PATH untouched.
 void write_checkpoint(const std::string& path, const ParticleStore& particles,
                       const std::vector<ContactRecord>& contacts, const GasFields* gas,
-                      const CheckpointMeta& meta);
+                      const CheckpointMeta& meta, const NeighbourReference& neighbours = {});
 
-// Reads a checkpoint. Throws InputError naming PATH when it is missing, not HDF5, not a rodbed
-// checkpoint or of another format version; RunError when it is damaged.
+// Reads a checkpoint and checks its contents (checkpoint_checks.hpp). Throws InputError naming
+// PATH when it is missing, not HDF5, not a rodbed checkpoint, of another format version,
+// damaged, or holds values a run cannot have written.
 [[nodiscard]] Checkpoint read_checkpoint(const std::string& path);
 
 }  // namespace rodbed

@@ -4,6 +4,7 @@
 
 #include "rodbed/core/error.hpp"
 #include "rodbed/io/checkpoint.hpp"
+#include "rodbed/io/checkpoint_checks.hpp"
 #include "rodbed/io/hdf5_handles.hpp"
 
 namespace rodbed {
@@ -18,10 +19,9 @@ std::vector<Vec3> vectors_of(const std::vector<double>& rows) {
 }
 
 void require_rows(const std::string& path, std::size_t have, std::size_t want, const char* what) {
-  if (have != want) {
-    throw RunError(fmt::format("checkpoint {} is damaged: {} has {} entries, expected {}", path,
-                               what, have, want));
-  }
+  if (have != want)
+    throw InputError(path, what,
+                     fmt::format("damaged checkpoint: {} entries, expected {}", have, want));
 }
 
 // Refuses files that are not rodbed checkpoints of this format, naming the file.
@@ -122,14 +122,14 @@ void read_particles(const h5::File& f, ParticleStore& p) {
   require_rows(f.name, p.fluid_torque.size(), n, "/particles/fluid_torque");
   const std::int64_t owned = h5::read_scalar_int64(f, "/particles/n_owned");
   if (owned < 0 || static_cast<std::size_t>(owned) > n) {
-    throw RunError(
-        fmt::format("checkpoint {} is damaged: n_owned {} of {} rods", f.name, owned, n));
+    throw InputError(f.name, "/particles/n_owned",
+                     fmt::format("damaged checkpoint: {} owned of {} rods", owned, n));
   }
   p.n_owned = static_cast<std::size_t>(owned);
   for (const std::int32_t s : p.shape) {
     if (s < 0 || static_cast<std::size_t>(s) >= p.shapes.size()) {
-      throw RunError(fmt::format("checkpoint {} is damaged: shape index {} of {} shapes", f.name, s,
-                                 p.shapes.size()));
+      throw InputError(f.name, "/particles/shape",
+                       fmt::format("shape index {} of {} shapes", s, p.shapes.size()));
     }
   }
 }
@@ -150,13 +150,23 @@ std::vector<ContactRecord> read_contacts(const h5::File& f) {
   return out;
 }
 
+NeighbourReference read_neighbours(const h5::File& f, std::size_t rods) {
+  NeighbourReference ref;
+  ref.position = vectors_of(h5::read_doubles(f, "/neighbours/position", 3));
+  ref.axis = vectors_of(h5::read_doubles(f, "/neighbours/axis", 3));
+  ref.force_chunks = h5::read_int64(f, "/neighbours/force_chunks");
+  require_rows(f.name, ref.position.size(), rods, "/neighbours/position");
+  require_rows(f.name, ref.axis.size(), rods, "/neighbours/axis");
+  return ref;
+}
+
 GasFields read_gas(const h5::File& f) {
   const auto cells = h5::read_int32(f, "/gas/cells");
   const auto length = h5::read_doubles(f, "/gas/length");
   require_rows(f.name, cells.size(), 3, "/gas/cells");
   require_rows(f.name, length.size(), 3, "/gas/length");
   if (cells[0] < 1 || cells[1] < 1 || cells[2] < 1) {
-    throw RunError("checkpoint " + f.name + " is damaged: /gas/cells is not positive");
+    throw InputError(f.name, "/gas/cells", "the gas grid's cell counts are not positive");
   }
   GasFields g(Grid({cells[0], cells[1], cells[2]}, Vec3(length[0], length[1], length[2])));
   const std::size_t nu = g.u.size(), nv = g.v.size(), nw = g.w.size(), nc = g.grid.cells();
@@ -187,11 +197,17 @@ Checkpoint read_checkpoint(const std::string& path) {
   const h5::QuietErrors quiet;
   const h5::File f = open_checkpoint(path);
   Checkpoint c;
-  c.meta = read_meta(f);
-  c.particles.shapes = read_shapes(f);
-  read_particles(f, c.particles);
-  c.contacts = read_contacts(f);
-  if (h5::exists(f, "/gas")) c.gas = read_gas(f);
+  try {
+    c.meta = read_meta(f);
+    c.particles.shapes = read_shapes(f);
+    read_particles(f, c.particles);
+    c.contacts = read_contacts(f);
+    if (h5::exists(f, "/neighbours")) c.neighbours = read_neighbours(f, c.particles.size());
+    if (h5::exists(f, "/gas")) c.gas = read_gas(f);
+  } catch (const RunError& e) {  // a dataset missing, of another type or shape: bad input
+    throw InputError(fmt::format("{} (a damaged or incomplete checkpoint)", e.what()));
+  }
+  check_checkpoint_contents(path, c);
   return c;
 }
 

@@ -1,5 +1,3 @@
-#include <filesystem>
-
 #include <fmt/format.h>
 
 #include "rodbed/core/error.hpp"
@@ -127,6 +125,15 @@ void write_contacts(const h5::File& f, const std::vector<ContactRecord>& contact
   h5::write(f, "/contacts/tangential_displacement", rows_of(delta), 3);
 }
 
+void write_neighbours(const h5::File& f, const NeighbourReference& ref, std::size_t rods) {
+  require_rows(f.name, ref.position.size(), rods, "neighbours.position");
+  require_rows(f.name, ref.axis.size(), rods, "neighbours.axis");
+  (void)h5::create_group(f, "/neighbours");
+  h5::write(f, "/neighbours/position", rows_of(ref.position), 3);
+  h5::write(f, "/neighbours/axis", rows_of(ref.axis), 3);
+  h5::write(f, "/neighbours/force_chunks", ref.force_chunks);
+}
+
 void write_gas(const h5::File& f, const GasFields& g) {
   const GasFields reference(g.grid);  // the array sizes this grid implies
   require_rows(f.name, g.u.size(), reference.u.size(), "gas.u");
@@ -159,27 +166,24 @@ void write_gas(const h5::File& f, const GasFields& g) {
 
 void write_checkpoint(const std::string& path, const ParticleStore& particles,
                       const std::vector<ContactRecord>& contacts, const GasFields* gas,
-                      const CheckpointMeta& meta) {
-  const std::string temporary = temporary_path_for(path);
-  const h5::QuietErrors quiet;
-  try {
-    {
-      h5::File f = h5::create_file(temporary);
-      write_meta(f, meta);
-      write_shapes(f, particles.shapes);
-      write_particles(f, particles);
-      write_contacts(f, contacts);
-      if (gas != nullptr) write_gas(f, *gas);
-      if (H5Fflush(f.handle.get(), H5F_SCOPE_GLOBAL) < 0 || !f.handle.close()) {
-        throw RunError("HDF5 file " + temporary + ": cannot flush and close");
-      }
-    }
-    commit_temporary_file(temporary, path);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw;
+                      const CheckpointMeta& meta, const NeighbourReference& neighbours) {
+  // Built in memory, written by write_file_atomically: a full disk or a failing device is one
+  // error on a plain write, the previous file at PATH stays as it was, and HDF5 never meets a
+  // failed write (after which its close crashed).
+  std::string image;
+  {
+    const h5::QuietErrors quiet;
+    h5::File f = h5::create_in_memory(path);
+    write_meta(f, meta);
+    write_shapes(f, particles.shapes);
+    write_particles(f, particles);
+    write_contacts(f, contacts);
+    if (!neighbours.empty()) write_neighbours(f, neighbours, particles.size());
+    if (gas != nullptr) write_gas(f, *gas);
+    image = h5::file_image(f);
+    if (!f.handle.close()) throw RunError("HDF5 file " + path + ": cannot close it in memory");
   }
+  write_file_atomically(path, image);
 }
 
 }  // namespace rodbed

@@ -118,6 +118,28 @@ File create_file(const std::string& path) {
   return f;
 }
 
+File create_in_memory(const std::string& name) {
+  File f{name, {}};
+  const Handle access(check(H5Pcreate(H5P_FILE_ACCESS), f, "/", "cannot make a property list"),
+                      H5Pclose);
+  constexpr std::size_t kGrowth = std::size_t{1} << 20;  // bytes the image grows by
+  check(H5Pset_fapl_core(access.get(), kGrowth, 0), f, "/", "cannot select the memory driver", 0);
+  f.handle = Handle(check(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), f, "/",
+                          "cannot create the file in memory"),
+                    H5Fclose);
+  return f;
+}
+
+std::string file_image(const File& f) {
+  check(H5Fflush(f.handle.get(), H5F_SCOPE_GLOBAL), f, "/", "cannot flush", 0);
+  const ssize_t size = H5Fget_file_image(f.handle.get(), nullptr, 0);
+  if (size < 0) fail(f, "/", "cannot read the file image");
+  std::string image(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(f.handle.get(), image.data(), image.size()) != size)
+    fail(f, "/", "cannot read the file image");
+  return image;
+}
+
 File open_file_read(const std::string& path) {
   File f{path, {}};
   f.handle = Handle(

@@ -53,6 +53,11 @@ struct File {
 };
 
 [[nodiscard]] File create_file(const std::string& path);  // truncates
+// A file built in memory only (HDF5's core driver, no backing store), NAME for messages: HDF5
+// then never writes to disk, rodbed writes its image (file_image) with its own error checks.
+[[nodiscard]] File create_in_memory(const std::string& name);
+// The bytes of a file made by create_in_memory, as they would be on disk.
+[[nodiscard]] std::string file_image(const File& f);
 [[nodiscard]] File open_file_read(const std::string& path);
 [[nodiscard]] Handle create_group(const File& f, const std::string& path);
 [[nodiscard]] bool exists(const File& f, const std::string& path);

@@ -1,7 +1,12 @@
 #include "rodbed/io/timeseries_writer.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -9,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "rodbed/core/error.hpp"
+#include "rodbed/io/file_writes.hpp"
 
 namespace rodbed {
 
@@ -66,13 +72,18 @@ TimeSeriesWriter::TimeSeriesWriter(std::string path, std::vector<std::string> co
   }
   // A row cut short by a crash is ended so that the next row starts on its own line.
   const bool repair_newline = !write_header && !ends_with_newline(path_);
-  file_ = std::fopen(path_.c_str(), mode == Mode::append ? "a" : "w");
-  if (file_ == nullptr) {
+  // Always appending, so that after cutting off a part row the next row follows the last
+  // whole one.
+  const int flags =
+      O_WRONLY | O_CREAT | O_CLOEXEC | O_APPEND | (mode == Mode::truncate ? O_TRUNC : 0);
+  fd_ = ::open(path_.c_str(), flags, 0644);
+  if (fd_ < 0) {
     throw RunError(fmt::format("cannot open time series {}: {}", path_, std::strerror(errno)));
   }
-  if (repair_newline) std::fputc('\n', file_);
-  if (write_header) std::fprintf(file_, "%s\n", header().c_str());
-  if (std::fflush(file_) != 0) throw RunError("cannot write time series " + path_);
+  struct stat st {};
+  size_ = ::fstat(fd_, &st) == 0 ? static_cast<long long>(st.st_size) : 0;
+  if (repair_newline) write_line("\n");
+  if (write_header) write_line(header() + "\n");
 }
 
 TimeSeriesWriter::TimeSeriesWriter(TimeSeriesWriter&& other) noexcept
@@ -80,17 +91,18 @@ TimeSeriesWriter::TimeSeriesWriter(TimeSeriesWriter&& other) noexcept
       columns_(std::move(other.columns_)),
       row_(std::move(other.row_)),
       row_set_(std::move(other.row_set_)),
-      file_(other.file_) {
-  other.file_ = nullptr;
+      fd_(other.fd_),
+      size_(other.size_) {
+  other.fd_ = -1;
 }
 
 TimeSeriesWriter::~TimeSeriesWriter() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
-std::string TimeSeriesWriter::header() const {
+std::string TimeSeriesWriter::header_of(const std::vector<std::string>& columns) {
   std::string h;
-  for (std::size_t i = 0; i < columns_.size(); ++i) h += (i ? "," : "") + columns_[i];
+  for (std::size_t i = 0; i < columns.size(); ++i) h += (i ? "," : "") + columns[i];
   return h;
 }
 
@@ -105,24 +117,39 @@ void TimeSeriesWriter::set(const std::string& column, double value) {
   throw InputError(path_, column, "no such time-series column");
 }
 
-void TimeSeriesWriter::write_row() {
+std::string TimeSeriesWriter::format_row(const std::vector<double>& values,
+                                         const std::vector<bool>& set) {
   std::string line;
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
     if (i > 0) line += ',';
     // %.9g keeps 9 significant digits; NaN and infinities as pandas spells them.
-    if (!row_set_[i] || std::isnan(row_[i])) continue;
-    if (std::isinf(row_[i])) {
-      line += row_[i] > 0 ? "inf" : "-inf";
+    if (!set[i] || std::isnan(values[i])) continue;
+    if (std::isinf(values[i])) {
+      line += values[i] > 0 ? "inf" : "-inf";
       continue;
     }
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.9g", row_[i]);
+    std::snprintf(buffer, sizeof buffer, "%.9g", values[i]);
     line += buffer;
   }
   line += '\n';
-  if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0) {
-    throw RunError(fmt::format("cannot write time series {}: {}", path_, std::strerror(errno)));
+  return line;
+}
+
+// One write of the whole line; if the system takes only part of it (a full disk), the part is
+// cut off again so that the file ends with its last whole row.
+void TimeSeriesWriter::write_line(const std::string& line) {
+  if (const int error = write_fully(fd_, path_, line); error != 0) {
+    const bool restored = ::ftruncate(fd_, static_cast<off_t>(size_)) == 0;
+    throw RunError(fmt::format(
+        "cannot write time series {}: {}{}", path_, std::strerror(error),
+        restored ? "; it ends with its last whole row" : "; its last row may be cut short"));
   }
+  size_ += static_cast<long long>(line.size());
+}
+
+void TimeSeriesWriter::write_row() {
+  write_line(format_row(row_, row_set_));
   row_set_.assign(columns_.size(), false);
 }
 

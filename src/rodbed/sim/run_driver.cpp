@@ -58,6 +58,7 @@ long long steps_per(double interval, double macro_step) {
 struct GoodState {
   ParticleStore particles;
   std::vector<ContactRecord> contacts;
+  NeighbourReference neighbours;
   std::optional<GasFields> gas;
   CheckpointMeta meta;
 };
@@ -145,9 +146,18 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
 
   const std::string ts_path = (out / "timeseries.csv").string();
   std::vector<std::vector<double>> history;
-  if (continuing) history = read_rows_until(ts_path, dem.time(), kColumns);
-  TimeSeriesWriter series(ts_path, kColumns, TimeSeriesWriter::Mode::truncate);
-  for (const auto& row : history) series.write_row(row);
+  if (continuing) {
+    // The rows up to the checkpoint replace the file in one atomic step (a full disk leaves
+    // it as it was), then the run appends.
+    history = read_rows_until(ts_path, dem.time(), kColumns);
+    std::string rows;
+    for (const auto& row : history)
+      rows += TimeSeriesWriter::format_row(row, std::vector<bool>(row.size(), true));
+    write_file_atomically(ts_path, TimeSeriesWriter::header_of(kColumns) + "\n" + rows);
+  }
+  TimeSeriesWriter series(
+      ts_path, kColumns,
+      continuing ? TimeSeriesWriter::Mode::append : TimeSeriesWriter::Mode::truncate);
   std::unique_ptr<SnapshotWriter> snapshots;
   if (c.output.snapshots) {
     snapshots = std::make_unique<SnapshotWriter>(out.string());
@@ -196,6 +206,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
   auto keep_good = [&]() {
     good.particles = dem.particles();
     good.contacts = dem.export_contacts();
+    good.neighbours = dem.neighbour_reference();
     if (fields) good.gas = *fields;
     good.meta.time = dem.time();
     good.meta.dem_steps = dem.step_count();
@@ -240,7 +251,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
     if (macro_done % every_guard == 0 || macro_done == total_macro) {
       if (const auto problem = find_state_problem(c, dem)) {
         write_checkpoint((out / "last_good.h5").string(), good.particles, good.contacts,
-                         good.gas ? &*good.gas : nullptr, good.meta);
+                         good.gas ? &*good.gas : nullptr, good.meta, good.neighbours);
         summary["status"] = "failed";
         summary["failure"] = *problem;
         summary["failure_time_s"] = dem.time();

@@ -21,12 +21,15 @@ struct SavedState {
   CheckpointMeta meta;
 };
 
-// Rebuilds the neighbour list first, which the continued run does too (see DemSystem).
-void save_state(const std::string& path, const std::string& kind, const Case& c, DemSystem& dem,
-                const GasFields* gas, long long gas_steps, const CheckpointMeta& extra = {});
+// Writes the state as it is: saving changes nothing, so how often a run saves does not change
+// its results.
+void save_state(const std::string& path, const std::string& kind, const Case& c,
+                const DemSystem& dem, const GasFields* gas, long long gas_steps,
+                const CheckpointMeta& extra = {});
 
-// Loads rods and history into DEM (replacing what it had) and, when GAS is given and the file
-// has gas fields of the same grid, the gas fields. Returns the kind and the metadata.
+// Checks the file against the case (sim/state_checks.hpp; InputError naming PATH), then loads
+// rods, history and the neighbour list's reference into DEM (replacing what it had) and, when
+// GAS is given and the file has gas fields, the gas fields. Returns the kind and the metadata.
 SavedState load_state(const std::string& path, const Case& c, DemSystem& dem, GasFields* gas);
 
 }  // namespace rodbed
