@@ -23,7 +23,7 @@ namespace {
 std::string poured_state(const Case& c, const fs::path& dir) {
   DemSystem dem(c);
   pour_and_settle(dem, c, 5, 0.0, 0.15);
-  const std::string path = (dir / "packed.h5").string();
+  std::string path = (dir / "packed.h5").string();
   save_state(path, kStatePacked, c, dem, nullptr, 0);
   return path;
 }

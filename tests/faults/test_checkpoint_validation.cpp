@@ -46,7 +46,7 @@ class CheckpointValidation : public ::testing::Test {
 
   // A copy of the good checkpoint to damage.
   static std::string copy(const std::string& name) {
-    const std::string path = (root_ / (name + ".h5")).string();
+    std::string path = (root_ / (name + ".h5")).string();
     fs::copy_file(good_, path, fs::copy_options::overwrite_existing);
     return path;
   }
@@ -142,7 +142,8 @@ TEST_F(CheckpointValidation, NaNForce) {
 
 TEST_F(CheckpointValidation, ZeroQuaternion) {
   const std::string p = copy("zero_quaternion");
-  for (std::size_t k = 0; k < 4; ++k) patch_dataset(p, "/particles/orientation", 4 * 2 + k, 0.0);
+  for (std::size_t k = 0; k < 4; ++k)
+    patch_dataset(p, "/particles/orientation", std::size_t{4 * 2} + k, 0.0);
   expect_refused(p, "unit quaternion");
 }
 

@@ -34,7 +34,7 @@ Case bed_case() {
 std::string packed_state(const Case& c, const fs::path& dir) {
   DemSystem dem(c);
   pour_and_settle(dem, c, 5, 0.0, 0.03);
-  const std::string path = (dir / "packed.h5").string();
+  std::string path = (dir / "packed.h5").string();
   save_state(path, kStatePacked, c, dem, nullptr, 0);
   return path;
 }
