@@ -85,7 +85,10 @@ std::optional<std::vector<double>> nearest_gas_voidage(const std::vector<Snapsho
 
 // One run folder: tables, then figures. Returns the exit code.
 int analyse_one_run(const fs::path& run_dir, bool quiet) {
-  const Case c = load_case((run_dir / "case.yaml").string());
+  // The analysis uses no closure: a run made before the shape checks existed (a shape-specific
+  // closure on another shape) still loads.
+  const Case c =
+      load_case((run_dir / "case.yaml").string(), {"coupling.allow_shape_mismatch=true"});
 
   std::optional<analysis::CsvTable> series;
   if (fs::exists(run_dir / "timeseries.csv")) {

@@ -8,6 +8,7 @@
 #include "rodbed/case/derived.hpp"
 #include "rodbed/case/schema.hpp"
 #include "rodbed/core/error.hpp"
+#include "run_setup.hpp"
 
 namespace rodbed::app {
 
@@ -18,6 +19,7 @@ int cmd_info(const CommonOptions& common, const InfoOptions& opts) {
   }
   if (common.case_file.empty()) throw InputError("(command line)", "case", "a case file is needed");
   const Case c = load_case(common.case_file, common.overrides);
+  print_case_warnings(c);
   const CaseInfo info = compute_case_info(c);
   if (opts.json) {
     nlohmann::json j;
@@ -46,6 +48,7 @@ int cmd_info(const CommonOptions& common, const InfoOptions& opts) {
     j["ergun_voidage"] = info.ergun_voidage;
     j["ergun_umf_m_per_s"] = info.ergun_umf;
     j["gas_hydrostatic_head_pa"] = info.gas_hydrostatic_head;
+    j["warnings"] = c.warnings;
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }

@@ -79,6 +79,9 @@ struct CouplingSpec {
   std::string lift_torque_voidage = "drag";    // drag | none
   bool pressure_gradient_force = true;
   double max_exchange_coefficient = 1e6;  // cap on K_sl (kg/m^3/s)
+  // Apply the shape-specific closures (Sanjeevi, Zastawny) to rods of another aspect ratio,
+  // with a warning instead of an error (case/closure_shapes.hpp).
+  bool allow_shape_mismatch = false;
 };
 
 struct TimeSpec {
@@ -134,6 +137,9 @@ struct Case {
   OutputSpec output;
   GuardSpec guards;
   std::string initial_state;  // checkpoint to start from ("" = pack first / empty)
+  // Filled by the loader, not a key: what the program should warn about once (e.g. a
+  // shape-specific closure applied to another shape by coupling.allow_shape_mismatch).
+  std::vector<std::string> warnings;
 
   [[nodiscard]] long long total_particles() const;
   [[nodiscard]] Vec3 gas_cell_size() const;

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "rodbed/case/closure_shapes.hpp"
 #include "rodbed/case/schema.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/spring_dashpot.hpp"
@@ -321,6 +322,7 @@ Case parse(const YAML::Node& root_in, const std::string& file,
     n.normalize();
   }
   validate_case_physics(c);
+  c.warnings = check_closure_shapes(c);
   return c;
 }
 

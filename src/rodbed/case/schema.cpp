@@ -243,6 +243,11 @@ std::vector<KeyDef> build_schema() {
           d.coupling.max_exchange_coefficient, positive(),
           "Cap on the implicit momentum-exchange coefficient K_sl of a cell.",
           RB_FIELD(double, c.coupling.max_exchange_coefficient)));
+  add(key("coupling.allow_shape_mismatch", K::Bool, "-", d.coupling.allow_shape_mismatch, any(),
+          "Apply sanjeevi drag / anisotropic_drag lift (fitted for aspect ratio 4) and zastawny "
+          "lift / torque (aspect ratio 2.5) to rods more than 10 % off that aspect ratio, with a "
+          "warning; false: such a case is refused.",
+          RB_FIELD(bool, c.coupling.allow_shape_mismatch)));
 
   add(key("time.dem_step", K::Double, "s", d.time.dem_step, positive(),
           "DEM time step; at most a tenth of the shortest contact time.",

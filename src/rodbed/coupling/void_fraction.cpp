@@ -24,7 +24,8 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     const double share = ps.shapes[sh].volume / kSatellites;
     const Mat3 rot = ps.orientation[i].toRotationMatrix();
     for (int k = 0; k < kSatellites; ++k) {
-      const Vec3 x = ps.position[i] + rot * p.body[static_cast<std::size_t>(k)];
+      const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
+      const Vec3 x = ps.position[i] + r;
       // Points outside the box go to the nearest cell (clamped first, so that a rod far
       // outside cannot overflow the integer cell index).
       const auto c = g.locate(x.cwiseMax(Vec3::Zero()).cwiseMin(g.length));
@@ -32,7 +33,8 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       pos_[slot(i, k)] = x;
       cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
       solids_[ci] += share;
-      momentum_[ci] += share * ps.velocity[i];
+      // the satellite moves with the rigid rod: v + omega x r (docs/model.md section 6)
+      momentum_[ci] += share * (ps.velocity[i] + ps.omega[i].cross(r));
     }
   }
   const double vc = g.cell_volume();

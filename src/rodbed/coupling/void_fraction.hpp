@@ -19,7 +19,8 @@ class VoidFraction {
   explicit VoidFraction(const std::vector<RodShape>& shapes);
 
   // Fills fields.voidage = 1 - solids / V_cell and fields.solids_velocity (volume-weighted
-  // centre-of-mass velocity of the rods in the cell; zero in empty cells) from the owned rods.
+  // velocity of the satellites in the cell, v + omega x r of their rod; zero in empty cells)
+  // from the owned rods.
   void deposit(const ParticleStore& ps, GasFields& fields);
 
   [[nodiscard]] const SatellitePattern& pattern(std::size_t shape) const {

@@ -92,5 +92,76 @@ TEST(VoidFraction, AxisAlignedRodsAndSphereVoidageAndVelocity) {
   EXPECT_EQ(f.solids_velocity[grid.index(0, 0, 0)].norm(), 0.0);
 }
 
+// A rod spinning in place (v = 0) moves its satellites at omega x r: the cells receive no net
+// solids momentum and the angular momentum sum_k (V_p/16) r_k x (omega x r_k) of the satellite
+// pattern. The grid is fine enough that every satellite sits alone in its cell, so the cell's
+// solids velocity is its satellite's velocity. Spin about the axis gives the closed form
+// V_p (R^2/2) omega for the AR-4 rod (all 16 points lie in the shaft at radius R/sqrt(2)).
+TEST(VoidFraction, SpinningRodCarriesNoMomentumAndItsAngularMomentum) {
+  const Grid grid({40, 40, 40}, Vec3(0.02, 0.02, 0.02));  // 0.5 mm cells
+  ParticleStore ps = make_store();
+  const Vec3 centre(0.01013, 0.00987, 0.01021);
+  std::mt19937_64 rng(5);
+  const double vp = ps.shapes[0].volume;
+  const double share = vp / kSatellites;
+  const double radius = ps.shapes[0].radius;
+  struct Spin {
+    Quat q;
+    Vec3 omega;
+  };
+  const Quat tilted = random_orientation(rng);
+  const std::vector<Spin> spins = {
+      {Quat::Identity(), Vec3(0, 40, 0)},  // about its own axis (body y)
+      {Quat::Identity(), Vec3(25, 0, 0)},  // tumbling about a short axis
+      {tilted, tilted * Vec3(0, 30, 0)},   // about its tilted axis
+      {tilted, Vec3(12, -31, 17)}};        // anyhow
+  for (const Spin& s : spins) {
+    ps.clear();
+    ps.add(0, 0, centre, s.q, Vec3::Zero(), s.omega);
+    GasFields f(grid);
+    VoidFraction vf(ps.shapes);
+    vf.deposit(ps, f);
+    Vec3 expect_l = Vec3::Zero();
+    for (int k = 0; k < kSatellites; ++k) {
+      const Vec3 r = vf.position(0, k) - centre;
+      expect_l += share * r.cross(s.omega.cross(r));
+    }
+    Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();
+    int occupied = 0;
+    for (int k = 0; k < kSatellites; ++k) {
+      const std::uint32_t c = vf.cell(0, k);
+      EXPECT_NEAR(vf.solids_volume()[c], share, 1e-15);  // alone in its cell
+    }
+    for (std::size_t c = 0; c < grid.cells(); ++c) {
+      const double vs = vf.solids_volume()[c];
+      if (vs == 0) continue;
+      ++occupied;
+      momentum += vs * f.solids_velocity[c];
+      for (int k = 0; k < kSatellites; ++k)
+        if (vf.cell(0, k) == c)
+          angular += (vf.position(0, k) - centre).cross(vs * f.solids_velocity[c]);
+    }
+    EXPECT_EQ(occupied, kSatellites);
+    const double scale = vp * s.omega.norm() * 3e-3;  // V_p |omega| L_p / 2
+    EXPECT_NEAR(momentum.norm(), 0, 1e-13 * scale);
+    EXPECT_NEAR((angular - expect_l).norm(), 0, 1e-12 * expect_l.norm());
+    EXPECT_GT(expect_l.norm(), 0.1 * vp * radius * radius * s.omega.norm());
+  }
+  // spin about the axis: L = V_p R^2 / 2 omega (the solid cylinder's value)
+  ps.clear();
+  ps.add(0, 0, centre, Quat::Identity(), Vec3::Zero(), Vec3(0, 40, 0));
+  GasFields f(grid);
+  VoidFraction vf(ps.shapes);
+  vf.deposit(ps, f);
+  Vec3 angular = Vec3::Zero();
+  for (int k = 0; k < kSatellites; ++k) {
+    const std::uint32_t c = vf.cell(0, k);
+    angular += (vf.position(0, k) - centre).cross(share * f.solids_velocity[c]);
+  }
+  EXPECT_NEAR(angular.y(), vp * radius * radius / 2 * 40, 1e-12 * vp * radius * radius * 40);
+  EXPECT_NEAR(angular.x(), 0, 1e-12 * vp * radius * radius * 40);
+  EXPECT_NEAR(angular.z(), 0, 1e-12 * vp * radius * radius * 40);
+}
+
 }  // namespace
 }  // namespace rodbed
