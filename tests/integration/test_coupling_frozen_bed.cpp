@@ -31,8 +31,15 @@ double small_bed_voidage() {
   return 1 - 8070 * vp / (0.1 * 0.014 * kH0);
 }
 
-// Pressure gradient in the bed interior (Pa/m) with the gas hydrostatic part removed.
-double bed_gradient(const char* drag, const char* voidage, const char* scaling, double u0) {
+struct FrozenBed {
+  double gradient = 0;       // in the bed interior, gas head removed (Pa/m)
+  double pressure_drop = 0;  // GasSolver::pressure_drop(): inlet to outlet, gas head removed
+  double cell_height = 0;    // m
+};
+
+// A frozen bed filling the bottom bed_rows of the kRows cell rows.
+FrozenBed frozen_bed(const char* drag, const char* voidage, const char* scaling, double u0,
+                     int bed_rows = kBedRows) {
   Case c = coupling_test::small_rod_case();
   const double h = 0.1 / 12;  // the paper's cell width and height
   const double vp = Spherocylinder::from_total_length(1.5e-3, 6e-3).volume();
@@ -50,7 +57,7 @@ double bed_gradient(const char* drag, const char* voidage, const char* scaling, 
   Rig rig(c);
   auto& ps = rig.dem->particles();
   std::int64_t id = 0;
-  for (int k = 0; k < kBedRows; ++k)
+  for (int k = 0; k < bed_rows; ++k)
     for (int i = 0; i < 2; ++i)
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 6; ++b)
@@ -59,12 +66,17 @@ double bed_gradient(const char* drag, const char* voidage, const char* scaling, 
   rig.start();
   const auto& f = rig.gas->fields();
   for (int s = 0; s < 40; ++s) rig.coupler->exchange();  // rods frozen: no DEM steps
-  EXPECT_NEAR(*std::max_element(f.voidage.begin(), f.voidage.begin() + 2 * kBedRows), eps0, 1e-12);
+  EXPECT_NEAR(*std::max_element(f.voidage.begin(), f.voidage.begin() + 2 * bed_rows), eps0, 1e-12);
   const auto row_pressure = [&](int k) {
     return 0.5 * (f.pressure[f.grid.index(0, 0, k)] + f.pressure[f.grid.index(1, 0, k)]);
   };
   const int lo = 2, hi = kBedRows - 3;
-  return (row_pressure(lo) - row_pressure(hi)) / ((hi - lo) * h) - c.gas.density * 9.81;
+  return {(row_pressure(lo) - row_pressure(hi)) / ((hi - lo) * h) - c.gas.density * 9.81,
+          rig.gas->pressure_drop(), h};
+}
+
+double bed_gradient(const char* drag, const char* voidage, const char* scaling, double u0) {
+  return frozen_bed(drag, voidage, scaling, u0).gradient;
 }
 
 TEST(CouplingFrozenBed, PressureDropMatchesModelATable) {
@@ -103,6 +115,33 @@ TEST(CouplingFrozenBed, LiteralReadingMultipliesStePerEpsCubedAndStaPerEpsSquare
   // packed-bed drag than HDF: only the literal reading gives that (consistent: 264 < 290 Pa).
   EXPECT_GT(ste, 290);
   EXPECT_GT(sta, 290);
+}
+
+// The bed rests on the distributor (its bottom row full): the inlet pressure drop is the Ergun
+// drop of the whole bed height, bottom row included, with no correction term (docs/model.md
+// section 12). A bed filling the whole column is uniform, so the discrete answer is exact (to
+// the pressure solver's tolerance). A bed filling the lower half has a voidage jump at its
+// surface: the face between the last bed row and the free gas takes half of that row's drag at
+// a face voidage between eps0 and 1 (and a smaller drag, the gas being slower there), so that
+// half row gives between none and all of its Ergun share: the tolerance is half a row. The old
+// solver's first face took half the bottom row, so its drop was half a row short in both beds.
+TEST(CouplingFrozenBed, BedOnTheDistributorGivesErgunOverItsWholeHeight) {
+  // HDF at 1.0 m/s: the min rule picks Ergun (701 Pa over h0, validation-targets.md 3.11)
+  const FrozenBed full =
+      frozen_bed("hoelzer_sommerfeld", "di_felice_ergun", "consistent", 1.0, kRows);
+  EXPECT_NEAR(full.gradient * kH0, 701, 0.005 * 701 + 0.5);
+  const double whole = full.gradient * kRows * full.cell_height;
+  std::printf("frozen bed filling the column: %.4f Pa against Ergun %.4f Pa over %d rows\n",
+              full.pressure_drop, whole, kRows);
+  EXPECT_NEAR(full.pressure_drop, whole, 1e-6 * whole);
+
+  const FrozenBed half = frozen_bed("hoelzer_sommerfeld", "di_felice_ergun", "consistent", 1.0);
+  const double bed = half.gradient * kBedRows * half.cell_height;
+  const double half_row = 0.5 * half.gradient * half.cell_height;
+  std::printf("frozen bed in the lower half: %.3f Pa against Ergun %.3f Pa over %d rows\n",
+              half.pressure_drop, bed, kBedRows);
+  EXPECT_LE(half.pressure_drop, bed + 1e-6 * bed);
+  EXPECT_GE(half.pressure_drop, bed - half_row);
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ double bed_pressure_drop(const GasFields& gas, double gas_density, double gravit
   }
   const int top = gas.grid.n[2] - 1;
   const double dz = gas.grid.spacing()[2];
-  const double head = gas_density * gravity_magnitude * dz * top;  // between the cell centres
+  // between the bottom row's pressure, which is the inlet plane's (z = 0), and the top centre
+  const double head = gas_density * gravity_magnitude * dz * (top + 0.5);
   return layer_mean(gas, 0) - layer_mean(gas, top) - head;
 }
 

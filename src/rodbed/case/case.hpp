@@ -76,6 +76,7 @@ struct CouplingSpec {
   std::string lift = "off";                    // off | anisotropic_drag | zastawny
   std::string torque = "off";                  // off | zastawny
   double torque_factor = 1.0;                  // k_T
+  std::string rotational_torque = "off";       // off | stokes | stokes_dennis
   std::string lift_torque_voidage = "drag";    // drag | none
   bool pressure_gradient_force = true;
   double max_exchange_coefficient = 1e6;  // cap on K_sl (kg/m^3/s)

@@ -231,6 +231,10 @@ std::vector<KeyDef> build_schema() {
   add(key("coupling.torque", K::Choice, "-", d.coupling.torque, any(),
           "Hydrodynamic pitching torque: off (the paper) or zastawny (AR 2.5 fit).",
           RB_FIELD(std::string, c.coupling.torque), {"off", "zastawny"}));
+  add(key("coupling.rotational_torque", K::Choice, "-", d.coupling.rotational_torque, any(),
+          "Rotational resistance torque against the rod's rotation relative to the gas (half "
+          "its vorticity): off (the paper), stokes (Re_R << 1), stokes_dennis (Re_R up to 1000).",
+          RB_FIELD(std::string, c.coupling.rotational_torque), {"off", "stokes", "stokes_dennis"}));
   add(key("coupling.torque_factor", K::Double, "-", d.coupling.torque_factor, closed(0, 100),
           "Multiplier k_T on the pitching torque.", RB_FIELD(double, c.coupling.torque_factor)));
   add(key("coupling.lift_torque_voidage", K::Choice, "-", d.coupling.lift_torque_voidage, any(),

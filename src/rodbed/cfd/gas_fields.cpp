@@ -23,4 +23,10 @@ Vec3 GasFields::cell_velocity(int i, int j, int k) const {
           0.5 * (w[w_index(i, j, k)] + w[w_index(i, j, k + 1)])};
 }
 
+Vec3 GasFields::exchange_velocity(int i, int j, int k) const {
+  Vec3 velocity = cell_velocity(i, j, k);
+  if (k == 0 && grid.n[2] > 1) velocity.z() = w[w_index(i, j, 1)];
+  return velocity;
+}
+
 }  // namespace rodbed

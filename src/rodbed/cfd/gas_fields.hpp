@@ -12,8 +12,10 @@ namespace rodbed {
 
 struct GasFields {
   Grid grid;
-  std::vector<double> u, v, w;      // interstitial gas velocity on faces (m/s)
-  std::vector<double> pressure;     // cell centres (Pa), includes the hydrostatic part
+  std::vector<double> u, v, w;  // interstitial gas velocity on faces (m/s)
+  // cell centres (Pa), includes the hydrostatic part; the bottom row's value is the pressure at
+  // the inlet plane (its first z face's control volume reaches down to the inlet)
+  std::vector<double> pressure;
   std::vector<double> voidage;      // eps at cell centres, current step
   std::vector<double> voidage_old;  // eps at the previous gas step (for d eps / dt)
   // Momentum exchange from the rods, per cell: the gas feels -K (u_f - u_s) + explicit,
@@ -35,6 +37,10 @@ struct GasFields {
   }
   // Interstitial gas velocity at the centre of cell (i, j, k), averaged from its faces.
   [[nodiscard]] Vec3 cell_velocity(int i, int j, int k) const;
+  // The velocity the cell's exchange -K (u - u_s) acts on in the gas's momentum equations: the
+  // cell velocity, except the vertical component in the bottom row, whose exchange the first z
+  // face above the inlet takes whole (docs/model.md section 12).
+  [[nodiscard]] Vec3 exchange_velocity(int i, int j, int k) const;
 };
 
 }  // namespace rodbed

@@ -68,8 +68,10 @@ Vec3 GasSolver::cell_pressure_gradient(int i, int j, int k) const {
       const int m = f[sd];
       const bool outlet = d == 2 && m == n[sd];
       if ((m == 0 || m == n[sd]) && !outlet) continue;  // wall or inlet: one-sided
-      // the outlet face difference already spans h/2 (face_pressure_difference doubles it)
-      sum += face_pressure_difference(d, f[0], f[1], f[2]) / h_[d];
+      // the outlet face difference already spans h/2 (face_pressure_difference doubles it);
+      // the first z face's spans 1.5 h, from the inlet plane (the bottom row's pressure)
+      const double span = pressure_height(f[2]) - pressure_height(f[2] - 1);
+      sum += face_pressure_difference(d, f[0], f[1], f[2]) / (d == 2 && !outlet ? span : h_[d]);
       ++count;
     }
     g[d] = count > 0 ? sum / count : 0.0;
@@ -169,28 +171,10 @@ double GasSolver::pressure_drop() const {
     for (int i = 0; i < n[0]; ++i) mean += fields_.pressure[fields_.grid.index(i, j, 0)];
   mean /= static_cast<double>(n[0]) * static_cast<double>(n[1]);
   double dp = mean - settings_.outlet_pressure;
-  // hydrostatic head of the gas between the first cell centres and the outlet plane
-  // (model-equations.md section 14): p_0 - p_out = rho g_z (z_0 - Lz) at rest
+  // hydrostatic head of the gas between the bottom row's pressure (the inlet plane) and the
+  // outlet plane (model-equations.md section 14): p_0 - p_out = rho g_z (z_0 - Lz) at rest
   if (settings_.gravity_on)
-    dp -= settings_.density * settings_.gravity[2] * (0.5 * h_[2] - settings_.domain[2]);
-  return dp;
-}
-
-double GasSolver::inlet_pressure_drop() const {
-  // The paper measures inlet minus outlet. The pressure at the inlet face is extrapolated
-  // linearly from the first two cell rows (exact for the uniform gradient of a packed bed), so
-  // the half cell below the first centres, which carries part of the bed, is not lost.
-  const Index3 n = fields_.grid.n;
-  auto row_mean = [&](int k) {
-    double m = 0;
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) m += fields_.pressure[fields_.grid.index(i, j, k)];
-    return m / (static_cast<double>(n[0]) * static_cast<double>(n[1]));
-  };
-  const double p0 = row_mean(0);
-  const double p_in = n[2] > 1 ? p0 + 0.5 * (p0 - row_mean(1)) : p0;
-  double dp = p_in - settings_.outlet_pressure;
-  if (settings_.gravity_on) dp += settings_.density * settings_.gravity[2] * settings_.domain[2];
+    dp -= settings_.density * settings_.gravity[2] * (pressure_height(0) - settings_.domain[2]);
   return dp;
 }
 

@@ -6,10 +6,14 @@
 //   3. pressure_corrections times: u = H(u)/a_P - (eps V / a_P) grad p with the continuity
 //      equation including d(eps)/dt gives a Poisson equation with coefficient eps^2 V / a_P
 //      per face (CFDEM's eps^2/A for Model A), solved by hypre; then correct u.
+// The first z face above the inlet has a control volume from the inlet plane to the centre of
+// the second row (1.5 cells), so that the gas takes the whole exchange source of the bottom row;
+// the pressure unknown of the bottom row is the inlet-plane pressure (docs/model.md section 4).
 #include "rodbed/cfd/gas_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -18,6 +22,7 @@
 
 namespace rodbed {
 
+using detail::CvShare;
 using detail::FaceSystem;
 using staggered::Index3;
 
@@ -58,6 +63,24 @@ double face_mean(const FaceSystem& c, std::size_t fi, Get get) {
 }
 
 }  // namespace
+
+namespace detail {
+
+CvShare equation_share(int d, int m, int n) {
+  if (d == 2 && m == 1 && n > 1) return {1.0, 0.5};  // first z face: down to the inlet
+  if (m == n) return {1.0, 0.0};  // outlet face: the top cell's value over its whole volume
+  return {0.5, 0.5};
+}
+
+CvShare domain_share(int d, int m, int n) {
+  if (d == 2 && m == 1 && n > 1) return {1.0, 0.5};
+  if (d == 2 && m == 0 && n > 1) return {0.0, 0.0};  // inlet: the first face took it
+  if (m == 0) return {0.0, 0.5};                     // wall (or a one-row inlet)
+  if (m == n) return {0.5, 0.0};  // wall, or outlet: the half of its volume inside the box
+  return {0.5, 0.5};
+}
+
+}  // namespace detail
 
 GasSolver::GasSolver(const GasSettings& s)
     : settings_(s),
@@ -129,7 +152,7 @@ void GasSolver::initialise_hydrostatic() {
   });
   const double gz = settings_.gravity_on ? settings_.gravity[2] : 0.0;
   staggered::for_each(n, [&](const Index3& c) {
-    const double z = (c[2] + 0.5) * h_[2];
+    const double z = pressure_height(c[2]);
     // dp/dz = rho g_z with p = p_out at z = Lz
     fields_.pressure[staggered::linear(n, c)] =
         settings_.outlet_pressure + settings_.density * gz * (z - settings_.domain[2]);
@@ -178,16 +201,25 @@ void GasSolver::assemble_momentum(double dt) {
       const int m = f[ud(d)];
       const bool outlet_face = m == n[ud(d)];
       const auto lo = static_cast<std::size_t>(c.cell_lo[fi]);
-      // time term (backward Euler), drag K (implicit) with K u_s, explicit force, gravity
-      const double k_f =
-          face_mean(c, fi, [&](std::size_t q) { return fields_.exchange_coefficient[q]; });
-      const double us_f =
-          face_mean(c, fi, [&](std::size_t q) { return fields_.solids_velocity[q][d]; });
-      const double src_f =
-          face_mean(c, fi, [&](std::size_t q) { return fields_.explicit_source[q][d]; });
-      double ap = rho * eps_f * vol / dt + k_f * vol;
-      double b =
-          rho * eps_f * vol / dt * vel[fi] + k_f * vol * us_f + vol * (src_f + eps_f * rho * g);
+      // Control volume in cells and the shares of the two cells in it: the first z face reaches
+      // down to the inlet (whole bottom row + half the second: 1.5 cells).
+      const CvShare share = detail::equation_share(d, m, n[ud(d)]);
+      const double cv = share.lo + share.hi;
+      // time term (backward Euler), drag K (implicit) with K u_s, explicit force, gravity; the
+      // exchange is the integral of the cells' values over the control volume
+      double k_int = 0, kus_int = 0, src_int = 0;
+      for (const auto& [q, w] :
+           {std::pair{c.cell_lo[fi], share.lo}, std::pair{c.cell_hi[fi], share.hi}}) {
+        if (q < 0 || w == 0.0) continue;
+        const auto qc = static_cast<std::size_t>(q);
+        const double k = fields_.exchange_coefficient[qc];
+        k_int += w * k;
+        kus_int += w * k * fields_.solids_velocity[qc][d];
+        src_int += w * fields_.explicit_source[qc][d];
+      }
+      double ap = rho * eps_f * vol * cv / dt + k_int * vol;
+      double b = rho * eps_f * vol * cv / dt * vel[fi] + kus_int * vol +
+                 vol * (src_int + cv * eps_f * rho * g);
       // explicit stress: normal part between the two cell centres (top cell repeated above
       // the outlet, i.e. zero gradient there)
       const std::size_t hi_cell = outlet_face ? lo : static_cast<std::size_t>(c.cell_hi[fi]);
@@ -197,10 +229,11 @@ void GasSolver::assemble_momentum(double dt) {
       {
         const double he2 = h_[d] * h_[d];
         const std::size_t sd = c.stride[ud(d)];
-        // -d side: cell lo, between faces fi - sd and fi
+        // -d side: cell lo, between faces fi - sd and fi (the first z face: the inlet plane)
         {
           const double diff = mu * eps[lo] * vol / he2;
-          const double mflux = 0.5 * rho * (flux_d[fi - sd] + flux_d[fi]);
+          const double mflux =
+              cv > 1.0 ? rho * flux_d[fi - sd] : 0.5 * rho * (flux_d[fi - sd] + flux_d[fi]);
           double a = diff + (mflux > 0 ? mflux : 0.0);  // inflow from below: upwind value
           ap += a;
           c.a[2 * ud(d)][fi] = a;
@@ -235,12 +268,15 @@ void GasSolver::assemble_momentum(double dt) {
           edge[se] += side;
           const std::size_t ei = staggered::linear(edims, edge);
           shear_side[side] = shear[ei];
-          const double diff = mu * sys.edge_eps[pair][ei] * vol / (he * he);
-          // flux through the edge: mean of the e-face fluxes of the cells on either side
+          // side faces of the control volume are cv cells tall
+          const double diff = cv * mu * sys.edge_eps[pair][ei] * vol / (he * he);
+          // flux through the edge: the e-face fluxes of the cells on either side, weighted by
+          // their part of the control volume's height
           const std::size_t ef_hi = staggered::linear(fe.dims, edge);  // e-face, d-cell m
           const std::size_t ef_lo = ef_hi - fe.stride[ud(d)];          // d-cell m - 1
-          const double mflux =
-              outlet_face ? rho * flux_e[ef_lo] : 0.5 * rho * (flux_e[ef_lo] + flux_e[ef_hi]);
+          const double mflux = outlet_face
+                                   ? rho * flux_e[ef_lo]
+                                   : rho * (share.lo * flux_e[ef_lo] + share.hi * flux_e[ef_hi]);
           const bool inflow = s * mflux < 0;
           const int nb = f[se] + s;
           if (nb < 0 || nb >= n[se]) {  // boundary across e
@@ -258,7 +294,7 @@ void GasSolver::assemble_momentum(double dt) {
           ap += a;
           c.a[2 * se + ud(side)][fi] = a;
         }
-        if (!outlet_face) stress += (shear_side[1] - shear_side[0]) / he;
+        if (!outlet_face) stress += cv * (shear_side[1] - shear_side[0]) / he;
       }
       c.ap[fi] = ap;
       c.b[fi] = b + vol * stress;
@@ -423,6 +459,38 @@ void GasSolver::step(double dt) {
   for (int corr = 0; corr < settings_.pressure_corrections; ++corr) correct_pressure(dt, corr == 0);
   update_fluxes();
   update_report(dt);
+  account_exchange();
+}
+
+double GasSolver::pressure_height(int k) const {
+  return k == 0 && fields_.grid.n[2] > 1 ? 0.0 : (k + 0.5) * h_[2];
+}
+
+void GasSolver::account_exchange() {
+  // The exchange each face's momentum equation took, with the new velocity, over the part of
+  // its control volume inside the box; the fixed wall faces' half cells are held by the walls.
+  const Index3 n = fields_.grid.n;
+  const double vol = fields_.grid.cell_volume();
+  report_.exchange_force.setZero();
+  report_.exchange_force_on_walls.setZero();
+  for (int d = 0; d < 3; ++d) {
+    const auto& c = momentum_->comp[ud(d)];
+    const auto& u = component(fields_, d);
+    staggered::for_each(c.dims, [&](const Index3& f) {
+      const std::size_t fi = staggered::linear(c.dims, f);
+      const CvShare share = detail::domain_share(d, f[ud(d)], n[ud(d)]);
+      double force = 0;
+      for (const auto& [q, w] :
+           {std::pair{c.cell_lo[fi], share.lo}, std::pair{c.cell_hi[fi], share.hi}}) {
+        if (q < 0 || w == 0.0) continue;
+        const auto qc = static_cast<std::size_t>(q);
+        force += w * vol *
+                 (-fields_.exchange_coefficient[qc] * (u[fi] - fields_.solids_velocity[qc][d]) +
+                  fields_.explicit_source[qc][d]);
+      }
+      (c.unknown[fi] ? report_.exchange_force : report_.exchange_force_on_walls)[d] += force;
+    });
+  }
 }
 
 void GasSolver::update_report(double dt) {

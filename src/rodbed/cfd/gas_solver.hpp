@@ -31,6 +31,13 @@ struct GasStepReport {
   bool cfl_exceeded = false;     // max_cfl above GasSettings::max_cfl (reported, not enforced)
   int momentum_sweeps = 0;       // Gauss-Seidel sweeps of the predictor (largest component)
   double momentum_residual = 0;  // its final relative residual
+  // The exchange force -K (u - u_s) + f_expl (at the new velocity) that the gas's momentum
+  // equations took over the box (N), and the part the side walls hold: the half cells between
+  // a wall and the first cell centres, whose normal velocity the wall fixes. Together they are
+  // the sum over the cells of V (-K (u_x - u_s) + f_expl) with the exchange velocity u_x of
+  // GasFields::exchange_velocity; the inlet holds nothing (docs/model.md section 12).
+  Vec3 exchange_force = Vec3::Zero();
+  Vec3 exchange_force_on_walls = Vec3::Zero();
 };
 
 class GasSolver {
@@ -51,12 +58,13 @@ class GasSolver {
   void step(double dt);
   [[nodiscard]] const GasStepReport& last_report() const { return report_; }
 
-  // Mean pressure of the first cell row above the inlet minus the outlet pressure, minus the
-  // gas hydrostatic head between those planes when gravity acts on the gas (Pa).
+  // Inlet minus outlet pressure, the paper's measurement: the mean pressure of the bottom row
+  // (whose unknown is the inlet-plane pressure) minus the outlet pressure, minus the gas
+  // hydrostatic head over the whole height when gravity acts on the gas (Pa).
   [[nodiscard]] double pressure_drop() const;
-  // Inlet face minus outlet, the paper's measurement: the first rows' pressure extrapolated
-  // linearly to z = 0, gas hydrostatic head over the whole height removed (Pa).
-  [[nodiscard]] double inlet_pressure_drop() const;
+  // Height at which the pressure unknown of cell row k sits: the cell centre, except the bottom
+  // row's, which is the inlet plane z = 0 (grids of more than one row).
+  [[nodiscard]] double pressure_height(int k) const;
 
   // Interstitial gas velocity, trilinear from the staggered components (walls included).
   [[nodiscard]] Vec3 velocity_at(const Vec3& x) const;
@@ -78,6 +86,7 @@ class GasSolver {
   void solve_predictor();
   void correct_pressure(double dt, bool new_matrix);
   void update_report(double dt);
+  void account_exchange();
   [[nodiscard]] double face_pressure_difference(int d, int i, int j, int k) const;
   void update_fluxes();
 

@@ -35,6 +35,18 @@ struct MomentumSystem {
   std::array<std::array<std::vector<double>, 3>, 3> shear;
 };
 
+// Shares of the two cells (below and above a face of component d at index m of n) in the face's
+// momentum control volume, in cells. equation_share: what the face's equation integrates (the
+// first z face reaches down to the inlet: 1 + 1/2; the outlet face carries the top cell's values
+// over a whole cell, half of it a ghost above the outlet). domain_share: the part of that inside
+// the box, plus the half cells between the side walls and the first centres (fixed faces), so
+// that the shares of every cell add up to 1 (docs/model.md section 12).
+struct CvShare {
+  double lo = 0, hi = 0;
+};
+CvShare equation_share(int d, int m, int n);
+CvShare domain_share(int d, int m, int n);
+
 // Edge lattices are shared by a pair of directions: (x,y) -> 0, (x,z) -> 1, (y,z) -> 2.
 inline int edge_pair(int d, int e) {
   return d + e - 1;

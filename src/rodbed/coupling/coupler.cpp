@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rodbed/cfd/gas_rotation.hpp"
 #include "rodbed/core/error.hpp"
 
 namespace rodbed {
@@ -25,8 +26,10 @@ Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas)
   substeps_ = static_cast<int>(std::lround(ratio));
   if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6 * ratio)
     throw InputError(c.source_file, "time.gas_step", "must be a whole multiple of time.dem_step");
-  for (const RodShape& s : dem.particles().shapes)
+  for (const RodShape& s : dem.particles().shapes) {
     shapes_.push_back(DragShape::of_rod(s.radius, s.shaft_length));
+    resistance_.push_back(RotationalResistance::of_rod(s.radius, s.shaft_length, c.gas.viscosity));
+  }
   update_void_fraction();
 }
 
@@ -61,7 +64,7 @@ void Coupler::exchange() {
   std::vector<Vec3> u_before(g.cells());
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) u_before[g.index(i, j, k)] = f.cell_velocity(i, j, k);
+      for (int i = 0; i < g.n[0]; ++i) u_before[g.index(i, j, k)] = f.exchange_velocity(i, j, k);
 
   if (coupled_) {
     compute_rod_forces(u_before);
@@ -106,7 +109,7 @@ Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
       const int cj =
           static_cast<int>((c / static_cast<std::size_t>(nx)) % static_cast<std::size_t>(ny));
       const int ck = static_cast<int>(c / static_cast<std::size_t>(nx * ny));
-      uf += f.cell_velocity(ci, cj, ck);
+      uf += f.exchange_velocity(ci, cj, ck);
     } else {
       uf += gas_.velocity_at(voidage_.position(i, k));
     }
@@ -120,6 +123,9 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   const std::size_t n = ps.n_owned;
   rod_.resize(n);
   const auto ni = static_cast<long long>(n);
+  const bool rotational = model_.rotational_torque != RotationalTorqueId::off;
+  // (1/2) curl u per cell, sampled at the satellites' cells like the velocity (section 10.1)
+  const std::vector<Vec3> gas_rotation = rotational ? cell_gas_rotation(f) : std::vector<Vec3>{};
 #pragma omp parallel for schedule(static)
   for (long long ii = 0; ii < ni; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
@@ -140,8 +146,17 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     }
     uf /= kSatellites;
     eps /= kSatellites;
-    rod_[i] = model_.evaluate(uf - ps.velocity[i], ps.axis[i], eps,
-                              shapes_[static_cast<std::size_t>(ps.shape[i])]);
+    const auto sh = static_cast<std::size_t>(ps.shape[i]);
+    rod_[i] = model_.evaluate(uf - ps.velocity[i], ps.axis[i], eps, shapes_[sh]);
+    if (rotational) {
+      Vec3 gas_omega = Vec3::Zero();
+      for (int k = 0; k < kSatellites; ++k) gas_omega += gas_rotation[voidage_.cell(i, k)];
+      const RodShape& shape = ps.shapes[sh];
+      rod_[i].rotational = rotational_torque_over_step(
+          model_.rotational_torque, ps.omega[i] - gas_omega / kSatellites, ps.axis[i],
+          resistance_[sh], shape.axial_inertia, shape.transverse_inertia, gas_dt_,
+          model_.gas_density, model_.gas_viscosity);
+    }
   }
   // Reaction to the cells with the satellites' weights (serial: fixed summation order).
   cell_drag_.assign(f.grid.cells(), Vec3::Zero());
@@ -157,6 +172,7 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     }
     report_.drag += rod_[i].drag;
     report_.lift += rod_[i].lift;
+    report_.rotational_torque += rod_[i].rotational;
   }
 }
 
@@ -174,11 +190,10 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
     for (int j = 0; j < g.n[1]; ++j)
       for (int i = 0; i < g.n[0]; ++i) {
         const std::size_t c = g.index(i, j, k);
-        const Vec3 u_new = f.cell_velocity(i, j, k);
+        const Vec3 u_new = f.exchange_velocity(i, j, k);
         const double kk = f.exchange_coefficient[c];
         const Vec3 on_gas = vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
         report_.force_on_gas += on_gas;
-        if (k == 0) report_.bottom_row_force_on_gas_per_voidage += on_gas / f.voidage[c];
         if (cell_beta_[c] > 0) extra[c] = kk * vc * (u_new - u_before[c]) / cell_beta_[c];
       }
   const std::size_t n = ps.n_owned;
@@ -200,7 +215,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
     }
     report_.pressure_gradient_force += pressure;
     ps.fluid_force[i] = exchange + pressure;
-    ps.fluid_torque[i] = rod_[i].torque;
+    ps.fluid_torque[i] = rod_[i].torque + rod_[i].rotational;
   }
 }
 

@@ -8,7 +8,8 @@
 //   4. the drag is brought to the new gas velocity of each cell through K_sl, so that the
 //      particles receive exactly the momentum the gas lost; -V_p grad p is added (new pressure);
 //   5. gas_step / dem_step DEM sub-steps with these fluid forces and torques held fixed.
-// Model A: the gas feels the reaction of drag and lift only, not of -V_p grad p.
+// Model A: the gas feels the reaction of drag and lift only, not of -V_p grad p. The fluid
+// torques (pitching, rotational resistance) are not returned to the gas as a couple.
 #pragma once
 
 #include <vector>
@@ -17,6 +18,7 @@
 #include "rodbed/cfd/gas_solver.hpp"
 #include "rodbed/coupling/drag_shape.hpp"
 #include "rodbed/coupling/rod_fluid_force.hpp"
+#include "rodbed/coupling/rotational_torque.hpp"
 #include "rodbed/coupling/void_fraction.hpp"
 #include "rodbed/dem/dem_system.hpp"
 
@@ -25,16 +27,13 @@ namespace rodbed {
 struct CouplingReport {
   double time = 0;                         // s, after the step
   Vec3 force_on_particles = Vec3::Zero();  // drag + lift given to the rods (N)
-  Vec3 force_on_gas = Vec3::Zero();        // exchange handed to the gas, sum over cells (N)
-  // Sum over the bottom cell row of the exchange force on the gas divided by the cell voidage
-  // (N). The gas solver's first z face takes only half of that row's source (its control volume
-  // starts at the row's centre) and pressure_drop() reads the first row's centres, so the
-  // pressure drop of the whole bed is pressure_drop() + 0.5 * (-this.z) / A (Model A: the drag
-  // density f supports a pressure gradient f / eps).
-  Vec3 bottom_row_force_on_gas_per_voidage = Vec3::Zero();
+  // exchange handed to the gas, sum over cells (N): what the gas's momentum equations took plus
+  // what the side walls hold (GasStepReport::exchange_force, exchange_force_on_walls)
+  Vec3 force_on_gas = Vec3::Zero();
   Vec3 drag = Vec3::Zero();                     // drag as evaluated before the gas step (N)
   Vec3 lift = Vec3::Zero();                     // N
   Vec3 pressure_gradient_force = Vec3::Zero();  // sum of -V_p grad p (N)
+  Vec3 rotational_torque = Vec3::Zero();        // sum of the rotational resistance (N m)
   double solids_volume_grid = 0;                // sum of the cells' solids volume (m^3)
   double solids_volume_rods = 0;                // sum of the rods' volumes (m^3)
   double min_voidage = 1;
@@ -84,6 +83,7 @@ class Coupler {
   RodFluidModel model_;
   VoidFraction voidage_;
   std::vector<DragShape> shapes_;
+  std::vector<RotationalResistance> resistance_;  // per species
   GasSampling sampling_ = GasSampling::cell;
   bool coupled_ = true;
   bool gas_on_ = true;

@@ -15,6 +15,8 @@ RodFluidModel RodFluidModel::from_case(const CouplingSpec& c, const GasSpec& g) 
   m.voidage = VoidageCorrection::from_names(c.voidage, c.di_felice_log, c.voidage_scaling);
   m.lift = find_model(lift_table(), c.lift, "coupling.lift");
   m.torque = find_model(torque_table(), c.torque, "coupling.torque");
+  m.rotational_torque =
+      find_model(rotational_torque_table(), c.rotational_torque, "coupling.rotational_torque");
   m.lift_torque_voidage = find_model(lift_torque_voidage_table(), c.lift_torque_voidage,
                                      "coupling.lift_torque_voidage");
   m.torque_factor = c.torque_factor;

@@ -6,19 +6,21 @@
 #include "rodbed/case/case.hpp"
 #include "rodbed/coupling/drag_law.hpp"
 #include "rodbed/coupling/lift_torque_models.hpp"
+#include "rodbed/coupling/rotational_torque.hpp"
 #include "rodbed/coupling/voidage_correction.hpp"
 
 namespace rodbed {
 
 struct RodFluidForce {
-  Vec3 drag = Vec3::Zero();     // N, parallel to the slip u_f - v_p
-  Vec3 lift = Vec3::Zero();     // N, normal to the slip
-  Vec3 torque = Vec3::Zero();   // N m, world frame
-  double drag_per_slip = 0;     // |F_d| / |u_r| (kg/s): the rod's implicit drag coefficient
-  double reynolds = 0;          // Re_s = rho_f eps |u_r| d_e / mu_f
-  double cos_theta = 1;         // |cos| of the incidence angle
-  double drag_coefficient = 0;  // single-rod C_D at Re_s
-  double voidage_factor = 1;    // G
+  Vec3 drag = Vec3::Zero();        // N, parallel to the slip u_f - v_p
+  Vec3 lift = Vec3::Zero();        // N, normal to the slip
+  Vec3 torque = Vec3::Zero();      // pitching torque, N m, world frame
+  Vec3 rotational = Vec3::Zero();  // rotational resistance (set by the coupler), N m
+  double drag_per_slip = 0;        // |F_d| / |u_r| (kg/s): the rod's implicit drag coefficient
+  double reynolds = 0;             // Re_s = rho_f eps |u_r| d_e / mu_f
+  double cos_theta = 1;            // |cos| of the incidence angle
+  double drag_coefficient = 0;     // single-rod C_D at Re_s
+  double voidage_factor = 1;       // G
 };
 
 struct RodFluidModel {
@@ -26,6 +28,7 @@ struct RodFluidModel {
   VoidageCorrection voidage;
   LiftId lift = LiftId::off;
   TorqueId torque = TorqueId::off;
+  RotationalTorqueId rotational_torque = RotationalTorqueId::off;
   LiftTorqueVoidage lift_torque_voidage = LiftTorqueVoidage::drag;
   double torque_factor = 1.0;
   double gas_density = 1.2;         // kg/m^3

@@ -291,6 +291,7 @@ void DemSystem::compute_forces(double dt, double near) {
       }
       F[i] += fi;
       T[i] += ti_sum;
+      st.wall_force += fi;
     }
     thread_stats_[static_cast<std::size_t>(t)] = st;
 #pragma omp barrier
@@ -320,7 +321,9 @@ void DemSystem::compute_forces(double dt, double near) {
       all.contacts_wall += st.contacts_wall;
       all.max_overlap = std::max(all.max_overlap, st.max_overlap);
       all.max_overlap_fraction = std::max(all.max_overlap_fraction, st.max_overlap_fraction);
+      all.wall_force += st.wall_force;
     }
+    last_.wall_force = all.wall_force;
     last_.contacts_particle = all.contacts_particle;
     last_.contacts_wall = all.contacts_wall;
     last_.max_overlap = all.max_overlap;
@@ -379,6 +382,8 @@ void DemSystem::step(double dt) {
     fill_scratch(0, dt);  // the copies move to the new slots (same maxima, so `near` stands)
   }
   compute_forces<true>(dt, near);
+  // the walls' force acts for half a step on either side of this force evaluation
+  wall_impulse_ += dt * last_.wall_force;
   // Second half kick with the new forces.
 #pragma omp parallel num_threads(threads_)
   {

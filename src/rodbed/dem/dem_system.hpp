@@ -34,6 +34,7 @@ struct DemStats {
   double max_overlap = 0;                                    // m
   double max_overlap_fraction = 0;                           // of the smaller diameter
   double kinetic_translational = 0, kinetic_rotational = 0;  // J
+  Vec3 wall_force = Vec3::Zero();  // sum of the walls' (and plate's) forces on the rods (N)
 };
 
 class DemSystem {
@@ -58,6 +59,9 @@ class DemSystem {
   void set_step_count(long long n) { step_count_ = n; }
 
   [[nodiscard]] DemStats stats() const;  // of the last step
+  // Sum over the steps of the walls' force on the rods times the step (N s): what the walls and
+  // the bottom plate carried, measured at the contacts (a diagnostic; not checkpointed).
+  [[nodiscard]] const Vec3& wall_impulse() const { return wall_impulse_; }
   // Per owned rod: number of particle contacts with overlap > 0 at the last step.
   [[nodiscard]] std::vector<int> coordination_numbers() const;
   [[nodiscard]] std::vector<ContactRecord> export_contacts() const;
@@ -135,9 +139,11 @@ class DemSystem {
   struct ThreadStats {
     std::size_t contacts_particle = 0, contacts_wall = 0;
     double max_overlap = 0, max_overlap_fraction = 0;
+    Vec3 wall_force = Vec3::Zero();
   };
   std::vector<ThreadStats> thread_stats_;
   DemStats last_;
+  Vec3 wall_impulse_ = Vec3::Zero();
 };
 
 }  // namespace rodbed

@@ -178,7 +178,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
       fluid += dem.particles().fluid_force[i];
     const GasStepReport rep = gas ? gas->last_report() : GasStepReport{};
     std::vector<double> row = {dem.time(),
-                               gas ? gas->inlet_pressure_drop() : std::nan(""),
+                               gas ? gas->pressure_drop() : std::nan(""),
                                height,
                                st.kinetic_translational,
                                st.kinetic_rotational,

@@ -45,21 +45,22 @@ TEST(Regime, PressureDropAgainstBedWeight) {
 }
 
 TEST(PressureDrop, BedPartRemainsAfterTheHydrostaticHeadIsRemoved) {
-  // p = rho_f g (L_z - z) everywhere plus dP_bed in every layer but the top one.
+  // p = rho_f g (L_z - z) everywhere plus dP_bed in every layer but the top one; the bottom
+  // layer's pressure is the inlet plane's (z = 0).
   const Grid g({4, 2, 10}, Vec3(0.1, 0.014, 1.0));
   GasFields gas(g);
   const double rho = 1.2, grav = 9.81, bed = 700.0;
   for (int k = 0; k < 10; ++k) {
     for (int j = 0; j < 2; ++j) {
       for (int i = 0; i < 4; ++i) {
-        const double z = g.cell_centre(i, j, k).z();
+        const double z = k == 0 ? 0.0 : g.cell_centre(i, j, k).z();
         gas.pressure[g.index(i, j, k)] = rho * grav * (1.0 - z) + (k < 9 ? bed : 0.0) + 0.1 * i;
       }
     }
   }
   EXPECT_NEAR(bed_pressure_drop(gas, rho, grav), bed, 1e-9);
   // Without gas gravity the head is not removed.
-  EXPECT_NEAR(bed_pressure_drop(gas, rho, 0.0), bed + rho * grav * 0.9, 1e-9);
+  EXPECT_NEAR(bed_pressure_drop(gas, rho, 0.0), bed + rho * grav * 0.95, 1e-9);
 }
 
 }  // namespace

@@ -50,7 +50,9 @@ TEST(GasBalance, RestingGasOverAnUnevenVoidFractionStaysAtRest) {
   EXPECT_NEAR(solver.pressure_drop(), 0.0, 1e-6);
   const double dz = s.domain[2] / s.cells[2];
   EXPECT_NEAR(f.pressure[f.grid.index(1, 1, 0)] - s.outlet_pressure,
-              -s.density * s.gravity[2] * (s.domain[2] - 0.5 * dz), 1e-6);
+              -s.density * s.gravity[2] * s.domain[2], 1e-6);  // the inlet plane's pressure
+  EXPECT_NEAR(f.pressure[f.grid.index(1, 1, 1)] - s.outlet_pressure,
+              -s.density * s.gravity[2] * (s.domain[2] - 1.5 * dz), 1e-6);
 }
 
 // The drag acts on the slip u - u_s: solids moving with the gas take no drag (no pressure
@@ -59,8 +61,7 @@ TEST(GasBalance, RestingGasOverAnUnevenVoidFractionStaysAtRest) {
 TEST(GasBalance, DragActsOnTheSlipVelocity) {
   const GasSettings s = free_slip_column();
   const double eps = 0.5, k_drag = 5000.0;
-  const double dz = s.domain[2] / s.cells[2];
-  const double darcy = k_drag * s.inlet_velocity / (eps * eps) * (s.domain[2] - 0.5 * dz);
+  const double darcy = k_drag * s.inlet_velocity / (eps * eps) * s.domain[2];  // whole height
   for (const double ratio : {1.0, 2.0}) {
     GasSolver solver(s);
     GasFields& f = solver.fields();
@@ -91,9 +92,7 @@ TEST(GasBalance, ExplicitForceEntersTheMomentumBalance) {
   std::fill(f.explicit_source.begin(), f.explicit_source.end(), Vec3(0, 0, force));
   solver.initialise_hydrostatic();
   for (int n = 0; n < 20; ++n) solver.step(1e-4);
-  const double dz = s.domain[2] / s.cells[2];
-  const double expected =
-      (k_drag * s.inlet_velocity / eps - force) / eps * (s.domain[2] - 0.5 * dz);
+  const double expected = (k_drag * s.inlet_velocity / eps - force) / eps * s.domain[2];
   EXPECT_NEAR(solver.pressure_drop(), expected, 1e-8 * expected);
 }
 

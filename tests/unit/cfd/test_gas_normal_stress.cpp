@@ -3,7 +3,8 @@
 // stress is tau_zz = 2 mu w' - 2/3 mu w' = 4/3 mu w'. In creeping flow (large viscosity, small
 // U0, free-slip walls, no drag, no gravity) Model A then gives
 //   dp/dz = (1/eps) d/dz (4/3 eps mu w') = -4/3 mu U0 (eps'' / eps^2 - eps'^2 / eps^3),
-// which the test integrates with Simpson's rule from the first cell centre to the outlet.
+// which the test integrates with Simpson's rule from the inlet to the outlet (the bottom row's
+// pressure is the inlet plane's).
 // Without the explicit part the pressure drop would be 3/4 of this (25 % off).
 #include <gtest/gtest.h>
 
@@ -56,12 +57,12 @@ StressResult creeping_flow(int nz) {
     const double e = eps(z);
     return -4.0 / 3.0 * mu * u0 * (ddeps(z) / (e * e) - deps(z) * deps(z) / (e * e * e));
   };
-  const double z0 = 0.5 * L / s.cells[2];
-  const int m = 20000;  // Simpson panels
+  const double z0 = 0.0;  // the bottom row's pressure sits at the inlet plane
+  const int m = 20000;    // Simpson panels
   double integral = dpdz(z0) + dpdz(L);
   for (int i = 1; i < m; ++i) integral += (i % 2 == 1 ? 4.0 : 2.0) * dpdz(z0 + (L - z0) * i / m);
   integral *= (L - z0) / (3.0 * m);
-  return {solver.pressure_drop(), -integral};  // p(z0) - p(L)
+  return {solver.pressure_drop(), -integral};  // p(0) - p(L)
 }
 
 TEST(GasNormalStress, CreepingFlowThroughAVerticalVoidageProfile) {

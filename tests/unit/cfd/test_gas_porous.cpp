@@ -36,13 +36,10 @@ TEST(GasPorous, WholeColumnPressureDropMatchesDarcyModelA) {
     std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), k_drag);
     solver.initialise_hydrostatic();
     for (int n = 0; n < 20; ++n) solver.step(1e-4);
-    // p_0 - p_out over the height Lz - dz/2 between the first cell centres and the outlet
-    const double dz = s.domain[2] / s.cells[2];
-    const double expected = k_drag * s.inlet_velocity / (eps * eps) * (s.domain[2] - 0.5 * dz);
-    EXPECT_NEAR(solver.pressure_drop(), expected, 1e-8 * expected) << "gravity " << gravity;
-    // inlet face to outlet: the whole height Lz
+    // inlet to outlet: the whole height Lz (the bottom row's pressure is the inlet plane's, its
+    // first face taking the whole row's drag)
     const double whole = k_drag * s.inlet_velocity / (eps * eps) * s.domain[2];
-    EXPECT_NEAR(solver.inlet_pressure_drop(), whole, 1e-8 * whole) << "gravity " << gravity;
+    EXPECT_NEAR(solver.pressure_drop(), whole, 1e-8 * whole) << "gravity " << gravity;
     // interstitial velocity U0 / eps everywhere
     EXPECT_NEAR(solver.velocity_at(Vec3(0.015, 0.01, 0.15))[2], s.inlet_velocity / eps,
                 1e-9 * s.inlet_velocity / eps);

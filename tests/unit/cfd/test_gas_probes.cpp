@@ -88,7 +88,9 @@ TEST(GasProbes, PressureGradientAndVoidFractionOfLinearFields) {
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
           const Vec3 x = f.grid.cell_centre(i, j, k);
-          f.pressure[f.grid.index(i, j, k)] = s.outlet_pressure + grad.dot(x - top);
+          // the bottom row's pressure sits at the inlet plane
+          const Vec3 at(x[0], x[1], solver.pressure_height(k));
+          f.pressure[f.grid.index(i, j, k)] = s.outlet_pressure + grad.dot(at - top);
           f.voidage[f.grid.index(i, j, k)] = 0.4 + 2.0 * x[0] + 5.0 * x[2];
         }
   };

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Runs the tests that are too long for the normal suite: every test behind RODBED_SLOW_TESTS=1
+# (the 4000-rod fluidised column, CouplingFluidisedBed.FluidisedBedCarriesItsWeight, about 12 min
+# on one idle core, and its CI-sized version SmallColumnBalancesItsWeight) and the long
+# gas-stability run behind RODBED_LONG_TESTS=1. Run it, and
+# report its output, before landing a change to the physics (dem/, cfd/, coupling/).
+#   usage: scripts/slow-tests.sh [BUILD_DIR]      (default build/release; build it first)
+# On a shared machine prefix it with nice. Exit code: ctest's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build/release}"
+if [[ ! -x "$build/tests/test_integration" ]]; then
+  echo "slow-tests: no test binaries in $build; build first (cmake --build --preset release)" >&2
+  exit 2
+fi
+export RODBED_SLOW_TESTS=1 RODBED_LONG_TESTS=1
+ctest --test-dir "$build" --output-on-failure -V \
+  -R 'FluidisedBedCarriesItsWeight|SmallColumnBalancesItsWeight|GasStability'
