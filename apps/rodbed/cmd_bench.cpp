@@ -6,7 +6,6 @@
 #include <random>
 
 #include <fmt/format.h>
-#include <omp.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -19,6 +18,7 @@
 #include "rodbed/dem/performance.hpp"
 #include "rodbed/dem/pour.hpp"
 #include "rodbed/io/checkpoint.hpp"
+#include "run_setup.hpp"
 
 namespace rodbed::app {
 
@@ -90,9 +90,10 @@ ParticleStore shuffled(const ParticleStore& ps, std::uint64_t seed) {
 }  // namespace
 
 int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
-  Case c = load_case(common.case_file, common.overrides);
-  if (common.threads > 0) c.threads = common.threads;
-  if (c.threads > 0) omp_set_num_threads(c.threads);
+  if (opts.steps < 1)
+    throw InputError("(command line)", "--steps",
+                     fmt::format("{} DEM steps asked for; give at least 1", opts.steps));
+  const Case c = load_for_command(common);
   DemSystem dem(c);
   const auto say = [&](const std::string& s) {
     if (!common.quiet) std::cerr << s << "\n";

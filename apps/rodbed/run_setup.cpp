@@ -1,5 +1,7 @@
 #include "run_setup.hpp"
 
+#include <iostream>
+
 #include <omp.h>
 
 #include "rodbed/case/case_loader.hpp"
@@ -8,6 +10,7 @@ namespace rodbed::app {
 
 Case load_for_command(const CommonOptions& common) {
   Case c = load_case(common.case_file, common.overrides);
+  require_rods(c);
   if (common.threads > 0) c.threads = common.threads;
   if (c.threads > 0) omp_set_num_threads(c.threads);
   return c;
@@ -15,6 +18,19 @@ Case load_for_command(const CommonOptions& common) {
 
 std::string output_dir(const CommonOptions& common, const Case& c, const std::string& suffix) {
   return common.out_dir.empty() ? "runs/" + c.name + suffix : common.out_dir;
+}
+
+std::vector<std::string> command_words(const CommonOptions& common, const std::string& subcommand) {
+  std::vector<std::string> w{common.program.empty() ? "rodbed" : common.program, subcommand,
+                             common.case_file};
+  for (const auto& o : common.overrides) w.insert(w.end(), {"--set", o});
+  if (common.threads > 0) w.insert(w.end(), {"--threads", std::to_string(common.threads)});
+  if (common.quiet) w.emplace_back("--quiet");
+  return w;
+}
+
+void print_case_warnings(const Case& c) {
+  for (const auto& w : case_warnings(c)) std::cerr << "rodbed: warning: " << w << "\n";
 }
 
 }  // namespace rodbed::app

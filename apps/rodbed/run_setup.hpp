@@ -3,16 +3,25 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "rodbed/case/case.hpp"
 
 namespace rodbed::app {
 
-// Loads the case (with --set overrides) and applies --threads to it and to OpenMP.
+// Loads the case (with --set overrides), checks that it has rods to simulate, and applies
+// --threads to it and to OpenMP.
 Case load_for_command(const CommonOptions& common);
 
 // --out, or runs/<case name>[suffix].
 std::string output_dir(const CommonOptions& common, const Case& c, const std::string& suffix = "");
+
+// The program, SUBCOMMAND, the case, its --set overrides, --threads and --quiet as given: the
+// start of a command line that repeats this one (the caller adds the rest).
+std::vector<std::string> command_words(const CommonOptions& common, const std::string& subcommand);
+
+// Prints the case's warnings (settings allowed but probably not meant) to stderr.
+void print_case_warnings(const Case& c);
 
 }  // namespace rodbed::app

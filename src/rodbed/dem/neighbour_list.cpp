@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include "rodbed/core/error.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
 #include "rodbed/shape/closest_points.hpp"
 
@@ -46,6 +47,8 @@ struct CellGrid {
     const std::size_t n = pos.size();
     Vec3 lo = pos[0], hi = pos[0];
     for (const auto& p : pos) {
+      // A grid over an infinite box cannot be sized; the caller's guard names the rod.
+      if (!p.allFinite()) throw RunError("neighbour list: a rod has a non-finite position");
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }

@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <set>
 
 #include "dem_test_support.hpp"
+#include "rodbed/core/error.hpp"
 #include "rodbed/dem/pour.hpp"
 #include "rodbed/shape/closest_points.hpp"
 
@@ -53,6 +55,16 @@ std::set<std::pair<std::int64_t, std::int64_t>> brute_force_contacts(const Parti
     }
   }
   return out;
+}
+
+// An infinite position cannot be put on a cell grid: the build must say so (a RunError the run
+// driver turns into the guard's message), not size a grid from it (std::length_error).
+TEST(NeighbourList, ANonFinitePositionIsARunErrorNotAnEndlessGrid) {
+  const Case c = dense_box(50, 1);
+  DemSystem dem(c);
+  insert_on_lattice(dem, c, 7);
+  dem.particles().position[3] = Vec3(0.01, std::numeric_limits<double>::infinity(), 0.05);
+  EXPECT_THROW(dem.rebuild_neighbours(), RunError);
 }
 
 TEST(NeighbourList, NeverMissesAContactInAnAgitatedDenseBox) {
