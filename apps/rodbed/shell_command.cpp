@@ -7,14 +7,26 @@ std::string shell_quote(const std::string& arg) {
                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                          "0123456789_-+=.,/:@%") == std::string::npos;
   if (plain) return arg;
-  std::string q = "'";
-  for (const char ch : arg) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
+  std::string q;
+  q.reserve(arg.size() + 2);
+  q.push_back('\'');
+  for (const char ch : arg) {
+    if (ch == '\'') {
+      q.append("'\\''");  // close the quotes, an escaped quote, reopen
+    } else {
+      q.push_back(ch);
+    }
+  }
+  q.push_back('\'');
+  return q;
 }
 
 std::string shell_command(const std::vector<std::string>& words) {
   std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : " ") + shell_quote(w);
+  for (const auto& w : words) {
+    if (!s.empty()) s.push_back(' ');
+    s.append(shell_quote(w));
+  }
   return s;
 }
 
