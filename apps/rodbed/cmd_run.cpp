@@ -40,8 +40,7 @@ int cmd_run(const CommonOptions& common, const RunOptions& opts) {
   const OutputFolderLock lock(config.out_dir);
   config.from = opts.from;
   config.quiet = common.quiet;
-  config.stop_requested = [] { return stop_signal() != 0; };
-  const auto summary = run_simulation(c, config);
+  const auto summary = run_simulation(c, config, [] { return stop_signal() != 0; });
   if (summary.value("status", "") == "interrupted") {
     const int sig = stop_signal();
     const std::string checkpoint = summary["checkpoint"].get<std::string>();

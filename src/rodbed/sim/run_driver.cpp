@@ -85,7 +85,8 @@ std::vector<std::vector<double>> read_rows_until(const std::string& path, double
 
 }  // namespace
 
-nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
+nlohmann::json run_simulation(const Case& c, const RunConfig& config,
+                              const StopRequested& stop_requested) {
   const fs::path out = config.out_dir;
   ensure_directory(out.string());
   write_case_echo(out.string(), case_to_yaml(c));
@@ -103,7 +104,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
   if (from.empty()) {
     Progress progress("pack", c.packing.max_time, config.quiet);
     const PackResult packed = pack_bed(c, dem, [&](double t, long long steps, double) {
-      if (config.stop_requested && config.stop_requested())
+      if (stop_requested && stop_requested())
         throw Interrupted(fmt::format(
             "stopped while packing the bed (t = {:.4f} s of pouring); a packing cannot be "
             "continued: run the same command again to pack afresh",
@@ -276,7 +277,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
     dem.set_time(static_cast<double>(macro_done) * macro);
     // Every gas step: a non-finite rod must never reach the next gas solve.
     if (const auto problem = find_non_finite_rod(dem)) fail(*problem);
-    const bool stopping = config.stop_requested && config.stop_requested();
+    const bool stopping = stop_requested && stop_requested();
     if (macro_done % every_guard == 0 || macro_done == total_macro || stopping) {
       if (const auto problem = find_state_problem(c, dem)) fail(*problem);
       keep_good();

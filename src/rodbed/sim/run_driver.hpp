@@ -15,16 +15,18 @@ struct RunConfig {
   std::string out_dir;
   std::string from;  // checkpoint: a packed bed (start at t = 0) or a run's (continue)
   bool quiet = false;
-  // Polled after every gas step: true asks the run to stop there (e.g. after SIGINT/SIGTERM).
-  std::function<bool()> stop_requested;
 };
+
+// Polled after every gas step: true asks the run to stop there (e.g. after SIGINT/SIGTERM).
+using StopRequested = std::function<bool()>;
 
 // Runs the case to time.end. Writes OUT/case.yaml, timeseries.csv, snapshots/, checkpoint.h5
 // and summary.json (status "completed"), and returns the summary. On a failed guard it writes
 // OUT/last_good.h5 and a summary with status "failed", then throws RunError; when the gas
 // Courant number exceeds gas.max_cfl it writes OUT/checkpoint.h5 and does the same. When
-// config.stop_requested says so it writes OUT/checkpoint.h5 and returns a summary with status
+// STOP_REQUESTED says so it writes OUT/checkpoint.h5 and returns a summary with status
 // "interrupted" (time_s, checkpoint); stopped while packing, it throws Interrupted.
-nlohmann::json run_simulation(const Case& c, const RunConfig& config);
+nlohmann::json run_simulation(const Case& c, const RunConfig& config,
+                              const StopRequested& stop_requested = {});
 
 }  // namespace rodbed
