@@ -15,6 +15,7 @@
 
 #include "rodbed/cfd/momentum_system.hpp"
 #include "rodbed/core/error.hpp"
+#include "rodbed/core/stopwatch.hpp"
 
 namespace rodbed {
 
@@ -398,6 +399,7 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
 }
 
 void GasSolver::step(double dt) {
+  Stopwatch clock;
   if (!(dt > 0)) throw RunError("gas step must be positive");
   for (std::size_t c = 0; c < fields_.voidage.size(); ++c) {
     const double e = fields_.voidage[c], e_old = fields_.voidage_old[c];
@@ -416,13 +418,22 @@ void GasSolver::step(double dt) {
     for (int i = 0; i < n[0]; ++i)
       fields_.w[staggered::linear(wd, {i, j, 0})] =
           settings_.inlet_velocity / face_voidage(2, i, j, 0);
-  report_ = GasStepReport{};
+  // Reset in place: the vectors keep their capacity (no allocation in the step).
+  report_.pressure_iterations = 0;
+  report_.pressure_residual = 0;
+  report_.pressure_solves.clear();
+  report_.corrector_seconds.clear();
   update_fluxes();
   assemble_momentum(dt);
   solve_predictor();
-  for (int corr = 0; corr < settings_.pressure_corrections; ++corr) correct_pressure(dt, corr == 0);
+  report_.momentum_seconds = clock.lap();
+  for (int corr = 0; corr < settings_.pressure_corrections; ++corr) {
+    correct_pressure(dt, corr == 0);
+    report_.corrector_seconds.push_back(clock.lap());
+  }
   update_fluxes();
   update_report(dt);
+  report_.checks_seconds = clock.lap();
 }
 
 void GasSolver::update_report(double dt) {

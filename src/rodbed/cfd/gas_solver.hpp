@@ -31,6 +31,11 @@ struct GasStepReport {
   bool cfl_exceeded = false;     // max_cfl above GasSettings::max_cfl (reported, not enforced)
   int momentum_sweeps = 0;       // Gauss-Seidel sweeps of the predictor (largest component)
   double momentum_residual = 0;  // its final relative residual
+  // Wall time of the step's phases (s): checks, fluxes, assembly and predictor; each corrector
+  // (system, hypre set-up and solve, velocity update), in order; final fluxes and this report.
+  double momentum_seconds = 0;
+  std::vector<double> corrector_seconds;
+  double checks_seconds = 0;
 };
 
 class GasSolver {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rodbed/core/error.hpp"
+#include "rodbed/core/stopwatch.hpp"
 
 namespace rodbed {
 
@@ -38,27 +39,39 @@ void Coupler::update_void_fraction() {
 
 void Coupler::step() {
   exchange();
+  Stopwatch clock;
   for (int s = 0; s < substeps_; ++s) dem_.step(dem_dt_);
+  report_.dem_seconds = clock.lap();
   report_.time = dem_.time();
+}
+
+// A fresh report that keeps the capacity of the gas report's vectors (no allocation per step).
+void Coupler::reset_report() {
+  GasStepReport gas = std::move(report_.gas);
+  report_ = CouplingReport{};
+  report_.gas = std::move(gas);
 }
 
 void Coupler::exchange() {
   ParticleStore& ps = dem_.particles();
   GasFields& f = gas_.fields();
   const std::size_t n = ps.n_owned;
-  report_ = CouplingReport{};
+  reset_report();
   if (!gas_on_) {
     for (std::size_t i = 0; i < n; ++i) ps.fluid_force[i] = ps.fluid_torque[i] = Vec3::Zero();
     return;
   }
+  Stopwatch clock;
   voidage_.deposit(ps, f);
   report_.solids_volume_grid = voidage_.total_solids_volume();
   for (std::size_t i = 0; i < n; ++i)
     report_.solids_volume_rods += ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
   report_.min_voidage = *std::min_element(f.voidage.begin(), f.voidage.end());
+  report_.deposition_seconds = clock.lap();
 
   const Grid& g = f.grid;
-  std::vector<Vec3> u_before(g.cells());
+  std::vector<Vec3>& u_before = u_before_;
+  u_before.resize(g.cells());
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
       for (int i = 0; i < g.n[0]; ++i) u_before[g.index(i, j, k)] = f.cell_velocity(i, j, k);
@@ -83,8 +96,11 @@ void Coupler::exchange() {
     std::fill(f.explicit_source.begin(), f.explicit_source.end(), Vec3::Zero());
   }
 
+  report_.forces_seconds = clock.lap();
+
   gas_.step(gas_dt_);
   report_.gas = gas_.last_report();
+  clock.lap();
   f.voidage_old = f.voidage;
 
   if (coupled_) {
@@ -92,6 +108,7 @@ void Coupler::exchange() {
   } else {
     for (std::size_t i = 0; i < n; ++i) ps.fluid_force[i] = ps.fluid_torque[i] = Vec3::Zero();
   }
+  report_.interpolation_seconds = clock.lap();
 }
 
 Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
@@ -169,7 +186,8 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
   // cell. Giving the rods the extra K V (u_new - u_old), shared in proportion to their implicit
   // drag coefficients, is the drag linearised about the new gas velocity, and it makes the
   // exchange conserve momentum exactly.
-  std::vector<Vec3> extra(g.cells(), Vec3::Zero());
+  std::vector<Vec3>& extra = extra_;
+  extra.assign(g.cells(), Vec3::Zero());
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
       for (int i = 0; i < g.n[0]; ++i) {
