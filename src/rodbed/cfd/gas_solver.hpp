@@ -38,6 +38,11 @@ struct GasStepReport {
   double checks_seconds = 0;
 };
 
+// Trilinear interpolation of a cell-centred field (values of the cell centres, constant beyond
+// the outer centres), as pressure_gradient_at and voidage_at interpolate theirs.
+[[nodiscard]] Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field,
+                                          const Vec3& x);
+
 class GasSolver {
  public:
   explicit GasSolver(const GasSettings& s);

@@ -108,6 +108,19 @@ class Coupler {
   std::vector<double> cell_beta_;  // sum of the satellites' shares of drag_per_slip (kg/s)
   std::vector<Vec3> u_before_;     // cell-centre gas velocity before the gas step
   std::vector<Vec3> extra_;        // K V (u_new - u_old) / beta per cell (apply_after_gas_step)
+  std::vector<Vec3> grad_p_;       // cell-centred pressure gradient after the gas step
+  // Per-thread partial sums, kept between steps (no allocation in the step).
+  struct CellForces {
+    std::vector<Vec3> drag, lift;
+    std::vector<double> beta;
+    Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero();
+  };
+  std::vector<CellForces> force_partial_;
+  struct ReportSums {
+    Vec3 force_on_gas = Vec3::Zero(), bottom_row = Vec3::Zero();
+    Vec3 force_on_particles = Vec3::Zero(), pressure_gradient_force = Vec3::Zero();
+  };
+  std::vector<ReportSums> apply_partial_;
   CouplingReport report_;
 };
 
