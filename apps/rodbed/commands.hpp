@@ -28,6 +28,7 @@ struct BenchOptions {
   bool json = false;
   bool agitated = false;
   bool shuffled = false;
+  bool no_reorder = false;
   bool coupled = false;
 };
 struct SweepOptions {

@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
                     "Give every rod a random velocity of about 1 m/s first");
   s_bench->add_flag("--shuffled", bench.shuffled,
                     "Store the rods in random order first (a well-mixed bed's memory order)");
+  s_bench->add_flag("--no-reorder", bench.no_reorder,
+                    "Keep the rods in their stored order (no cell-order reordering at rebuilds)");
   s_bench->add_flag("--coupled", bench.coupled, "Time whole coupled steps (gas + coupling + DEM)");
 
   auto* s_sweep = app.add_subcommand("sweep", "Run the case at several gas velocities");
