@@ -6,6 +6,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "rodbed/case/case_loader.hpp"
@@ -37,7 +39,9 @@ threads: 1
 }
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("rodbed_test_" + name);
+  // The process id keeps two suites running at once out of each other's folders.
+  fs::path d =
+      fs::temp_directory_path() / ("rodbed_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
