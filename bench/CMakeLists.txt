@@ -5,3 +5,6 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rodbed_sim benchmark::benchmark hypre::hypre rodbed_options)
 endforeach()
+# Not a benchmark itself: makes the wide packed beds the scaling benchmarks run on.
+add_executable(tile_packed_bed ${CMAKE_CURRENT_SOURCE_DIR}/tile_packed_bed.cpp)
+target_link_libraries(tile_packed_bed PRIVATE rodbed_sim hypre::hypre rodbed_options)

@@ -41,11 +41,21 @@ rodbed_test_dir(faults rodbed_sim faults ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 # Command-line tests: malformed case files must give exit code 2 and name the file and key.
 add_test(NAME cli.bad_cases
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_cases.py
-                 $<TARGET_FILE:rodbed> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_cases)
+                 $<TARGET_FILE:rodbed> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_cases
+                 --docs ${PROJECT_SOURCE_DIR}/docs/faults.md)
 add_test(NAME cli.help_version_info
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py
                  $<TARGET_FILE:rodbed> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bad_cases cli.help_version_info PROPERTIES LABELS cli)
+
+# Faults a user can cause from the command line, one script per kind (tests/cli/check_*.py),
+# each on a small case that runs in seconds.
+foreach(check threads_range output_lock signals sweep_resume run_checks)
+  add_test(NAME cli.${check}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_${check}.py
+                   $<TARGET_FILE:rodbed>)
+  set_tests_properties(cli.${check} PROPERTIES LABELS "cli;faults" TIMEOUT 300)
+endforeach()
 
 # Plotting scripts: each tools/plot_*.py and tools/report.py on synthetic tables.
 add_test(NAME tools.plots

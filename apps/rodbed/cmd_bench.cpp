@@ -1,12 +1,12 @@
 // rodbed bench: time DEM steps (no gas) on a packed bed, either read from a checkpoint (--from)
 // or poured first (not timed).
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <numeric>
 #include <random>
 
 #include <fmt/format.h>
-#include <omp.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -19,6 +19,7 @@
 #include "rodbed/dem/performance.hpp"
 #include "rodbed/dem/pour.hpp"
 #include "rodbed/io/checkpoint.hpp"
+#include "run_setup.hpp"
 
 namespace rodbed::app {
 
@@ -87,12 +88,21 @@ ParticleStore shuffled(const ParticleStore& ps, std::uint64_t seed) {
   return out;
 }
 
+// CPU time of the process, all threads (on a shared machine the wall time also counts the
+// other tenants' time slices).
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 }  // namespace
 
 int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
-  Case c = load_case(common.case_file, common.overrides);
-  if (common.threads > 0) c.threads = common.threads;
-  if (c.threads > 0) omp_set_num_threads(c.threads);
+  if (opts.steps < 1)
+    throw InputError("(command line)", "--steps",
+                     fmt::format("{} DEM steps asked for; give at least 1", opts.steps));
+  const Case c = load_for_command(common);
   DemSystem dem(c);
   const auto say = [&](const std::string& s) {
     if (!common.quiet) std::cerr << s << "\n";
@@ -132,24 +142,38 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
     dem.particles() = shuffled(ps, c.seed + 23);
     dem.import_contacts(records);
   }
+  if (!opts.no_reorder) {
+    // Start with the rods in the cell order the DEM step keeps from its first rebuild on (a
+    // settled bed may not rebuild within the timed steps).
+    const auto records = dem.export_contacts();
+    NeighbourList cells;
+    cells.build(ps, dem.walls(), c.neighbour.skin, 1, {});
+    ps.permute(cells.order);
+    dem.import_contacts(records);
+  }
   dem.rebuild_neighbours();
+  dem.set_spatial_order(!opts.no_reorder);
   if (opts.coupled) return bench_coupled(c, dem, opts);
   const std::size_t builds0 = dem.neighbour_builds();
+  const std::size_t reorders0 = dem.reorders();
   const double dt = c.time.dem_step;
+  const double cpu0 = process_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (long long s = 0; s < opts.steps; ++s) dem.step(dt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = process_cpu_seconds() - cpu0;
   const DemStats st = dem.stats();
   const double sps = double(opts.steps) / wall;
   const double psps = sps * double(ps.n_owned);
-  std::cout << fmt::format("wall time          {:.3f} s\n", wall);
+  std::cout << fmt::format("wall time          {:.3f} s (CPU {:.3f} s, all threads)\n", wall, cpu);
   std::cout << fmt::format("steps/s            {:.1f}\n", sps);
   std::cout << fmt::format("particle-steps/s   {:.4g}\n", psps);
   std::cout << fmt::format(
-      "rods {}, threads {}, dt {:.3g} s, neighbour builds {}, pairs {}, "
+      "rods {}, threads {}, dt {:.3g} s, neighbour builds {} ({} reordering the rods), pairs {}, "
       "contacts {} + {} wall, max overlap {:.3f} % of d\n",
-      ps.n_owned, dem.threads(), dt, dem.neighbour_builds() - builds0, dem.pair_list_size(),
-      st.contacts_particle, st.contacts_wall, 100.0 * st.max_overlap_fraction);
+      ps.n_owned, dem.threads(), dt, dem.neighbour_builds() - builds0, dem.reorders() - reorders0,
+      dem.pair_list_size(), st.contacts_particle, st.contacts_wall,
+      100.0 * st.max_overlap_fraction);
   std::cout << performance_line(wall, opts.steps, ps.n_owned) << "\n";
   if (opts.json) {
     nlohmann::json j{{"rods", ps.n_owned},
@@ -157,9 +181,12 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
                      {"steps", opts.steps},
                      {"dem_step_s", dt},
                      {"wall_s", wall},
+                     {"cpu_s", cpu},
                      {"steps_per_s", sps},
                      {"particle_steps_per_s", psps},
                      {"neighbour_builds", dem.neighbour_builds() - builds0},
+                     {"reorders", dem.reorders() - reorders0},
+                     {"pairs", dem.pair_list_size()},
                      {"contacts_particle", st.contacts_particle},
                      {"contacts_wall", st.contacts_wall},
                      {"max_overlap_fraction", st.max_overlap_fraction}};

@@ -19,6 +19,7 @@ int cmd_info(const CommonOptions& common, const InfoOptions& opts) {
   }
   if (common.case_file.empty()) throw InputError("(command line)", "case", "a case file is needed");
   const Case c = load_case(common.case_file, common.overrides);
+  require_rods(c);
   print_case_warnings(c);
   const CaseInfo info = compute_case_info(c);
   if (opts.json) {

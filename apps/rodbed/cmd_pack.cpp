@@ -12,26 +12,46 @@
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/version.hpp"
 #include "rodbed/dem/performance.hpp"
-#include "rodbed/io/atomic_file.hpp"
 #include "rodbed/io/json_output.hpp"
+#include "rodbed/io/output_lock.hpp"
 #include "rodbed/io/progress.hpp"
 #include "rodbed/io/snapshot_writer.hpp"
 #include "rodbed/setup/packing.hpp"
 #include "rodbed/sim/state_io.hpp"
 #include "run_setup.hpp"
+#include "shell_command.hpp"
+#include "stop_signal.hpp"
 
 namespace rodbed::app {
+
+namespace {
+
+std::vector<std::string> pack_command(const CommonOptions& common) {
+  std::vector<std::string> w = command_words(common, "pack");
+  if (!common.out_dir.empty()) w.insert(w.end(), {"--out", common.out_dir});
+  return w;
+}
+
+}  // namespace
 
 int cmd_pack(const CommonOptions& common) {
   const Case c = load_for_command(common);
   const std::string out = output_dir(common, c, "_packed");
-  ensure_directory(out);
+  const OutputFolderLock lock(out);
   write_case_echo(out, case_to_yaml(c));
   DemSystem dem(c);
   const auto start = std::chrono::steady_clock::now();
   Progress progress("pack", c.packing.max_time, common.quiet);
-  const PackResult r =
-      pack_bed(c, dem, [&](double t, long long steps, double) { progress.update(t, steps); });
+  const PackResult r = pack_bed(c, dem, [&](double t, long long steps, double) {
+    // Checked between the settling checks (every 200 steps): a pour has no checkpoint to
+    // continue from, so nothing is written and the command is simply repeated.
+    if (stop_signal() != 0)
+      throw Interrupted(fmt::format(
+          "packing stopped at t = {:.4f} s of pouring; a packing cannot be continued (nothing "
+          "was written to {}): run\n  {}\nagain to pack afresh",
+          t, out, shell_command(pack_command(common))));
+    progress.update(t, steps);
+  });
   progress.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,8 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "rodbed/io/output_lock.hpp"
 #include "rodbed/sim/run_driver.hpp"
 #include "run_setup.hpp"
+#include "shell_command.hpp"
+#include "stop_signal.hpp"
 
 namespace rodbed::app {
 
@@ -33,9 +36,21 @@ int cmd_run(const CommonOptions& common, const RunOptions& opts) {
   const Case c = load_for_command(common);
   RunConfig config;
   config.out_dir = output_dir(common, c);
+  const OutputFolderLock lock(config.out_dir);
   config.from = opts.from;
   config.quiet = common.quiet;
-  const auto summary = run_simulation(c, config);
+  const auto summary = run_simulation(c, config, [] { return stop_signal() != 0; });
+  if (summary.value("status", "") == "interrupted") {
+    const int sig = stop_signal();
+    const std::string checkpoint = summary["checkpoint"].get<std::string>();
+    std::vector<std::string> again = command_words(common, "run");
+    again.insert(again.end(), {"--out", config.out_dir, "--from", checkpoint});
+    std::cerr << fmt::format(
+        "rodbed: {} received: stopped at t = {:.6f} s, the end of a step; checkpoint {}\n"
+        "rodbed: continue with:\n  {}\n",
+        signal_name(sig), summary["time_s"].get<double>(), checkpoint, shell_command(again));
+    return exit_code_for_signal(sig);
+  }
   std::cout << fmt::format("run: results in {} (summary.json, timeseries.csv, snapshots/)\n",
                            config.out_dir);
   if (summary.contains("pressure_drop_mean_pa")) {

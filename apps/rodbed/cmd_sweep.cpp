@@ -1,7 +1,11 @@
 // rodbed sweep: the case at several gas velocities, each a `rodbed run` process started from
-// one packed bed. A velocity whose run finished (summary.json with status "completed") is not
-// rerun, so an interrupted sweep resumes where it stopped.
+// one packed bed. A velocity whose run finished with the settings the sweep runs now is not
+// rerun; an unfinished one continues from its checkpoint (its time series continues, and the
+// analysis covers the whole window); one that ran with other settings stops the sweep before it
+// starts anything (see sweep_point.hpp). SIGINT or SIGTERM is passed on to the running points,
+// which stop with a checkpoint; the same command then continues the sweep.
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,7 +21,12 @@
 #include "rodbed/core/error.hpp"
 #include "rodbed/io/atomic_file.hpp"
 #include "rodbed/io/json_output.hpp"
+#include "rodbed/io/output_lock.hpp"
+#include "run_setup.hpp"
+#include "shell_command.hpp"
+#include "stop_signal.hpp"
 #include "subprocess.hpp"
+#include "sweep_point.hpp"
 #include "velocity_list.hpp"
 
 namespace rodbed::app {
@@ -30,24 +39,23 @@ std::string velocity_dir_name(double u) {
   return fmt::format("U_{:.3f}", u);
 }
 
-bool run_completed(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  if (!in) return false;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    return j.value("status", "") == "completed";
-  } catch (const std::exception&) {
-    return false;
-  }
+std::string velocity_override(double u) {
+  return fmt::format("gas.inlet_velocity={:.9g}", u);
 }
 
-std::vector<std::string> base_args(const std::string& self, const std::string& command,
-                                   const CommonOptions& common) {
+// The resolved case the run at velocity U gets (what it writes to its case.yaml).
+Case case_at(const CommonOptions& common, double u) {
+  auto overrides = common.overrides;
+  overrides.push_back(velocity_override(u));
+  Case c = load_case(common.case_file, overrides);
+  if (common.threads > 0) c.threads = common.threads;
+  return c;
+}
+
+std::vector<std::string> child_args(const std::string& self, const std::string& command,
+                                    const CommonOptions& common) {
   std::vector<std::string> a{self, command, common.case_file, "--quiet"};
-  for (const auto& o : common.overrides) {
-    a.emplace_back("--set");
-    a.push_back(o);
-  }
+  for (const auto& o : common.overrides) a.insert(a.end(), {"--set", o});
   return a;
 }
 
@@ -62,17 +70,19 @@ std::string field(double v) {
   return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string();
 }
 
-// Written whole and renamed into place: sweeps of disjoint velocity lists may share a folder.
-// The standard-error columns follow the older ones, so tables of earlier versions still read.
-void write_sweep_csv(const fs::path& out, const std::vector<double>& velocities) {
+// Written whole and renamed into place, from the points complete for the present settings only,
+// so that no row outlives the settings it was computed with. The standard-error columns follow
+// the older ones, so tables of earlier versions still read.
+void write_sweep_csv(const fs::path& out, const std::vector<double>& velocities,
+                     const CommonOptions& common) {
   std::ostringstream csv;
   csv << "velocity_m_s,pressure_drop_mean_pa,pressure_drop_std_pa,bed_height_mean_m,"
          "bed_height_std_m,regime,pressure_drop_se_pa,pressure_drop_se_reliable,"
          "bed_height_se_m,bed_height_se_reliable\n";
   for (double u : velocities) {
-    std::ifstream in(out / velocity_dir_name(u) / "summary.json");
-    if (!in) continue;
-    const auto j = nlohmann::json::parse(in);
+    const fs::path dir = out / velocity_dir_name(u);
+    if (plan_point(dir, case_at(common, u)).action != PointAction::done) continue;
+    const auto j = read_json((dir / "summary.json").string());
     auto reliable = [&j](const std::string& key) {
       const auto it = j.find(key);
       return it == j.end() || !it->is_boolean() ? std::string() : std::string(*it ? "1" : "0");
@@ -88,15 +98,48 @@ void write_sweep_csv(const fs::path& out, const std::vector<double>& velocities)
   write_file_atomically((out / "sweep.csv").string(), csv.str());
 }
 
+std::vector<std::string> sweep_command(const CommonOptions& common, const SweepOptions& opts,
+                                       const fs::path& out) {
+  std::vector<std::string> w = command_words(common, "sweep");
+  w.insert(w.end(), {"--velocities", opts.velocities, "--jobs", std::to_string(opts.jobs), "--out",
+                     out.string()});
+  return w;
+}
+
 }  // namespace
 
 int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
-  const Case c = load_case(common.case_file, common.overrides);
+  const Case c = load_for_command(common);
   const std::vector<double> velocities = parse_velocity_list(opts.velocities);
-  if (opts.jobs < 1) throw InputError("--jobs", "--jobs", "must be at least 1");
+  if (opts.jobs < 1)
+    throw InputError("(command line)", "--jobs",
+                     fmt::format("{} given; at least 1 is needed", opts.jobs));
   const fs::path out =
       common.out_dir.empty() ? fs::path("runs") / (c.name + "_sweep") : fs::path(common.out_dir);
-  fs::create_directories(out);
+  const OutputFolderLock lock(out.string());
+
+  // Every point is examined before anything runs: results of other settings stop the sweep.
+  std::vector<std::pair<double, PointPlan>> plans;
+  std::string conflicts;
+  for (double u : velocities) {
+    const fs::path dir = out / velocity_dir_name(u);
+    PointPlan plan = plan_point(dir, case_at(common, u));
+    if (plan.action == PointAction::conflicting)
+      conflicts += fmt::format("\n  {}: {}", dir.string(), plan.why);
+    plans.emplace_back(u, std::move(plan));
+  }
+  if (c.initial_state.empty()) {
+    const std::string why = packed_bed_conflict(out / "packed", c);
+    if (!why.empty()) conflicts += fmt::format("\n  {}: {}", (out / "packed").string(), why);
+  }
+  if (!conflicts.empty())
+    throw InputError(out.string(), "case.yaml",
+                     "results in this sweep folder were computed with other settings (was -> "
+                     "now):" +
+                         conflicts +
+                         "\nA sweep folder holds one case: choose another --out, or remove "
+                         "those folders to run them afresh");
+
   write_case_echo(out.string(), case_to_yaml(c));
   const std::string self = self_executable();
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -110,56 +153,92 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
     packed = (out / "packed" / "packed.h5").string();
     if (!fs::exists(packed)) {
       std::cout << "sweep: packing the bed into " << (out / "packed") << "\n" << std::flush;
-      auto args = base_args(self, "pack", common);
+      auto args = child_args(self, "pack", common);
       args.insert(args.end(),
                   {"--out", (out / "packed").string(), "--threads",
                    std::to_string(common.threads > 0 ? common.threads : static_cast<int>(cores))});
       fs::create_directories(out / "packed");
-      spawn_logged(args, (out / "packed" / "log.txt").string());
-      const auto [pid, code] = wait_any();
-      if (code != 0)
-        throw RunError(fmt::format("packing failed (exit {}); see {}", code,
+      const int pid = spawn_logged(args, (out / "packed" / "log.txt").string());
+      std::optional<std::pair<int, int>> ended;
+      bool forwarded = false;
+      while (!(ended = wait_any_for(0.2))) {
+        if (stop_signal() != 0 && !forwarded) {
+          signal_child(pid, stop_signal());
+          forwarded = true;
+        }
+      }
+      if (stop_signal() != 0) {
+        std::cerr << fmt::format("rodbed: {} received: packing stopped; continue with:\n  {}\n",
+                                 signal_name(stop_signal()),
+                                 shell_command(sweep_command(common, opts, out)));
+        return exit_code_for_signal(stop_signal());
+      }
+      if (ended->second != 0)
+        throw RunError(fmt::format("packing failed (exit {}); see {}", ended->second,
                                    (out / "packed" / "log.txt").string()));
     }
   }
 
-  std::vector<double> todo;
-  for (double u : velocities) {
-    if (run_completed(out / velocity_dir_name(u))) {
+  std::vector<std::pair<double, PointPlan>> todo;
+  for (auto& [u, plan] : plans) {
+    if (plan.action == PointAction::done) {
       std::cout << fmt::format("sweep: U0 = {:.3f} m/s already completed, skipped\n", u);
     } else {
-      todo.push_back(u);
+      todo.emplace_back(u, plan);
     }
   }
   std::map<int, double> running;
   std::size_t next = 0, done = 0;
   int failures = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < opts.jobs) {
-      const double u = todo[next++];
+  bool stopping = false;
+  while ((next < todo.size() && !stopping) || !running.empty()) {
+    while (!stopping && next < todo.size() && static_cast<int>(running.size()) < opts.jobs) {
+      const auto& [u, plan] = todo[next++];
       const fs::path dir = out / velocity_dir_name(u);
       fs::create_directories(dir);
-      auto args = base_args(self, "run", common);
+      const bool resume = plan.action == PointAction::resume;
+      auto args = child_args(self, "run", common);
       args.insert(args.end(),
-                  {"--set", fmt::format("gas.inlet_velocity={:.9g}", u), "--from", packed, "--out",
-                   dir.string(), "--threads", std::to_string(threads_per_job)});
-      const int pid = spawn_logged(args, (dir / "log.txt").string());
+                  {"--set", velocity_override(u), "--from", resume ? plan.checkpoint : packed,
+                   "--out", dir.string(), "--threads", std::to_string(threads_per_job)});
+      // A continued point appends to its log; a new one starts it afresh.
+      const int pid = spawn_logged(args, (dir / "log.txt").string(), resume);
       running[pid] = u;
-      std::cout << fmt::format("sweep: started U0 = {:.3f} m/s -> {}\n", u, dir.string())
+      std::cout << fmt::format("sweep: {} U0 = {:.3f} m/s -> {}\n",
+                               resume ? "continuing" : "started", u,
+                               resume ? plan.checkpoint : dir.string())
                 << std::flush;
     }
-    const auto [pid, code] = wait_any();
-    if (pid < 0) break;
-    const double u = running[pid];
-    running.erase(pid);
-    ++done;
-    if (code != 0) ++failures;
+    const auto ended = wait_any_for(0.2);
+    if (stop_signal() != 0 && !stopping) {
+      stopping = true;
+      for (const auto& [pid, u] : running) signal_child(pid, stop_signal());
+    }
+    if (!ended) continue;
+    const auto [pid, code] = *ended;
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const double u = it->second;
+    running.erase(it);
+    const bool interrupted =
+        code == exit_code_for_signal(SIGINT) || code == exit_code_for_signal(SIGTERM);
+    if (!interrupted) ++done;
+    if (code != 0 && !interrupted) ++failures;
     std::cout << fmt::format("sweep: U0 = {:.3f} m/s {} ({}/{})\n", u,
-                             code == 0 ? "finished" : fmt::format("FAILED (exit {})", code), done,
-                             todo.size())
+                             code == 0     ? "finished"
+                             : interrupted ? "stopped with a checkpoint"
+                                           : fmt::format("FAILED (exit {})", code),
+                             done, todo.size())
               << std::flush;
   }
-  write_sweep_csv(out, velocities);
+  write_sweep_csv(out, velocities, common);
+  if (stopping) {
+    std::cerr << fmt::format(
+        "rodbed: {} received: the running points stopped at the end of a step with a "
+        "checkpoint; continue the sweep with:\n  {}\n",
+        signal_name(stop_signal()), shell_command(sweep_command(common, opts, out)));
+    return exit_code_for_signal(stop_signal());
+  }
   const std::string plot = std::string(RODBED_TOOLS_DIR) + "/plot_sweep.py";
   if (fs::exists(plot)) {
     const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' >/dev/null 2>&1", plot,

@@ -8,6 +8,7 @@
 namespace rodbed::app {
 
 struct CommonOptions {
+  std::string program;  // argv[0], for the commands printed to continue
   std::string case_file;
   std::vector<std::string> overrides;  // --set key.path=value
   std::string out_dir;
@@ -28,6 +29,7 @@ struct BenchOptions {
   bool json = false;
   bool agitated = false;
   bool shuffled = false;
+  bool no_reorder = false;
   bool coupled = false;
 };
 struct SweepOptions {

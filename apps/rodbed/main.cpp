@@ -5,8 +5,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "rodbed/case/case_loader.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/version.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -67,12 +69,14 @@ int main(int argc, char** argv) {
   auto* s_bench = app.add_subcommand("bench", "Time DEM steps (no gas) on a packed bed");
   add_common(s_bench, common);
   s_bench->add_option("--from", bench.from, "Packed state (default: pack first, not timed)");
-  s_bench->add_option("--steps", bench.steps, "DEM steps to time")->check(CLI::PositiveNumber);
+  s_bench->add_option("--steps", bench.steps, "DEM steps to time (at least 1)");
   s_bench->add_flag("--json", bench.json, "Last line: a JSON object with particle_steps_per_s");
   s_bench->add_flag("--agitated", bench.agitated,
                     "Give every rod a random velocity of about 1 m/s first");
   s_bench->add_flag("--shuffled", bench.shuffled,
                     "Store the rods in random order first (a well-mixed bed's memory order)");
+  s_bench->add_flag("--no-reorder", bench.no_reorder,
+                    "Keep the rods in their stored order (no cell-order reordering at rebuilds)");
   s_bench->add_flag("--coupled", bench.coupled, "Time whole coupled steps (gas + coupling + DEM)");
 
   auto* s_sweep = app.add_subcommand("sweep", "Run the case at several gas velocities");
@@ -91,6 +95,10 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : rodbed::kExitBadInput;
   }
   try {
+    // The case key's range and wording, so --threads and --set threads=N are refused alike.
+    rodbed::check_key_range("(command line)", "--threads", "threads", common.threads);
+    common.program = argv[0];
+    if (*s_run || *s_pack || *s_sweep) install_stop_handlers();
     if (*s_info) return cmd_info(common, info);
     if (*s_pack) return cmd_pack(common);
     if (*s_run) return cmd_run(common, run);
@@ -100,6 +108,9 @@ int main(int argc, char** argv) {
   } catch (const rodbed::InputError& e) {
     std::cerr << "rodbed: error: " << e.what() << "\n";
     return rodbed::kExitBadInput;
+  } catch (const rodbed::Interrupted& e) {
+    std::cerr << "rodbed: " << signal_name(stop_signal()) << " received: " << e.what() << "\n";
+    return exit_code_for_signal(stop_signal());
   } catch (const rodbed::RunError& e) {
     std::cerr << "rodbed: run failed: " << e.what() << "\n";
     return rodbed::kExitRunFailure;

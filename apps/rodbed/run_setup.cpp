@@ -10,6 +10,7 @@ namespace rodbed::app {
 
 Case load_for_command(const CommonOptions& common) {
   Case c = load_case(common.case_file, common.overrides);
+  require_rods(c);
   print_case_warnings(c);
   if (common.threads > 0) c.threads = common.threads;
   if (c.threads > 0) omp_set_num_threads(c.threads);
@@ -17,11 +18,22 @@ Case load_for_command(const CommonOptions& common) {
 }
 
 void print_case_warnings(const Case& c) {
+  // what the loader allowed on request (Case::warnings), then settings that are probably not meant
   for (const auto& w : c.warnings) std::cerr << "warning: " << c.source_file << ": " << w << "\n";
+  for (const auto& w : case_warnings(c)) std::cerr << "warning: " << c.source_file << ": " << w << "\n";
 }
 
 std::string output_dir(const CommonOptions& common, const Case& c, const std::string& suffix) {
   return common.out_dir.empty() ? "runs/" + c.name + suffix : common.out_dir;
+}
+
+std::vector<std::string> command_words(const CommonOptions& common, const std::string& subcommand) {
+  std::vector<std::string> w{common.program.empty() ? "rodbed" : common.program, subcommand,
+                             common.case_file};
+  for (const auto& o : common.overrides) w.insert(w.end(), {"--set", o});
+  if (common.threads > 0) w.insert(w.end(), {"--threads", std::to_string(common.threads)});
+  if (common.quiet) w.emplace_back("--quiet");
+  return w;
 }
 
 }  // namespace rodbed::app

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -116,6 +117,12 @@ bool is_section(const std::string& list, const std::string& prefix) {
   return false;
 }
 
+// The one wording of an out-of-range value, for the case file, --set and the command line.
+std::string out_of_range(const KeyDef& k, double v) {
+  return fmt::format("value {:g} is outside the allowed range {} ({})", v, k.range.describe(),
+                     k.unit);
+}
+
 class Reader {
  public:
   Reader(std::string file, Case& c, std::set<std::string>& set_keys)
@@ -126,8 +133,19 @@ class Reader {
     if (!node.IsMap())
       throw InputError(file_, shown_prefix.empty() ? "(top level)" : shown_prefix,
                        "expected a mapping of keys to values");
+    // yaml-cpp keeps every entry of a mapping, and reading them in turn would let the last of
+    // two equal keys win silently: a key given twice is refused.
+    std::set<std::string> seen;
     for (const auto& kv : node) {
       const std::string name = kv.first.as<std::string>();
+      if (!seen.insert(name).second) {
+        const int line = kv.first.Mark().line;
+        const std::string shown = shown_prefix.empty() ? name : shown_prefix + "." + name;
+        throw InputError(
+            file_, shown,
+            line >= 0 ? fmt::format("key given twice (again on line {}); remove one", line + 1)
+                      : "key given twice; remove one");
+      }
       const std::string path = prefix.empty() ? name : prefix + "." + name;
       const std::string shown = shown_prefix.empty() ? name : shown_prefix + "." + name;
       if (list.empty() && is_list(path)) {
@@ -162,10 +180,7 @@ class Reader {
       throw InputError(file_, shown,
                        fmt::format("expected a number ({}), got '{}'", k.unit,
                                    n.IsScalar() ? n.Scalar() : "a non-scalar"));
-    if (!k.range.contains(v))
-      throw InputError(file_, shown,
-                       fmt::format("value {:g} is outside the allowed range {} ({})", v,
-                                   k.range.describe(), k.unit));
+    if (!k.range.contains(v)) throw InputError(file_, shown, out_of_range(k, v));
     return v;
   }
 
@@ -328,6 +343,33 @@ Case parse(const YAML::Node& root_in, const std::string& file,
 
 }  // namespace
 
+void check_key_range(const std::string& source, const std::string& shown, const std::string& key,
+                     double value) {
+  const KeyDef* k = find_key("", key);
+  if (k == nullptr) throw std::logic_error("check_key_range: no case key " + key);
+  if (!k->range.contains(value)) throw InputError(source, shown, out_of_range(*k, value));
+}
+
+void require_rods(const Case& c) {
+  if (c.particles.empty())
+    throw InputError(c.source_file, "particles",
+                     "no rod species: a simulation needs at least one particles entry with "
+                     "count > 0");
+  if (c.total_particles() == 0)
+    throw InputError(c.source_file, "particles[].count",
+                     "every species has count 0: a simulation needs at least one rod");
+}
+
+std::vector<std::string> case_warnings(const Case& c) {
+  std::vector<std::string> w;
+  if (c.time.average_start >= c.time.end)
+    w.push_back(fmt::format(
+        "{}: time.average_start = {:g} s is not before time.end = {:g} s, so there is no "
+        "measuring window; the means are taken over the second half of the run, [{:g}, {:g}] s",
+        c.source_file, c.time.average_start, c.time.end, 0.5 * c.time.end, c.time.end));
+  return w;
+}
+
 void validate_case_physics(const Case& c) {
   const std::string& f = c.source_file;
   const double min_side = c.domain.minCoeff();
@@ -394,6 +436,10 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& name
   } catch (const YAML::Exception& e) {
     throw InputError(name, fmt::format("line {}", e.mark.line + 1), "YAML syntax error: " + e.msg);
   }
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(name, "(file)",
+                     "the case file is empty: it sets no keys (a case needs at "
+                     "least a particles list)");
   Case c = parse(root, name, overrides);
   // cell_size, when given, decides the grid
   if (c.gas.cell_size.maxCoeff() > 0)
@@ -404,6 +450,9 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& name
 }
 
 Case load_case(const std::string& file, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file, "(file)", "is a folder, not a case file (YAML)");
   std::ifstream in(file);
   if (!in) throw InputError(file, "(file)", "cannot open the case file");
   std::stringstream buf;

@@ -18,6 +18,17 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& name
 // Checks that need several keys at once; throws InputError naming the key.
 void validate_case_physics(const Case& c);
 
+// A value given outside the case file (e.g. --threads) for the plain key KEY: throws
+// InputError(SOURCE, SHOWN, ...) with the same range and wording as the case file would get.
+void check_key_range(const std::string& source, const std::string& shown, const std::string& key,
+                     double value);
+
+// Settings that are allowed but probably not meant (e.g. no measuring window), one line each.
+std::vector<std::string> case_warnings(const Case& c);
+
+// A case that is to be simulated must have rods; throws InputError naming particles.
+void require_rods(const Case& c);
+
 // The fully resolved case as YAML (defaults and overrides applied).
 std::string case_to_yaml(const Case& c);
 

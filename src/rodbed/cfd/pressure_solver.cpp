@@ -110,12 +110,21 @@ void PressureSolver::set_matrix(const System& system) {
 PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
   auto& h = *hypre_;
   if (h.pcg == nullptr) throw RunError("gas pressure solve called before set_matrix");
-  for (std::size_t c = 0; c < rhs.size(); ++c)
+  double rhs_squares = 0, x_squares = 0;
+  for (std::size_t c = 0; c < rhs.size(); ++c) {
     if (!std::isfinite(rhs[c]) || !std::isfinite(x[c]))
       throw RunError(
           fmt::format("gas pressure equation: non-finite right-hand side or initial "
                       "pressure in cell {}",
                       c));
+    rhs_squares += rhs[c] * rhs[c];
+    x_squares += x[c] * x[c];
+  }
+  // hypre's PCG starts from these norms; an overflowing one ends in its own error dump.
+  if (!std::isfinite(rhs_squares) || !std::isfinite(x_squares))
+    throw RunError(
+        "gas pressure equation: the right-hand side or the pressure is too large to solve (its "
+        "norm overflows); the gas state is not physical");
   h.rhs = rhs;  // hypre takes non-const pointers
   HYPRE_StructVectorSetBoxValues(h.b, h.lower.data(), h.upper.data(), h.rhs.data());
   HYPRE_StructVectorAssemble(h.b);

@@ -26,6 +26,13 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A stop asked for from outside (SIGINT or SIGTERM) at a moment from which nothing can be
+// continued (e.g. while packing); what() says so. The program exits 128 + the signal.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitRunFailure = 1;
 inline constexpr int kExitBadInput = 2;

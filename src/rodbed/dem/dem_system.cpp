@@ -10,6 +10,7 @@
 #include "rodbed/dem/kick_drift.hpp"
 #include "rodbed/dem/pair_classify.hpp"
 #include "rodbed/dem/pair_contacts.hpp"
+#include "rodbed/dem/permute.hpp"
 #include "rodbed/dem/rigid_body.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
 #include "rodbed/shape/closest_points.hpp"
@@ -53,7 +54,26 @@ void DemSystem::rebuild_neighbours() {
 // Rods added or removed since the build (a rebuild after moving rods is the caller's call, see
 // rebuild_neighbours(); within step() the displacement test below takes care of it).
 void DemSystem::ensure_list() {
-  if (!list_.built_for(ps_)) rebuild_neighbours();
+  if (list_.built_for(ps_)) return;
+  rebuild_neighbours();
+  store_rods_in_slot_order();
+}
+
+// The slots follow the cell grid; with the rods stored in a different order (the order they
+// were poured in, or any order once a bed has mixed) the per-rod passes (kick-drift, force
+// reduction, second kick, the next build) scatter over the whole store, which stops fitting in
+// cache as the bed grows. Stored in slot order, every pass walks memory in the order of space.
+// The order depends only on the positions at the build and the IDs (NeighbourList::build), so a
+// store in that order stays as it is, and runs with and without reordering build the same lists.
+void DemSystem::store_rods_in_slot_order() {
+  const std::size_t n = ps_.size();
+  if (!spatial_order_ || ps_.n_owned != n || is_identity(list_.order)) return;
+  ps_.permute(list_.order);
+  // The step's half-step velocities and momenta, if this is the rebuild inside a step.
+  if (v_half_.size() == n) permute_by_gather(v_half_, list_.order);
+  if (l_half_.size() == n) permute_by_gather(l_half_, list_.order);
+  list_.renumber_rods_to_slots();
+  ++reorders_;
 }
 
 void DemSystem::import_contacts(const std::vector<ContactRecord>& records) {
@@ -379,6 +399,7 @@ void DemSystem::step(double dt) {
   if (n_owned < n) near = std::max(near, fill_scratch(n_owned, dt));  // ghosts
   if (moved != 0) {
     rebuild_neighbours();
+    store_rods_in_slot_order();
     fill_scratch(0, dt);  // the copies move to the new slots (same maxima, so `near` stands)
   }
   compute_forces<true>(dt, near);

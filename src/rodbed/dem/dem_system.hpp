@@ -10,6 +10,12 @@
 // continued from saved state is bit-identical to the uninterrupted one, wherever it stopped. At
 // step_count() == 0 the first step computes the forces of the initial state itself instead of
 // trusting `force`.
+//
+// Rod indices are not stable: at the neighbour-list rebuilds inside step() the rods are stored
+// in the list's cell order (IDs move with them; see store_rods_in_slot_order). Code that keeps
+// per-rod data across steps keys it by ID, or refreshes it when reorders() changes. Nothing
+// else reorders: rebuild_neighbours(), import_contacts(), restore_neighbours() and saving or
+// loading a state keep the store as it is.
 #pragma once
 
 #include <algorithm>
@@ -77,6 +83,12 @@ class DemSystem {
   // (older checkpoints, a packed bed from elsewhere) it builds from the current positions.
   void restore_neighbours(const std::vector<ContactRecord>& records, const NeighbourReference& ref);
 
+  // Whether step() stores the rods in cell order at its rebuilds (default on; the physics is
+  // the same either way), and how many times it has reordered them.
+  void set_spatial_order(bool on) { spatial_order_ = on; }
+  [[nodiscard]] bool spatial_order() const { return spatial_order_; }
+  [[nodiscard]] std::size_t reorders() const { return reorders_; }
+
   [[nodiscard]] int threads() const { return threads_; }
   void set_threads(int n);
   [[nodiscard]] std::size_t neighbour_builds() const { return list_.builds(); }
@@ -92,6 +104,7 @@ class DemSystem {
   // The pair loop's compact copies of rods [first, n); returns the speed bound for `near`.
   double fill_scratch(std::size_t first, double dt);
   void ensure_list();
+  void store_rods_in_slot_order();
   void update_shape_constants();
 
   ParticleStore ps_;
@@ -103,6 +116,8 @@ class DemSystem {
   int threads_ = 1;
   double time_ = 0;
   long long step_count_ = 0;
+  bool spatial_order_ = true;
+  std::size_t reorders_ = 0;
 
   // Per-step scratch (fully rewritten every step; carries nothing between steps), indexed by the
   // neighbour list's slots (NeighbourList::slot), as are the thread force buffers.

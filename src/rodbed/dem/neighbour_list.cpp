@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <omp.h>
 
+#include "rodbed/core/error.hpp"
+#include "rodbed/dem/permute.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
 #include "rodbed/shape/closest_points.hpp"
 
@@ -42,10 +45,15 @@ struct CellGrid {
     const int c = static_cast<int>(std::floor((x - o) * inv_size));
     return c < 0 ? 0 : (c >= n ? n - 1 : c);
   }
-  void build(const std::vector<Vec3>& pos, double cell) {
+  // Rods by cell; within a cell by global ID (then index), so the order depends on where the
+  // rods are and who they are, not on how the store happens to be ordered: a store already in
+  // this order keeps it, and a reordered store gets the same list as the original.
+  void build(const std::vector<Vec3>& pos, const std::vector<std::int64_t>& ids, double cell) {
     const std::size_t n = pos.size();
     Vec3 lo = pos[0], hi = pos[0];
     for (const auto& p : pos) {
+      // A grid over an infinite box cannot be sized; the caller's guard names the rod.
+      if (!p.allFinite()) throw RunError("neighbour list: a rod has a non-finite position");
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
@@ -71,6 +79,13 @@ struct CellGrid {
     items.resize(n);
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    const auto by_id = [&ids](std::uint32_t a, std::uint32_t b) {
+      return ids[a] < ids[b] || (ids[a] == ids[b] && a < b);
+    };
+    for (std::size_t c = 0; c < ncell; ++c) {
+      const auto first = items.begin() + start[c], last = items.begin() + start[c + 1];
+      if (!std::is_sorted(first, last, by_id)) std::sort(first, last, by_id);
+    }
   }
   [[nodiscard]] std::uint32_t index(int x, int y, int z) const {
     return static_cast<std::uint32_t>((z * ny + y) * nx + x);
@@ -130,7 +145,7 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   double max_reach = 0;  // largest tip-to-tip length
   for (const auto& s : ps.shapes) max_reach = std::max(max_reach, s.total_length());
   CellGrid grid;
-  grid.build(ps.position, max_reach + skin);
+  grid.build(ps.position, ps.id, max_reach + skin);
   order = grid.items;  // rods by cell
   slot.resize(n);
   for (std::size_t a = 0; a < n; ++a) slot[order[a]] = static_cast<std::uint32_t>(a);
@@ -235,6 +250,16 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
           }
         }
   }
+}
+
+void NeighbourList::renumber_rods_to_slots() {
+  permute_by_gather(built_ids_, order);
+  permute_by_gather(cap_minus_, order);
+  permute_by_gather(cap_plus_, order);
+  permute_by_gather(built_position_, order);
+  permute_by_gather(built_axis_, order);
+  std::iota(order.begin(), order.end(), std::uint32_t{0});
+  slot = order;
 }
 
 std::vector<ContactRecord> NeighbourList::records() const {

@@ -44,9 +44,15 @@ class NeighbourList {
   }
   void invalidate() { built_ = false; }
 
+  // After the rods were stored in slot order (ParticleStore::permute(order)): rod index = slot
+  // from here on; the lists, history and touching flags (by slot) are unchanged.
+  void renumber_rods_to_slots();
+
   // The lists run over slots, not rod indices: slot a holds rod order[a], rod i sits in slot
-  // slot[i]. Slots follow the cell grid of the build, so rods near in space are near in memory
-  // and the contact loop finds its partners' data in cache.
+  // slot[i]. Slots follow the cell grid of the build (within a cell, rods by global ID), so
+  // rods near in space are near in memory and the contact loop finds its partners' data in
+  // cache. The DEM step stores the rods themselves in this order at its rebuilds, so there
+  // order and slot are the identity.
   std::vector<std::uint32_t> order;  // slot -> rod index
   std::vector<std::uint32_t> slot;   // rod index -> slot
   // Pair list in CSR form over slots: partners of slot a are partner[begin[a] .. begin[a+1]),

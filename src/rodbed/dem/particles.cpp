@@ -1,5 +1,6 @@
 #include "rodbed/dem/particles.hpp"
 
+#include "rodbed/dem/permute.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
 namespace rodbed {
@@ -62,6 +63,24 @@ void ParticleStore::reserve(std::size_t n) {
   torque.reserve(n);
   fluid_force.reserve(n);
   fluid_torque.reserve(n);
+}
+
+void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
+  // A member added to the store changes its size: add it below, then update the count.
+  static_assert(sizeof(ParticleStore) == sizeof(std::vector<RodShape>) +
+                                             11 * sizeof(std::vector<Vec3>) + sizeof(std::size_t),
+                "ParticleStore::permute must move every per-rod array");
+  permute_by_gather(id, order);
+  permute_by_gather(shape, order);
+  permute_by_gather(position, order);
+  permute_by_gather(orientation, order);
+  permute_by_gather(axis, order);
+  permute_by_gather(velocity, order);
+  permute_by_gather(omega, order);
+  permute_by_gather(force, order);
+  permute_by_gather(torque, order);
+  permute_by_gather(fluid_force, order);
+  permute_by_gather(fluid_torque, order);
 }
 
 }  // namespace rodbed

@@ -50,6 +50,10 @@ struct ParticleStore {
                   const Vec3& vel = Vec3::Zero(), const Vec3& w = Vec3::Zero());
   void clear();
   void reserve(std::size_t n);
+  // Rods in a new order: the rod at index k becomes the one at order[k] (a permutation of
+  // [0, size()); owned rods must stay in front). IDs move with their rods. Every per-rod array
+  // of the store is permuted here: a new one must be added.
+  void permute(const std::vector<std::uint32_t>& order);
   // Recomputes axis[i] from orientation[i].
   void update_axis(std::size_t i) { axis[i] = orientation[i] * Vec3::UnitY(); }
 };

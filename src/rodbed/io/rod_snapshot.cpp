@@ -1,5 +1,8 @@
 #include "rodbed/io/rod_snapshot.hpp"
 
+#include <algorithm>
+#include <numeric>
+
 #include <fmt/format.h>
 
 #include "rodbed/core/error.hpp"
@@ -20,25 +23,39 @@ std::string rod_snapshot_vtp(double time, const ParticleStore& store,
     throw RunError(fmt::format("rod snapshot: {} coordination numbers for {} owned rods",
                                coordination.size(), n));
   }
-  std::vector<std::int64_t> ids(store.id.begin(),
-                                store.id.begin() + static_cast<std::ptrdiff_t>(n));
+  // Rows by ID: the DEM keeps its rods in cell order, which changes as they move (DemSystem),
+  // so frames list the same rod in the same row whenever the set of rods is the same.
+  std::vector<std::size_t> rows(n);
+  std::iota(rows.begin(), rows.end(), std::size_t{0});
+  const auto by_id = [&store](std::size_t a, std::size_t b) { return store.id[a] < store.id[b]; };
+  if (!std::is_sorted(rows.begin(), rows.end(), by_id))
+    std::stable_sort(rows.begin(), rows.end(), by_id);
+  const auto in_rows = [&rows](const std::vector<Vec3>& v) {
+    std::vector<double> out(3 * rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (int c = 0; c < 3; ++c) out[3 * r + c] = v[rows[r]][c];
+    return out;
+  };
+  std::vector<std::int64_t> ids(n);
   std::vector<std::int32_t> shapes(n), coord(n, 0);
   std::vector<double> length(n), diameter(n), glyph_scale(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t row = 0; row < n; ++row) {
+    const std::size_t i = rows[row];
+    ids[row] = store.id[i];
     const std::int32_t s = store.shape[i];
     if (s < 0 || static_cast<std::size_t>(s) >= store.shapes.size()) {
       throw RunError(fmt::format("rod snapshot: rod {} has shape index {} but there are {} shapes",
                                  store.id[i], s, store.shapes.size()));
     }
     const RodShape& shape = store.shapes[static_cast<std::size_t>(s)];
-    shapes[i] = s;
-    if (!coordination.empty()) coord[i] = static_cast<std::int32_t>(coordination[i]);
-    length[i] = shape.total_length();
-    diameter[i] = 2.0 * shape.radius;
+    shapes[row] = s;
+    if (!coordination.empty()) coord[row] = static_cast<std::int32_t>(coordination[i]);
+    length[row] = shape.total_length();
+    diameter[row] = 2.0 * shape.radius;
     // Per-axis size of a unit glyph aligned with x: length along the rod, diameter across.
-    glyph_scale[3 * i] = length[i];
-    glyph_scale[3 * i + 1] = diameter[i];
-    glyph_scale[3 * i + 2] = diameter[i];
+    glyph_scale[3 * row] = length[row];
+    glyph_scale[3 * row + 1] = diameter[row];
+    glyph_scale[3 * row + 2] = diameter[row];
   }
   std::vector<std::int64_t> connectivity(n), offsets(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -56,14 +73,13 @@ std::string rod_snapshot_vtp(double time, const ParticleStore& store,
       "NumberOfStrips=\"0\" "
       "NumberOfPolys=\"0\">\n",
       n, n);
-  xml +=
-      "   <Points>\n    " + block.add("Points", flatten(store.position, n), 3) + "   </Points>\n";
+  xml += "   <Points>\n    " + block.add("Points", in_rows(store.position), 3) + "   </Points>\n";
   xml += "   <PointData Scalars=\"coordination\" Vectors=\"velocity\">\n";
   xml += "    " + block.add("id", ids);
   xml += "    " + block.add("shape", shapes);
-  xml += "    " + block.add("axis", flatten(store.axis, n), 3);
-  xml += "    " + block.add("velocity", flatten(store.velocity, n), 3);
-  xml += "    " + block.add("omega", flatten(store.omega, n), 3);
+  xml += "    " + block.add("axis", in_rows(store.axis), 3);
+  xml += "    " + block.add("velocity", in_rows(store.velocity), 3);
+  xml += "    " + block.add("omega", in_rows(store.omega), 3);
   xml += "    " + block.add("coordination", coord);
   xml += "    " + block.add("length", length);
   xml += "    " + block.add("diameter", diameter);

@@ -1,6 +1,7 @@
 // A rod snapshot as a VTK XML PolyData file (.vtp): one point per owned rod at its centre, one
 // vertex cell per point, and per-rod point data (id, shape, axis, velocity, omega, coordination,
-// length, diameter, glyph_scale). Binary, raw appended, little endian, UInt64 headers.
+// length, diameter, glyph_scale), rows in ascending ID. Binary, raw appended, little endian,
+// UInt64 headers.
 #pragma once
 
 #include <cstdint>

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -115,6 +116,13 @@ void TimeSeriesWriter::set(const std::string& column, double value) {
     }
   }
   throw InputError(path_, column, "no such time-series column");
+}
+
+double TimeSeriesWriter::as_written(double value) {
+  if (!std::isfinite(value)) return value;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", value);
+  return std::strtod(buffer, nullptr);
 }
 
 std::string TimeSeriesWriter::format_row(const std::vector<double>& values,

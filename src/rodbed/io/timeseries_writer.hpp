@@ -37,6 +37,9 @@ class TimeSeriesWriter {
 
   [[nodiscard]] const std::vector<std::string>& columns() const { return columns_; }
   [[nodiscard]] const std::string& path() const { return path_; }
+  // VALUE as a reader of the file gets it back (%.9g), so that a run that keeps its rows in
+  // memory analyses the same numbers as one continued from the file.
+  [[nodiscard]] static double as_written(double value);
   // The header line (without newline) these columns give.
   [[nodiscard]] std::string header() const { return header_of(columns_); }
   [[nodiscard]] static std::string header_of(const std::vector<std::string>& columns);

@@ -6,16 +6,21 @@
 
 namespace rodbed {
 
+std::optional<std::string> find_non_finite_rod(const DemSystem& dem) {
+  const ParticleStore& ps = dem.particles();
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    if (!ps.position[i].allFinite() || !ps.velocity[i].allFinite() || !ps.omega[i].allFinite())
+      return fmt::format("rod {} has a non-finite position, velocity or angular velocity",
+                         ps.id[i]);
+  return std::nullopt;
+}
+
 std::optional<std::string> find_state_problem(const Case& c, const DemSystem& dem) {
+  if (auto problem = find_non_finite_rod(dem)) return problem;
   const ParticleStore& ps = dem.particles();
   // A rod may touch a wall with a small overlap; beyond one radius past the box it is lost.
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     const Vec3& x = ps.position[i];
-    const Vec3& v = ps.velocity[i];
-    const Vec3& w = ps.omega[i];
-    if (!x.allFinite() || !v.allFinite() || !w.allFinite())
-      return fmt::format("rod {} has a non-finite position, velocity or angular velocity",
-                         ps.id[i]);
     const double r = ps.shapes[static_cast<std::size_t>(ps.shape[i])].radius;
     for (int d = 0; d < 3; ++d)
       if (x[d] < -r || x[d] > c.domain[d] + r)

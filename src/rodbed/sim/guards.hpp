@@ -10,6 +10,10 @@
 
 namespace rodbed {
 
+// The first rod with a non-finite position, velocity or angular velocity: cheap enough for
+// every gas step, so that such a state never reaches the gas solve.
+std::optional<std::string> find_non_finite_rod(const DemSystem& dem);
+
 // A description of the first problem found, or nothing when the state is sound.
 std::optional<std::string> find_state_problem(const Case& c, const DemSystem& dem);
 

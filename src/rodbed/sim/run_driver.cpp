@@ -85,7 +85,8 @@ std::vector<std::vector<double>> read_rows_until(const std::string& path, double
 
 }  // namespace
 
-nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
+nlohmann::json run_simulation(const Case& c, const RunConfig& config,
+                              const StopRequested& stop_requested) {
   const fs::path out = config.out_dir;
   ensure_directory(out.string());
   write_case_echo(out.string(), case_to_yaml(c));
@@ -102,8 +103,14 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
   long long gas_steps = 0;
   if (from.empty()) {
     Progress progress("pack", c.packing.max_time, config.quiet);
-    const PackResult packed =
-        pack_bed(c, dem, [&](double t, long long steps, double) { progress.update(t, steps); });
+    const PackResult packed = pack_bed(c, dem, [&](double t, long long steps, double) {
+      if (stop_requested && stop_requested())
+        throw Interrupted(fmt::format(
+            "stopped while packing the bed (t = {:.4f} s of pouring); a packing cannot be "
+            "continued: run the same command again to pack afresh",
+            t));
+      progress.update(t, steps);
+    });
     progress.finish();
     save_state((out / "packed.h5").string(), kStatePacked, c, dem, nullptr, 0);
     dem.set_time(0);
@@ -191,6 +198,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
                                rep.continuity_error,
                                rep.max_cfl,
                                fluid[2]};
+    // The analysis sees the rows as written: a continued run reads the earlier ones back.
+    for (double& v : row) v = TimeSeriesWriter::as_written(v);
     series.write_row(row);
     history.push_back(std::move(row));
   };
@@ -234,38 +243,71 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config) {
   Progress progress("run", c.time.end, config.quiet);
   const long long first_macro = macro_done;
   const auto loop_start = std::chrono::steady_clock::now();
+  // A state that is not physical any more: the last good one is saved and the run stops.
+  auto fail = [&](const std::string& problem) {
+    write_checkpoint((out / "last_good.h5").string(), good.particles, good.contacts,
+                     good.gas ? &*good.gas : nullptr, good.meta, good.neighbours);
+    summary["status"] = "failed";
+    summary["failure"] = problem;
+    summary["failure_time_s"] = dem.time();
+    summary["last_good_checkpoint"] = (out / "last_good.h5").string();
+    write_summary(out.string(), summary);
+    throw RunError(fmt::format("at t = {:.6f} s: {}. The last good state (t = {:.6f} s) is in {}",
+                               dem.time(), problem, good.meta.time,
+                               (out / "last_good.h5").string()));
+  };
   while (macro_done < total_macro) {
-    if (coupler) {
-      coupler->step();
-    } else {
-      if (gas) {
-        gas->step(macro);
-        gas->fields().voidage_old = gas->fields().voidage;
+    try {
+      if (coupler) {
+        coupler->step();
+      } else {
+        if (gas) {
+          gas->step(macro);
+          gas->fields().voidage_old = gas->fields().voidage;
+        }
+        for (int k = 0; k < sub_steps; ++k) dem.step(c.time.dem_step);
       }
-      for (int k = 0; k < sub_steps; ++k) dem.step(c.time.dem_step);
+    } catch (const RunError& e) {
+      // A solver or the neighbour list met a broken state: the guard names it if it can.
+      fail(find_state_problem(c, dem).value_or(e.what()));
     }
     ++macro_done;
     ++gas_steps;
     // The step count decides the time: no drift from summing dt.
     dem.set_time(static_cast<double>(macro_done) * macro);
-    if (macro_done % every_guard == 0 || macro_done == total_macro) {
-      if (const auto problem = find_state_problem(c, dem)) {
-        write_checkpoint((out / "last_good.h5").string(), good.particles, good.contacts,
-                         good.gas ? &*good.gas : nullptr, good.meta, good.neighbours);
-        summary["status"] = "failed";
-        summary["failure"] = *problem;
-        summary["failure_time_s"] = dem.time();
-        summary["last_good_checkpoint"] = (out / "last_good.h5").string();
-        write_summary(out.string(), summary);
-        throw RunError(
-            fmt::format("at t = {:.6f} s: {}. The last good state (t = {:.6f} s) is "
-                        "in {}",
-                        dem.time(), *problem, good.meta.time, (out / "last_good.h5").string()));
-      }
+    // Every gas step: a non-finite rod must never reach the next gas solve.
+    if (const auto problem = find_non_finite_rod(dem)) fail(*problem);
+    const bool stopping = stop_requested && stop_requested();
+    if (macro_done % every_guard == 0 || macro_done == total_macro || stopping) {
+      if (const auto problem = find_state_problem(c, dem)) fail(*problem);
       keep_good();
     }
     if (macro_done % every_row == 0) record();
     if (macro_done % every_snapshot == 0) snapshot();
+    if (gas && gas->last_report().cfl_exceeded) {
+      // docs/case-file.md, gas.max_cfl: the run stops with a checkpoint of this (finite) state.
+      checkpoint("checkpoint.h5");
+      const double cfl = gas->last_report().max_cfl;
+      summary["status"] = "failed";
+      summary["failure"] =
+          fmt::format("gas Courant number {:.3g} exceeds gas.max_cfl = {:.3g}", cfl, c.gas.max_cfl);
+      summary["failure_time_s"] = dem.time();
+      summary["checkpoint"] = (out / "checkpoint.h5").string();
+      write_summary(out.string(), summary);
+      throw RunError(fmt::format(
+          "at t = {:.6f} s: the gas Courant number {:.3g} exceeds gas.max_cfl = {:.3g}; reduce "
+          "time.gas_step (or raise gas.max_cfl). The state at that time is in {}",
+          dem.time(), cfl, c.gas.max_cfl, (out / "checkpoint.h5").string()));
+    }
+    if (stopping && macro_done != total_macro) {
+      checkpoint("checkpoint.h5");
+      progress.finish();
+      summary["status"] = "interrupted";
+      summary["time_s"] = dem.time();
+      summary["checkpoint"] = (out / "checkpoint.h5").string();
+      write_summary(out.string(), summary);
+      return summary;
+    }
     if (macro_done % every_checkpoint == 0 && macro_done != total_macro)
       checkpoint("checkpoint.h5");
     progress.update(dem.time(), dem.step_count());

@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <set>
 
 #include "dem_test_support.hpp"
+#include "rodbed/core/error.hpp"
 #include "rodbed/dem/pour.hpp"
 #include "rodbed/shape/closest_points.hpp"
 
@@ -53,6 +55,16 @@ std::set<std::pair<std::int64_t, std::int64_t>> brute_force_contacts(const Parti
     }
   }
   return out;
+}
+
+// An infinite position cannot be put on a cell grid: the build must say so (a RunError the run
+// driver turns into the guard's message), not size a grid from it (std::length_error).
+TEST(NeighbourList, ANonFinitePositionIsARunErrorNotAnEndlessGrid) {
+  const Case c = dense_box(50, 1);
+  DemSystem dem(c);
+  insert_on_lattice(dem, c, 7);
+  dem.particles().position[3] = Vec3(0.01, std::numeric_limits<double>::infinity(), 0.05);
+  EXPECT_THROW(dem.rebuild_neighbours(), RunError);
 }
 
 TEST(NeighbourList, NeverMissesAContactInAnAgitatedDenseBox) {
@@ -109,6 +121,8 @@ TEST(Determinism, TwoRunsWithTheSameThreadCountAreBitIdentical) {
     b.step(5e-6);
   }
   expect_identical(a.particles(), b.particles());
+  EXPECT_EQ(a.particles().id, b.particles().id);
+  EXPECT_GT(a.reorders(), 0u);  // including the rebuilds that store the rods in cell order
   EXPECT_GT(a.stats().contacts_particle, 0u);
 }
 
@@ -171,9 +185,12 @@ TEST(StorageOrder, ForcesDoNotDependOnTheOrderRodsAreStoredIn) {
   ASSERT_GT(a.stats().contacts_particle, 20u);
   const ParticleStore& pb = b.particles();
   const std::size_t n = pa.size();
+  // The same rod in b, by ID (a step that rebuilds the list stores the rods in cell order).
+  std::vector<std::size_t> in_b(n);
+  for (std::size_t j = 0; j < n; ++j) in_b[static_cast<std::size_t>(pb.id[j])] = j;
   double f_scale = 0, t_scale = 0, f_diff = 0, t_diff = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t j = n - 1 - k;  // the same rod in b
+    const std::size_t j = in_b[static_cast<std::size_t>(pa.id[k])];
     ASSERT_EQ(pa.id[k], pb.id[j]);
     f_scale = std::max(f_scale, pa.force[k].norm());
     t_scale = std::max(t_scale, pa.torque[k].norm());

@@ -2,8 +2,10 @@
 // reader, which must return exactly what was written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +27,12 @@ nlohmann::json expected_frame(double time, const ParticleStore& p, const std::ve
                               const GasFields* gas,
                               const std::vector<std::pair<double, double>>& shape_dims) {
   nlohmann::json frame{{"time", time}};
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
+  // Rows by ID (the DEM reorders its store, so frames are written in ID order).
+  std::vector<std::size_t> rows(p.n_owned);
+  std::iota(rows.begin(), rows.end(), std::size_t{0});
+  std::sort(rows.begin(), rows.end(),
+            [&p](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  for (const std::size_t i : rows) {
     const Quat& q = p.orientation[i];
     const auto s = static_cast<std::size_t>(p.shape[i]);
     frame["rods"].push_back({{"id", p.id[i]},
@@ -102,17 +109,22 @@ TEST(Snapshots, RodReaderRoundTripsExactly) {
   const RodFrame f = read_rod_snapshot(frames[0].path);
   EXPECT_EQ(f.time, 1.0 / 3.0);
   ASSERT_EQ(f.size(), p.n_owned);  // the ghost is not written
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    EXPECT_EQ(f.id[i], p.id[i]);
-    EXPECT_EQ(f.shape[i], p.shape[i]);
-    EXPECT_EQ(f.position[i], p.position[i]);
-    EXPECT_EQ(f.axis[i], p.axis[i]);
-    EXPECT_EQ(f.velocity[i], p.velocity[i]);
-    EXPECT_EQ(f.omega[i], p.omega[i]);
-    EXPECT_EQ(f.coordination[i], test::kSampleCoordination[i]);
+  // Rows in ascending ID (the sample store is not), each the rod with that ID.
+  EXPECT_TRUE(std::is_sorted(f.id.begin(), f.id.end()));
+  for (std::size_t row = 0; row < f.size(); ++row) {
+    std::size_t i = 0;
+    while (i < p.n_owned && p.id[i] != f.id[row]) ++i;
+    ASSERT_LT(i, p.n_owned) << "unknown id " << f.id[row];
+    EXPECT_EQ(f.id[row], p.id[i]);
+    EXPECT_EQ(f.shape[row], p.shape[i]);
+    EXPECT_EQ(f.position[row], p.position[i]);
+    EXPECT_EQ(f.axis[row], p.axis[i]);
+    EXPECT_EQ(f.velocity[row], p.velocity[i]);
+    EXPECT_EQ(f.omega[row], p.omega[i]);
+    EXPECT_EQ(f.coordination[row], test::kSampleCoordination[i]);
     const auto& dims = kShapeDims[static_cast<std::size_t>(p.shape[i])];
-    EXPECT_NEAR(f.diameter[i], dims.first, 1e-15);
-    EXPECT_NEAR(f.length[i], dims.second, 1e-15);
+    EXPECT_NEAR(f.diameter[row], dims.first, 1e-15);
+    EXPECT_NEAR(f.length[row], dims.second, 1e-15);
   }
 }
 

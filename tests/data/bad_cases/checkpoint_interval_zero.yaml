@@ -1,0 +1,5 @@
+# expect-key: output.checkpoint_interval
+particles:
+  - {count: 10, diameter: 1.5e-3, length: 6e-3, density: 1395}
+output:
+  checkpoint_interval: 0

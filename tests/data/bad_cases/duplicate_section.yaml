@@ -1,0 +1,7 @@
+# expect-key: gas
+gas:
+  inlet_velocity: 1.0
+particles:
+  - {count: 10, diameter: 1.5e-3, length: 6e-3, density: 1395}
+gas:
+  density: 1.0

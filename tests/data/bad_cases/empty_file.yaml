@@ -1,0 +1,2 @@
+# expect-key: (file)
+# a file with nothing but comments sets no keys

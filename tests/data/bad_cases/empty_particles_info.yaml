@@ -1,0 +1,2 @@
+# expect-key: particles
+particles: []

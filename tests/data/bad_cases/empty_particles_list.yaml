@@ -1,0 +1,3 @@
+# expect-key: particles
+# args: run {case} --out {tmp}/out
+particles: []

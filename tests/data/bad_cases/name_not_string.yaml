@@ -1,0 +1,4 @@
+# expect-key: name
+particles:
+  - {count: 10, diameter: 1.5e-3, length: 6e-3, density: 1395}
+name: [a, b]

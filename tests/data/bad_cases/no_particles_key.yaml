@@ -1,0 +1,4 @@
+# expect-key: particles
+# args: pack {case} --out {tmp}/out
+gas:
+  inlet_velocity: 1.0

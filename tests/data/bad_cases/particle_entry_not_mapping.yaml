@@ -1,0 +1,2 @@
+# expect-key: particles[0]
+particles: [10]

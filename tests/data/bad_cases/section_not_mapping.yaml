@@ -1,0 +1,4 @@
+# expect-key: gas
+gas: 3
+particles:
+  - {count: 10, diameter: 1.5e-3, length: 6e-3, density: 1395}

@@ -1,0 +1,5 @@
+# expect-key: --threads
+# args: run {case} --threads 100000 --out {tmp}/out
+# expect-file: [0, 1024]
+particles:
+  - {count: 10, diameter: 1.5e-3, length: 6e-3, density: 1395}

@@ -1,0 +1,3 @@
+# expect-key: (top level)
+- gas
+- particles

@@ -1,0 +1,2 @@
+# expect-key: (top level)
+small_bed

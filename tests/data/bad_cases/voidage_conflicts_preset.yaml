@@ -1,0 +1,6 @@
+# expect-key: coupling.voidage
+particles:
+  - {count: 10, diameter: 1.5e-3, length: 6e-3, density: 1395}
+coupling:
+  preset: HDF
+  voidage: tang
