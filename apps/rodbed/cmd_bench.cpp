@@ -19,6 +19,7 @@
 #include "rodbed/dem/performance.hpp"
 #include "rodbed/dem/pour.hpp"
 #include "rodbed/io/checkpoint.hpp"
+#include "rodbed/sim/timing_breakdown.hpp"
 #include "run_setup.hpp"
 
 namespace rodbed::app {
@@ -40,8 +41,12 @@ int bench_coupled(const Case& c, DemSystem& dem, const BenchOptions& opts) {
   gas.initialise_hydrostatic();
   const int sub = coupler.dem_substeps();
   const long long macro = std::max<long long>(1, (opts.steps + sub - 1) / sub);
+  TimingBreakdown timing;
   const auto t0 = std::chrono::steady_clock::now();
-  for (long long m = 0; m < macro; ++m) coupler.step();
+  for (long long m = 0; m < macro; ++m) {
+    coupler.step();
+    timing.add_step(coupler.last_report());
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::size_t rods = dem.particles().n_owned;
   const double dem_steps = static_cast<double>(macro) * sub;
@@ -53,6 +58,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const BenchOptions& opts) {
   std::cout << fmt::format("vs DPMFoam         {:.1f}x its {:.2g}\n",
                            psps / kDpmFoamParticleStepsPerSecond, kDpmFoamParticleStepsPerSecond);
   std::cout << performance_line(wall, static_cast<long long>(dem_steps), rods) << "\n";
+  std::cout << timing.table(wall, dem.threads());
   if (opts.json) {
     nlohmann::json j{{"mode", "coupled"},
                      {"rods", rods},
@@ -63,6 +69,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const BenchOptions& opts) {
                      {"particle_steps_per_s", psps},
                      {"ratio_to_dpmfoam", psps / kDpmFoamParticleStepsPerSecond},
                      {"inlet_velocity_m_per_s", c.gas.inlet_velocity}};
+    j.update(timing.json(wall));
     std::cout << j.dump() << "\n";
   }
   return kExitOk;

@@ -79,6 +79,10 @@ Vec3 GasSolver::cell_pressure_gradient(int i, int j, int k) const {
   return g;
 }
 
+Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field, const Vec3& x) {
+  return cell_trilinear(g, x, [&](std::size_t c) -> Vec3 { return field[c]; });
+}
+
 Vec3 GasSolver::pressure_gradient_at(const Vec3& x) const {
   const Grid& g = fields_.grid;
   return cell_trilinear(g, x, [&](std::size_t ci) -> Vec3 {

@@ -19,6 +19,7 @@
 
 #include "rodbed/cfd/momentum_system.hpp"
 #include "rodbed/core/error.hpp"
+#include "rodbed/core/stopwatch.hpp"
 
 namespace rodbed {
 
@@ -166,8 +167,12 @@ void GasSolver::update_fluxes() {
     const auto& u = component(fields_, d);
     auto& flux = momentum_->flux[ud(d)];
     const double area = vol / h_[d];
-    for (std::size_t fi = 0; fi < flux.size(); ++fi)
+    const auto m = static_cast<long long>(flux.size());
+#pragma omp parallel for schedule(static)
+    for (long long ff = 0; ff < m; ++ff) {
+      const auto fi = static_cast<std::size_t>(ff);
       flux[fi] = face_mean(c, fi, [&](std::size_t q) { return fields_.voidage[q]; }) * u[fi] * area;
+    }
     if (d == 2)  // the inlet flux is imposed exactly
       for (std::size_t fi = 0; fi < c.stride[2]; ++fi) flux[fi] = settings_.inlet_velocity * area;
   }
@@ -188,7 +193,7 @@ void GasSolver::assemble_momentum(double dt) {
     const auto& vel = component(fields_, d);
     const auto& flux_d = sys.flux[ud(d)];
     const double g = settings_.gravity_on ? settings_.gravity[d] : 0.0;
-    staggered::for_each(c.dims, [&](const Index3& f) {
+    staggered::parallel_for_each(c.dims, [&](const Index3& f) {
       const std::size_t fi = staggered::linear(c.dims, f);
       const double eps_f = face_mean(c, fi, [&](std::size_t q) { return eps[q]; });
       c.eps[fi] = eps_f;
@@ -323,6 +328,7 @@ inline double pressure_difference(const FaceSystem& c, std::size_t fi, const std
 
 }  // namespace
 
+// The predictor stays serial: a Gauss-Seidel sweep's result depends on the order of the faces.
 void GasSolver::solve_predictor() {
   const double vol = fields_.grid.cell_volume();
   const double p_out = settings_.outlet_pressure;
@@ -376,7 +382,10 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
     const auto& u = component(fields_, d);
     auto& hat = hat_[ud(d)];
     auto& r = r_[ud(d)];
-    for (std::size_t fi = 0; fi < c.b.size(); ++fi) {
+    const auto m = static_cast<long long>(c.b.size());
+#pragma omp parallel for schedule(static)
+    for (long long ff = 0; ff < m; ++ff) {
+      const auto fi = static_cast<std::size_t>(ff);
       if (!c.unknown[fi]) continue;
       hat[fi] = (c.b[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
       r[fi] = c.eps[fi] * vol / c.ap[fi];
@@ -385,7 +394,7 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
   // Continuity of cell c: sum of outward eps u A + V (eps - eps_old) / dt = 0. The matrix
   // (eps^2 A V / (a_P h) per face) is the same for every corrector of a step.
   auto& sys = pressure_system_;
-  staggered::for_each(n, [&](const Index3& cell) {
+  staggered::parallel_for_each(n, [&](const Index3& cell) {
     const std::size_t ci = staggered::linear(n, cell);
     double diag = 0;
     double rhs = -vol * (fields_.voidage[ci] - fields_.voidage_old[ci]) / dt;
@@ -426,7 +435,10 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
     auto& u = component(fields_, d);
     const auto& hat = hat_[ud(d)];
     const auto& r = r_[ud(d)];
-    for (std::size_t fi = 0; fi < c.b.size(); ++fi) {
+    const auto m = static_cast<long long>(c.b.size());
+#pragma omp parallel for schedule(static)
+    for (long long ff = 0; ff < m; ++ff) {
+      const auto fi = static_cast<std::size_t>(ff);
       if (!c.unknown[fi]) continue;
       u[fi] = hat[fi] - r[fi] / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
     }
@@ -434,6 +446,7 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
 }
 
 void GasSolver::step(double dt) {
+  Stopwatch clock;
   if (!(dt > 0)) throw RunError("gas step must be positive");
   for (std::size_t c = 0; c < fields_.voidage.size(); ++c) {
     const double e = fields_.voidage[c], e_old = fields_.voidage_old[c];
@@ -452,14 +465,23 @@ void GasSolver::step(double dt) {
     for (int i = 0; i < n[0]; ++i)
       fields_.w[staggered::linear(wd, {i, j, 0})] =
           settings_.inlet_velocity / face_voidage(2, i, j, 0);
-  report_ = GasStepReport{};
+  // Reset in place: the vectors keep their capacity (no allocation in the step).
+  report_.pressure_iterations = 0;
+  report_.pressure_residual = 0;
+  report_.pressure_solves.clear();
+  report_.corrector_seconds.clear();
   update_fluxes();
   assemble_momentum(dt);
   solve_predictor();
-  for (int corr = 0; corr < settings_.pressure_corrections; ++corr) correct_pressure(dt, corr == 0);
+  report_.momentum_seconds = clock.lap();
+  for (int corr = 0; corr < settings_.pressure_corrections; ++corr) {
+    correct_pressure(dt, corr == 0);
+    report_.corrector_seconds.push_back(clock.lap());
+  }
   update_fluxes();
   update_report(dt);
   account_exchange();
+  report_.checks_seconds = clock.lap();
 }
 
 double GasSolver::pressure_height(int k) const {
@@ -499,29 +521,35 @@ void GasSolver::update_report(double dt) {
   double worst = 0;
   double scale = 0;
   double cfl = 0;
-  bool finite = true;
-  staggered::for_each(n, [&](const Index3& cell) {
-    const std::size_t ci = staggered::linear(n, cell);
-    const double storage = vol * (fields_.voidage[ci] - fields_.voidage_old[ci]) / dt;
-    double net = storage;
-    double throughput = std::abs(storage);
-    double courant = 0;
-    for (int d = 0; d < 3; ++d) {
-      const auto& c = momentum_->comp[ud(d)];
-      const auto& flux = momentum_->flux[ud(d)];
-      const auto& u = component(fields_, d);
-      const std::size_t lo = staggered::linear(c.dims, cell);
-      const std::size_t hi = lo + c.stride[ud(d)];
-      net += flux[hi] - flux[lo];
-      throughput += std::abs(flux[hi]) + std::abs(flux[lo]);
-      courant += dt * std::max(std::abs(u[lo]), std::abs(u[hi])) / h_[d];
-      if (!std::isfinite(u[lo]) || !std::isfinite(u[hi])) finite = false;
+  int not_finite = 0;
+  const int rows = n[1] * n[2];
+  // maxima (and a count) only: the same in any order, so for any thread count
+#pragma omp parallel for schedule(static) reduction(max : worst, scale, cfl) reduction(+ : not_finite)
+  for (int row = 0; row < rows; ++row) {
+    for (int i = 0; i < n[0]; ++i) {
+      const Index3 cell{i, row % n[1], row / n[1]};
+      const std::size_t ci = staggered::linear(n, cell);
+      const double storage = vol * (fields_.voidage[ci] - fields_.voidage_old[ci]) / dt;
+      double net = storage;
+      double throughput = std::abs(storage);
+      double courant = 0;
+      for (int d = 0; d < 3; ++d) {
+        const auto& c = momentum_->comp[ud(d)];
+        const auto& flux = momentum_->flux[ud(d)];
+        const auto& u = component(fields_, d);
+        const std::size_t lo = staggered::linear(c.dims, cell);
+        const std::size_t hi = lo + c.stride[ud(d)];
+        net += flux[hi] - flux[lo];
+        throughput += std::abs(flux[hi]) + std::abs(flux[lo]);
+        courant += dt * std::max(std::abs(u[lo]), std::abs(u[hi])) / h_[d];
+        if (!std::isfinite(u[lo]) || !std::isfinite(u[hi])) ++not_finite;
+      }
+      worst = std::max(worst, std::abs(net));
+      scale = std::max(scale, throughput);
+      cfl = std::max(cfl, courant);
     }
-    worst = std::max(worst, std::abs(net));
-    scale = std::max(scale, throughput);
-    cfl = std::max(cfl, courant);
-  });
-  if (!finite) throw RunError("gas velocity is not finite after the gas step");
+  }
+  if (not_finite > 0) throw RunError("gas velocity is not finite after the gas step");
   report_.continuity_error = scale > 0 ? worst / scale : worst;
   report_.max_cfl = cfl;
   report_.cfl_exceeded = cfl > settings_.max_cfl;

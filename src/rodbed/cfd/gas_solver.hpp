@@ -38,7 +38,17 @@ struct GasStepReport {
   // GasFields::exchange_velocity; the inlet holds nothing (docs/model.md section 12).
   Vec3 exchange_force = Vec3::Zero();
   Vec3 exchange_force_on_walls = Vec3::Zero();
+  // Wall time of the step's phases (s): checks, fluxes, assembly and predictor; each corrector
+  // (system, hypre set-up and solve, velocity update), in order; final fluxes and this report.
+  double momentum_seconds = 0;
+  std::vector<double> corrector_seconds;
+  double checks_seconds = 0;
 };
+
+// Trilinear interpolation of a cell-centred field (values of the cell centres, constant beyond
+// the outer centres), as pressure_gradient_at and voidage_at interpolate theirs.
+[[nodiscard]] Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field,
+                                          const Vec3& x);
 
 class GasSolver {
  public:

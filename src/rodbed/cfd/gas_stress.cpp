@@ -17,7 +17,7 @@ void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, Mome
   const std::array<const std::vector<double>*, 3> vel{&fields.u, &fields.v, &fields.w};
   // cells: eps mu (du_d/dx_d - 2/3 div u)
   for (auto& t : m.normal_stress) t.resize(fields.grid.cells());
-  staggered::for_each(n, [&](const Index3& c) {
+  staggered::parallel_for_each(n, [&](const Index3& c) {
     const std::size_t ci = staggered::linear(n, c);
     std::array<double, 3> du{};
     for (std::size_t q = 0; q < 3; ++q) {
@@ -39,7 +39,7 @@ void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, Mome
       m.edge_dims[pair] = dims;
       auto& ee = m.edge_eps[pair];
       ee.resize(staggered::count(dims));
-      staggered::for_each(dims, [&](const Index3& g) {
+      staggered::parallel_for_each(dims, [&](const Index3& g) {
         double sum = 0;
         for (int a = -1; a <= 0; ++a)
           for (int b = -1; b <= 0; ++b) {
@@ -55,7 +55,7 @@ void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, Mome
         auto& sh = m.shear[static_cast<std::size_t>(d)][static_cast<std::size_t>(e)];
         sh.assign(staggered::count(dims), 0.0);
         const auto& ue = *vel[static_cast<std::size_t>(e)];
-        staggered::for_each(dims, [&](const Index3& g) {
+        staggered::parallel_for_each(dims, [&](const Index3& g) {
           const int a = g[static_cast<std::size_t>(d)];
           if (a == 0 || a == n[static_cast<std::size_t>(d)]) return;
           const std::size_t hi = staggered::linear(fe.dims, g);  // e-face at d-cell a

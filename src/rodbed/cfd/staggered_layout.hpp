@@ -43,4 +43,18 @@ void for_each(const Index3& dims, F&& f) {
       for (int i = 0; i < dims[0]; ++i) f(Index3{i, j, k});
 }
 
+// As for_each, with the rows (j, k) shared among the OpenMP threads: f must write only what
+// belongs to its own point (no sums across points), so the result does not depend on the
+// thread count.
+template <class F>
+void parallel_for_each(const Index3& dims, F&& f) {
+  const int rows = dims[1] * dims[2];
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r) {
+    const int j = r % dims[1];
+    const int k = r / dims[1];
+    for (int i = 0; i < dims[0]; ++i) f(Index3{i, j, k});
+  }
+}
+
 }  // namespace rodbed::staggered

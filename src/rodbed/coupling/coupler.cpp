@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "rodbed/cfd/gas_rotation.hpp"
 #include "rodbed/core/error.hpp"
+#include "rodbed/core/parallel_chunks.hpp"
+#include "rodbed/core/stopwatch.hpp"
 
 namespace rodbed {
 
@@ -41,53 +45,76 @@ void Coupler::update_void_fraction() {
 
 void Coupler::step() {
   exchange();
+  Stopwatch clock;
   for (int s = 0; s < substeps_; ++s) dem_.step(dem_dt_);
+  report_.dem_seconds = clock.lap();
   report_.time = dem_.time();
+}
+
+// A fresh report that keeps the capacity of the gas report's vectors (no allocation per step).
+void Coupler::reset_report() {
+  GasStepReport gas = std::move(report_.gas);
+  report_ = CouplingReport{};
+  report_.gas = std::move(gas);
 }
 
 void Coupler::exchange() {
   ParticleStore& ps = dem_.particles();
   GasFields& f = gas_.fields();
   const std::size_t n = ps.n_owned;
-  report_ = CouplingReport{};
+  reset_report();
   if (!gas_on_) {
     for (std::size_t i = 0; i < n; ++i) ps.fluid_force[i] = ps.fluid_torque[i] = Vec3::Zero();
     return;
   }
+  Stopwatch clock;
   voidage_.deposit(ps, f);
   report_.solids_volume_grid = voidage_.total_solids_volume();
   for (std::size_t i = 0; i < n; ++i)
     report_.solids_volume_rods += ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
   report_.min_voidage = *std::min_element(f.voidage.begin(), f.voidage.end());
+  report_.deposition_seconds = clock.lap();
 
   const Grid& g = f.grid;
-  std::vector<Vec3> u_before(g.cells());
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) u_before[g.index(i, j, k)] = f.exchange_velocity(i, j, k);
+  std::vector<Vec3>& u_before = u_before_;
+  u_before.resize(g.cells());
+  const int rows = g.n[1] * g.n[2];
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r) {
+    const int j = r % g.n[1], k = r / g.n[1];
+    for (int i = 0; i < g.n[0]; ++i) u_before[g.index(i, j, k)] = f.exchange_velocity(i, j, k);
+  }
 
   if (coupled_) {
     compute_rod_forces(u_before);
     const double vc = g.cell_volume();
-    for (std::size_t c = 0; c < g.cells(); ++c) {
+    const auto cells = static_cast<long long>(g.cells());
+    std::size_t capped = 0;  // an integer sum: the same in any order
+#pragma omp parallel for schedule(static) reduction(+ : capped)
+    for (long long cc = 0; cc < cells; ++cc) {
+      const auto c = static_cast<std::size_t>(cc);
       const double slip = (u_before[c] - f.solids_velocity[c]).norm();
       const double fd = cell_drag_[c].norm();
       // CFDEM implicitCouple: K = |sum F_d| / (V |u_f - u_s|), capped (kg/m^3/s).
       double k = 0;
       if (fd > 0) k = fd >= max_k_ * vc * slip ? max_k_ : fd / (vc * slip);
-      if (fd > 0 && k == max_k_) ++report_.capped_cells;
+      if (fd > 0 && k == max_k_) ++capped;
       f.exchange_coefficient[c] = k;
       // The gas feels -K (u_f - u_s) + explicit; at the present u_f this is -(F_d + F_L) / V.
       f.explicit_source[c] =
           -(cell_drag_[c] + cell_lift_[c]) / vc + k * (u_before[c] - f.solids_velocity[c]);
     }
+    report_.capped_cells = capped;
   } else {
     std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), 0.0);
     std::fill(f.explicit_source.begin(), f.explicit_source.end(), Vec3::Zero());
   }
 
+  report_.forces_seconds = clock.lap();
+
   gas_.step(gas_dt_);
   report_.gas = gas_.last_report();
+  clock.lap();
   f.voidage_old = f.voidage;
 
   if (coupled_) {
@@ -95,6 +122,7 @@ void Coupler::exchange() {
   } else {
     for (std::size_t i = 0; i < n; ++i) ps.fluid_force[i] = ps.fluid_torque[i] = Vec3::Zero();
   }
+  report_.interpolation_seconds = clock.lap();
 }
 
 Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
@@ -121,58 +149,89 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   const ParticleStore& ps = dem_.particles();
   const GasFields& f = gas_.fields();
   const std::size_t n = ps.n_owned;
+  const std::size_t cells = f.grid.cells();
   rod_.resize(n);
-  const auto ni = static_cast<long long>(n);
+  cell_drag_.resize(cells);
+  cell_lift_.resize(cells);
+  cell_beta_.resize(cells);
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (force_partial_.size() < threads) force_partial_.resize(threads);
+  constexpr double w = 1.0 / kSatellites;
   const bool rotational = model_.rotational_torque != RotationalTorqueId::off;
   // (1/2) curl u per cell, sampled at the satellites' cells like the velocity (section 10.1)
-  const std::vector<Vec3> gas_rotation = rotational ? cell_gas_rotation(f) : std::vector<Vec3>{};
-#pragma omp parallel for schedule(static)
-  for (long long ii = 0; ii < ni; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    // Gas velocity and voidage at the rod: mean over its satellites, of the values of the cells
-    // they lie in (the weights of the void fraction and of the exchange) or of the trilinear
-    // interpolants.
-    Vec3 uf = Vec3::Zero();
-    double eps = 0;
-    for (int k = 0; k < kSatellites; ++k) {
-      if (sampling_ == GasSampling::cell) {
-        const std::uint32_t c = voidage_.cell(i, k);
-        uf += cell_velocity[c];
-        eps += f.voidage[c];
-      } else {
-        uf += gas_.velocity_at(voidage_.position(i, k));
-        eps += gas_.voidage_at(voidage_.position(i, k));
+  if (rotational) gas_rotation_ = cell_gas_rotation(f);
+  // Each thread takes a contiguous range of rods and adds their reactions into its own cell
+  // sums with the satellites' weights; the sums are added in thread order (deterministic; one
+  // thread sums in rod order).
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    CellForces& mine = force_partial_[static_cast<std::size_t>(t)];
+    mine.drag.assign(cells, Vec3::Zero());
+    mine.lift.assign(cells, Vec3::Zero());
+    mine.beta.assign(cells, 0.0);
+    mine.drag_total = mine.lift_total = mine.rotational_total = Vec3::Zero();
+    const auto [first, last] = chunk_range(n, nt, t);
+    for (std::size_t i = first; i < last; ++i) {
+      // Gas velocity and voidage at the rod: mean over its satellites, of the values of the
+      // cells they lie in (the weights of the void fraction and of the exchange) or of the
+      // trilinear interpolants.
+      Vec3 uf = Vec3::Zero();
+      double eps = 0;
+      for (int k = 0; k < kSatellites; ++k) {
+        if (sampling_ == GasSampling::cell) {
+          const std::uint32_t c = voidage_.cell(i, k);
+          uf += cell_velocity[c];
+          eps += f.voidage[c];
+        } else {
+          uf += gas_.velocity_at(voidage_.position(i, k));
+          eps += gas_.voidage_at(voidage_.position(i, k));
+        }
       }
+      uf /= kSatellites;
+      eps /= kSatellites;
+      const auto sh = static_cast<std::size_t>(ps.shape[i]);
+      RodFluidForce& r = rod_[i] = model_.evaluate(uf - ps.velocity[i], ps.axis[i], eps, shapes_[sh]);
+      if (rotational) {
+        Vec3 gas_omega = Vec3::Zero();
+        for (int k = 0; k < kSatellites; ++k) gas_omega += gas_rotation_[voidage_.cell(i, k)];
+        const RodShape& shape = ps.shapes[sh];
+        r.rotational = rotational_torque_over_step(
+            model_.rotational_torque, ps.omega[i] - gas_omega / kSatellites, ps.axis[i],
+            resistance_[sh], shape.axial_inertia, shape.transverse_inertia, gas_dt_,
+            model_.gas_density, model_.gas_viscosity);
+      }
+      for (int k = 0; k < kSatellites; ++k) {
+        const std::uint32_t c = voidage_.cell(i, k);
+        mine.drag[c] += w * r.drag;
+        mine.lift[c] += w * r.lift;
+        mine.beta[c] += w * r.drag_per_slip;
+      }
+      mine.drag_total += r.drag;
+      mine.lift_total += r.lift;
+      mine.rotational_total += r.rotational;
     }
-    uf /= kSatellites;
-    eps /= kSatellites;
-    const auto sh = static_cast<std::size_t>(ps.shape[i]);
-    rod_[i] = model_.evaluate(uf - ps.velocity[i], ps.axis[i], eps, shapes_[sh]);
-    if (rotational) {
-      Vec3 gas_omega = Vec3::Zero();
-      for (int k = 0; k < kSatellites; ++k) gas_omega += gas_rotation[voidage_.cell(i, k)];
-      const RodShape& shape = ps.shapes[sh];
-      rod_[i].rotational = rotational_torque_over_step(
-          model_.rotational_torque, ps.omega[i] - gas_omega / kSatellites, ps.axis[i],
-          resistance_[sh], shape.axial_inertia, shape.transverse_inertia, gas_dt_,
-          model_.gas_density, model_.gas_viscosity);
+#pragma omp barrier
+    const auto [c0, c1] = chunk_range(cells, nt, t);
+    for (std::size_t c = c0; c < c1; ++c) {
+      Vec3 drag = Vec3::Zero(), lift = Vec3::Zero();
+      double beta = 0;
+      for (std::size_t q = 0; q < static_cast<std::size_t>(nt); ++q) {
+        drag += force_partial_[q].drag[c];
+        lift += force_partial_[q].lift[c];
+        beta += force_partial_[q].beta[c];
+      }
+      cell_drag_[c] = drag;
+      cell_lift_[c] = lift;
+      cell_beta_[c] = beta;
     }
-  }
-  // Reaction to the cells with the satellites' weights (serial: fixed summation order).
-  cell_drag_.assign(f.grid.cells(), Vec3::Zero());
-  cell_lift_.assign(f.grid.cells(), Vec3::Zero());
-  cell_beta_.assign(f.grid.cells(), 0.0);
-  constexpr double w = 1.0 / kSatellites;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < kSatellites; ++k) {
-      const std::uint32_t c = voidage_.cell(i, k);
-      cell_drag_[c] += w * rod_[i].drag;
-      cell_lift_[c] += w * rod_[i].lift;
-      cell_beta_[c] += w * rod_[i].drag_per_slip;
+#pragma omp single
+    for (std::size_t q = 0; q < static_cast<std::size_t>(nt); ++q) {
+      report_.drag += force_partial_[q].drag_total;
+      report_.lift += force_partial_[q].lift_total;
+      report_.rotational_torque += force_partial_[q].rotational_total;
     }
-    report_.drag += rod_[i].drag;
-    report_.lift += rod_[i].lift;
-    report_.rotational_torque += rod_[i].rotational;
   }
 }
 
@@ -181,41 +240,66 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
   GasFields& f = gas_.fields();
   const Grid& g = f.grid;
   const double vc = g.cell_volume();
-  // The gas received -K V (u_new - u_s) + V explicit = -(F_d + F_L) - K V (u_new - u_old) per
-  // cell. Giving the rods the extra K V (u_new - u_old), shared in proportion to their implicit
-  // drag coefficients, is the drag linearised about the new gas velocity, and it makes the
-  // exchange conserve momentum exactly.
-  std::vector<Vec3> extra(g.cells(), Vec3::Zero());
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
-        const std::size_t c = g.index(i, j, k);
-        const Vec3 u_new = f.exchange_velocity(i, j, k);
-        const double kk = f.exchange_coefficient[c];
-        const Vec3 on_gas = vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
-        report_.force_on_gas += on_gas;
-        if (cell_beta_[c] > 0) extra[c] = kk * vc * (u_new - u_before[c]) / cell_beta_[c];
-      }
+  const std::size_t cells = g.cells();
   const std::size_t n = ps.n_owned;
   constexpr double w = 1.0 / kSatellites;
   const Vec3 buoyancy = -gas_density_ * gravity_;  // per unit volume, if not in grad p
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 correction = Vec3::Zero();
-    for (int s = 0; s < kSatellites; ++s)
-      correction += w * rod_[i].drag_per_slip * extra[voidage_.cell(i, s)];
-    const Vec3 exchange = rod_[i].drag + correction + rod_[i].lift;
-    report_.force_on_particles += exchange;
-    Vec3 pressure = Vec3::Zero();
-    if (pressure_force_) {
-      const double vp = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
-      // -V_p grad p (Model A); without gravity in the gas equation the hydrostatic part of
-      // grad p is missing, so buoyancy is added explicitly (model-equations.md section 2).
-      pressure = -vp * gas_.pressure_gradient_at(ps.position[i]);
-      if (!gas_gravity_) pressure += vp * buoyancy;
+  std::vector<Vec3>& extra = extra_;
+  extra.resize(cells);
+  grad_p_.resize(cells);
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  apply_partial_.resize(threads);
+  for (ReportSums& sums : apply_partial_) sums = ReportSums{};
+  const std::size_t row = static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]);
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    ReportSums& mine = apply_partial_[static_cast<std::size_t>(t)];
+    // The gas received -K V (u_new - u_s) + V explicit = -(F_d + F_L) - K V (u_new - u_old)
+    // per cell. Giving the rods the extra K V (u_new - u_old), shared in proportion to their
+    // implicit drag coefficients, is the drag linearised about the new gas velocity, and it
+    // makes the exchange conserve momentum exactly.
+    const auto [c0, c1] = chunk_range(cells, nt, t);
+    for (std::size_t c = c0; c < c1; ++c) {
+      const int i = static_cast<int>(c % static_cast<std::size_t>(g.n[0]));
+      const int j = static_cast<int>((c / static_cast<std::size_t>(g.n[0])) %
+                                     static_cast<std::size_t>(g.n[1]));
+      const int k = static_cast<int>(c / row);
+      const Vec3 u_new = f.exchange_velocity(i, j, k);
+      const double kk = f.exchange_coefficient[c];
+      const Vec3 on_gas = vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
+      mine.force_on_gas += on_gas;
+      extra[c] =
+          cell_beta_[c] > 0 ? Vec3(kk * vc * (u_new - u_before[c]) / cell_beta_[c]) : Vec3::Zero();
+      if (pressure_force_) grad_p_[c] = gas_.cell_pressure_gradient(i, j, k);
     }
-    report_.pressure_gradient_force += pressure;
-    ps.fluid_force[i] = exchange + pressure;
-    ps.fluid_torque[i] = rod_[i].torque + rod_[i].rotational;
+#pragma omp barrier
+    const auto [first, last] = chunk_range(n, nt, t);
+    for (std::size_t i = first; i < last; ++i) {
+      Vec3 correction = Vec3::Zero();
+      for (int s = 0; s < kSatellites; ++s)
+        correction += w * rod_[i].drag_per_slip * extra[voidage_.cell(i, s)];
+      const Vec3 exchange = rod_[i].drag + correction + rod_[i].lift;
+      mine.force_on_particles += exchange;
+      Vec3 pressure = Vec3::Zero();
+      if (pressure_force_) {
+        const double vp = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
+        // -V_p grad p (Model A); without gravity in the gas equation the hydrostatic part of
+        // grad p is missing, so buoyancy is added explicitly (model-equations.md section 2).
+        pressure = -vp * interpolate_cell_field(g, grad_p_, ps.position[i]);
+        if (!gas_gravity_) pressure += vp * buoyancy;
+      }
+      mine.pressure_gradient_force += pressure;
+      ps.fluid_force[i] = exchange + pressure;
+      ps.fluid_torque[i] = rod_[i].torque + rod_[i].rotational;
+    }
+  }
+  // Partial sums in thread order: deterministic; one thread sums in the serial order.
+  for (std::size_t q = 0; q < threads; ++q) {
+    report_.force_on_gas += apply_partial_[q].force_on_gas;
+    report_.force_on_particles += apply_partial_[q].force_on_particles;
+    report_.pressure_gradient_force += apply_partial_[q].pressure_gradient_force;
   }
 }
 

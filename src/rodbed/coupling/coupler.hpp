@@ -39,6 +39,11 @@ struct CouplingReport {
   double min_voidage = 1;
   std::size_t capped_cells = 0;  // cells where K_sl hit coupling.max_exchange_coefficient
   GasStepReport gas;
+  // Wall time of the step's phases (s); the gas step's own phases are in `gas`.
+  double deposition_seconds = 0;     // satellites, void fraction, mean rod velocity per cell
+  double forces_seconds = 0;         // gas at the rods, drag and lift, exchange coefficients
+  double interpolation_seconds = 0;  // drag to the new gas velocity, -V_p grad p, onto the rods
+  double dem_seconds = 0;            // the DEM sub-steps (step() only)
 };
 
 class Coupler {
@@ -53,7 +58,7 @@ class Coupler {
   // One gas step, then gas_step / dem_step DEM sub-steps with the fluid forces held fixed.
   void step();
   [[nodiscard]] double time() const { return dem_.time(); }
-  [[nodiscard]] CouplingReport last_report() const { return report_; }
+  [[nodiscard]] const CouplingReport& last_report() const { return report_; }
   [[nodiscard]] int dem_substeps() const { return substeps_; }
   [[nodiscard]] const VoidFraction& void_fraction() const { return voidage_; }
   [[nodiscard]] const RodFluidModel& model() const { return model_; }
@@ -77,6 +82,7 @@ class Coupler {
  private:
   void compute_rod_forces(const std::vector<Vec3>& cell_velocity);
   void apply_after_gas_step(const std::vector<Vec3>& cell_velocity_before);
+  void reset_report();
 
   DemSystem& dem_;
   GasSolver& gas_;
@@ -100,6 +106,22 @@ class Coupler {
   // Per cell.
   std::vector<Vec3> cell_drag_, cell_lift_;
   std::vector<double> cell_beta_;  // sum of the satellites' shares of drag_per_slip (kg/s)
+  std::vector<Vec3> u_before_;     // cell-centre gas velocity before the gas step
+  std::vector<Vec3> extra_;        // K V (u_new - u_old) / beta per cell (apply_after_gas_step)
+  std::vector<Vec3> grad_p_;       // cell-centred pressure gradient after the gas step
+  std::vector<Vec3> gas_rotation_; // (1/2) curl u per cell (coupling.rotational_torque on)
+  // Per-thread partial sums, kept between steps (no allocation in the step).
+  struct CellForces {
+    std::vector<Vec3> drag, lift;
+    std::vector<double> beta;
+    Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero(), rotational_total = Vec3::Zero();
+  };
+  std::vector<CellForces> force_partial_;
+  struct ReportSums {
+    Vec3 force_on_gas = Vec3::Zero();
+    Vec3 force_on_particles = Vec3::Zero(), pressure_gradient_force = Vec3::Zero();
+  };
+  std::vector<ReportSums> apply_partial_;
   CouplingReport report_;
 };
 

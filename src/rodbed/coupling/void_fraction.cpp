@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <numeric>
 
+#include <omp.h>
+
+#include "rodbed/core/parallel_chunks.hpp"
+
 namespace rodbed {
 
 VoidFraction::VoidFraction(const std::vector<RodShape>& shapes) {
@@ -14,33 +18,57 @@ VoidFraction::VoidFraction(const std::vector<RodShape>& shapes) {
 void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   const Grid& g = fields.grid;
   const std::size_t n = ps.n_owned;
+  const std::size_t cells = g.cells();
   pos_.resize(n * kSatellites);
   cell_.resize(n * kSatellites);
-  solids_.assign(g.cells(), 0.0);
-  momentum_.assign(g.cells(), Vec3::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto sh = static_cast<std::size_t>(ps.shape[i]);
-    const SatellitePattern& p = patterns_[sh];
-    const double share = ps.shapes[sh].volume / kSatellites;
-    const Mat3 rot = ps.orientation[i].toRotationMatrix();
-    for (int k = 0; k < kSatellites; ++k) {
-      const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
-      const Vec3 x = ps.position[i] + r;
-      // Points outside the box go to the nearest cell (clamped first, so that a rod far
-      // outside cannot overflow the integer cell index).
-      const auto c = g.locate(x.cwiseMax(Vec3::Zero()).cwiseMin(g.length));
-      const std::size_t ci = g.index(c[0], c[1], c[2]);
-      pos_[slot(i, k)] = x;
-      cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
-      solids_[ci] += share;
-      // the satellite moves with the rigid rod: v + omega x r (docs/model.md section 6)
-      momentum_[ci] += share * (ps.velocity[i] + ps.omega[i].cross(r));
-    }
-  }
+  solids_.resize(cells);
+  momentum_.resize(cells);
   const double vc = g.cell_volume();
-  for (std::size_t c = 0; c < g.cells(); ++c) {
-    fields.voidage[c] = 1.0 - solids_[c] / vc;
-    fields.solids_velocity[c] = solids_[c] > 0 ? Vec3(momentum_[c] / solids_[c]) : Vec3::Zero();
+  // Each thread deposits a contiguous range of rods into its own cell sums; the sums are then
+  // added in thread order (deterministic; one thread adds in rod order, as a serial loop does).
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (partial_.size() < threads) partial_.resize(threads);
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    CellSums& mine = partial_[static_cast<std::size_t>(t)];
+    mine.solids.assign(cells, 0.0);
+    mine.momentum.assign(cells, Vec3::Zero());
+    const auto [first, last] = chunk_range(n, nt, t);
+    for (std::size_t i = first; i < last; ++i) {
+      const auto sh = static_cast<std::size_t>(ps.shape[i]);
+      const SatellitePattern& p = patterns_[sh];
+      const double share = ps.shapes[sh].volume / kSatellites;
+      const Mat3 rot = ps.orientation[i].toRotationMatrix();
+      for (int k = 0; k < kSatellites; ++k) {
+        const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
+        const Vec3 x = ps.position[i] + r;
+        // Points outside the box go to the nearest cell (clamped first, so that a rod far
+        // outside cannot overflow the integer cell index).
+        const auto c = g.locate(x.cwiseMax(Vec3::Zero()).cwiseMin(g.length));
+        const std::size_t ci = g.index(c[0], c[1], c[2]);
+        pos_[slot(i, k)] = x;
+        cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
+        mine.solids[ci] += share;
+        // the satellite moves with the rigid rod: v + omega x r (docs/model.md section 6)
+        mine.momentum[ci] += share * (ps.velocity[i] + ps.omega[i].cross(r));
+      }
+    }
+#pragma omp barrier
+    const auto [c0, c1] = chunk_range(cells, nt, t);
+    for (std::size_t c = c0; c < c1; ++c) {
+      double solids = 0;
+      Vec3 momentum = Vec3::Zero();
+      for (std::size_t q = 0; q < static_cast<std::size_t>(nt); ++q) {
+        solids += partial_[q].solids[c];
+        momentum += partial_[q].momentum[c];
+      }
+      solids_[c] = solids;
+      momentum_[c] = momentum;
+      fields.voidage[c] = 1.0 - solids / vc;
+      fields.solids_velocity[c] = solids > 0 ? Vec3(momentum / solids) : Vec3::Zero();
+    }
   }
 }
 

@@ -41,6 +41,11 @@ class VoidFraction {
   std::vector<std::uint32_t> cell_;
   std::vector<double> solids_;
   std::vector<Vec3> momentum_;  // sum of V v per cell
+  struct CellSums {
+    std::vector<double> solids;
+    std::vector<Vec3> momentum;
+  };
+  std::vector<CellSums> partial_;  // per thread, kept between deposits (no allocation)
 };
 
 }  // namespace rodbed

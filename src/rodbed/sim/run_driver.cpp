@@ -16,6 +16,7 @@
 #include "rodbed/case/derived.hpp"
 #include "rodbed/cfd/gas_solver.hpp"
 #include "rodbed/core/error.hpp"
+#include "rodbed/core/stopwatch.hpp"
 #include "rodbed/core/version.hpp"
 #include "rodbed/coupling/coupler.hpp"
 #include "rodbed/dem/performance.hpp"
@@ -27,6 +28,7 @@
 #include "rodbed/setup/packing.hpp"
 #include "rodbed/sim/guards.hpp"
 #include "rodbed/sim/state_io.hpp"
+#include "rodbed/sim/timing_breakdown.hpp"
 
 namespace rodbed {
 
@@ -242,6 +244,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   keep_good();
   Progress progress("run", c.time.end, config.quiet);
   const long long first_macro = macro_done;
+  TimingBreakdown timing;
   const auto loop_start = std::chrono::steady_clock::now();
   // A state that is not physical any more: the last good one is saved and the run stops.
   auto fail = [&](const std::string& problem) {
@@ -256,21 +259,27 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
                                dem.time(), problem, good.meta.time,
                                (out / "last_good.h5").string()));
   };
+  Stopwatch clock;
   while (macro_done < total_macro) {
     try {
       if (coupler) {
         coupler->step();
+        timing.add_step(coupler->last_report());
       } else {
         if (gas) {
           gas->step(macro);
           gas->fields().voidage_old = gas->fields().voidage;
+          timing.add_gas_step(gas->last_report());
         }
+        clock.lap();
         for (int k = 0; k < sub_steps; ++k) dem.step(c.time.dem_step);
+        timing.add(TimingBreakdown::Phase::dem, clock.lap());
       }
     } catch (const RunError& e) {
       // A solver or the neighbour list met a broken state: the guard names it if it can.
       fail(find_state_problem(c, dem).value_or(e.what()));
     }
+    clock.lap();  // the step's phases come from its report
     ++macro_done;
     ++gas_steps;
     // The step count decides the time: no drift from summing dt.
@@ -282,6 +291,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
       if (const auto problem = find_state_problem(c, dem)) fail(*problem);
       keep_good();
     }
+    timing.add(TimingBreakdown::Phase::guards, clock.lap());
     if (macro_done % every_row == 0) record();
     if (macro_done % every_snapshot == 0) snapshot();
     if (gas && gas->last_report().cfl_exceeded) {
@@ -311,9 +321,11 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
     if (macro_done % every_checkpoint == 0 && macro_done != total_macro)
       checkpoint("checkpoint.h5");
     progress.update(dem.time(), dem.step_count());
+    timing.add(TimingBreakdown::Phase::output, clock.lap());
   }
   progress.finish();
   checkpoint("checkpoint.h5");
+  timing.add(TimingBreakdown::Phase::output, clock.lap());
   const double loop_wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   const double wall =
@@ -363,11 +375,14 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
       {"steps_per_s", loop_wall > 0 ? static_cast<double>(dem_steps_run) / loop_wall : 0.0},
       {"particle_steps_per_s",
        loop_wall > 0 ? n * static_cast<double>(dem_steps_run) / loop_wall : 0.0}};
+  summary["performance"].update(timing.json(loop_wall));
   summary["time_s"] = dem.time();
   summary["status"] = "completed";
   write_summary(out.string(), summary);
-  if (!config.quiet)
+  if (!config.quiet) {
     std::cout << performance_line(loop_wall, dem_steps_run, dem.particles().n_owned) << "\n";
+    std::cout << timing.table(loop_wall, dem.threads());
+  }
   return summary;
 }
 
