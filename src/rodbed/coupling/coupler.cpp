@@ -160,11 +160,11 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   const bool rotational = model_.rotational_torque != RotationalTorqueId::off;
   // (1/2) curl u per cell, sampled at the satellites' cells like the velocity (section 10.1)
   if (rotational) gas_rotation_ = cell_gas_rotation(f);
-  // Each thread takes a contiguous range of rods and adds their reactions into its own cell
-  // sums with the satellites' weights; the sums are added in thread order (deterministic; one
-  // thread sums in rod order).
 #pragma omp parallel
   {
+    // Each thread takes a contiguous range of rods and adds their reactions into its own cell
+    // sums with the satellites' weights; the sums are added in thread order (deterministic; one
+    // thread sums in rod order).
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     CellForces& mine = force_partial_[static_cast<std::size_t>(t)];
@@ -192,7 +192,8 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
       uf /= kSatellites;
       eps /= kSatellites;
       const auto sh = static_cast<std::size_t>(ps.shape[i]);
-      RodFluidForce& r = rod_[i] = model_.evaluate(uf - ps.velocity[i], ps.axis[i], eps, shapes_[sh]);
+      RodFluidForce& r = rod_[i] =
+          model_.evaluate(uf - ps.velocity[i], ps.axis[i], eps, shapes_[sh]);
       if (rotational) {
         Vec3 gas_omega = Vec3::Zero();
         for (int k = 0; k < kSatellites; ++k) gas_omega += gas_rotation_[voidage_.cell(i, k)];

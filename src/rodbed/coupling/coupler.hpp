@@ -105,11 +105,11 @@ class Coupler {
   std::vector<RodFluidForce> rod_;
   // Per cell.
   std::vector<Vec3> cell_drag_, cell_lift_;
-  std::vector<double> cell_beta_;  // sum of the satellites' shares of drag_per_slip (kg/s)
-  std::vector<Vec3> u_before_;     // cell-centre gas velocity before the gas step
-  std::vector<Vec3> extra_;        // K V (u_new - u_old) / beta per cell (apply_after_gas_step)
-  std::vector<Vec3> grad_p_;       // cell-centred pressure gradient after the gas step
-  std::vector<Vec3> gas_rotation_; // (1/2) curl u per cell (coupling.rotational_torque on)
+  std::vector<double> cell_beta_;   // sum of the satellites' shares of drag_per_slip (kg/s)
+  std::vector<Vec3> u_before_;      // cell-centre gas velocity before the gas step
+  std::vector<Vec3> extra_;         // K V (u_new - u_old) / beta per cell (apply_after_gas_step)
+  std::vector<Vec3> grad_p_;        // cell-centred pressure gradient after the gas step
+  std::vector<Vec3> gas_rotation_;  // (1/2) curl u per cell (coupling.rotational_torque on)
   // Per-thread partial sums, kept between steps (no allocation in the step).
   struct CellForces {
     std::vector<Vec3> drag, lift;
