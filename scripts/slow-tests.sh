@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the tests that are too long for the normal suite: every test behind RODBED_SLOW_TESTS=1
 # (the 4000-rod fluidised column, CouplingFluidisedBed.FluidisedBedCarriesItsWeight, about 12 min
-# on one idle core, and its CI-sized version SmallColumnBalancesItsWeight) and the long
+# on one idle core; its CI-sized version SmallColumnBalancesItsWeight runs in the normal suite
+# and again here) and the long
 # gas-stability run behind RODBED_LONG_TESTS=1. Run it, and
 # report its output, before landing a change to the physics (dem/, cfd/, coupling/).
 #   usage: scripts/slow-tests.sh [BUILD_DIR]      (default build/release; build it first)
