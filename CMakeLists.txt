@@ -41,8 +41,19 @@ include(cmake/InstructionSet.cmake)
 rodbed_instruction_set_flags(RODBED_ARCH_FLAGS)
 target_compile_options(rodbed_options INTERFACE ${RODBED_ARCH_FLAGS})
 if(RODBED_SANITIZE)
-  target_compile_options(rodbed_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(rodbed_options INTERFACE -fsanitize=address,undefined)
+  # Undefined behaviour stops the program (a finding fails its test) instead of being printed.
+  target_compile_options(rodbed_options INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(rodbed_options INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=undefined)
+  # The sanitizers' settings for every test (and the test discovery at build time): Open MPI's
+  # own allocations suppressed for LeakSanitizer, which needs whole allocation stacks (the
+  # libraries have no frame pointers, so the fast unwinder stops in them and the suppressions
+  # could not see them); stack traces for UBSan. Same as the sanitize preset's environment.
+  set(RODBED_SANITIZER_ENVIRONMENT
+    "ASAN_OPTIONS=fast_unwind_on_malloc=0"
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan-suppressions.txt:print_suppressions=0"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
 endif()
 
 add_subdirectory(src/rodbed)

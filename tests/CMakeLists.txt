@@ -19,6 +19,12 @@ function(rodbed_test_dir dir libs label)
   target_link_libraries(${exe} PRIVATE ${libs} GTest::gtest hypre::hypre rodbed_options)
   target_compile_definitions(${exe} PRIVATE RODBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             RODBED_BINARY="$<TARGET_FILE:rodbed>")
+  if(RODBED_SANITIZE)
+    # Runs the test binary through `cmake -E env` with the sanitizers' settings, both when the
+    # tests are listed at build time and when ctest runs them.
+    set_property(TARGET ${exe} PROPERTY CROSSCOMPILING_EMULATOR
+                 ${CMAKE_COMMAND} -E env ${RODBED_SANITIZER_ENVIRONMENT})
+  endif()
   gtest_discover_tests(${exe} PROPERTIES LABELS ${label} ${ARGN} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -65,3 +71,8 @@ add_test(NAME tools.batch_means
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/check_batch_means.py
                  ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties(tools.plots tools.batch_means PROPERTIES LABELS tools)
+if(RODBED_SANITIZE)  # the command-line tests run the sanitized rodbed
+  set_tests_properties(cli.bad_cases cli.help_version_info cli.threads_range cli.output_lock
+                       cli.signals cli.sweep_resume cli.run_checks PROPERTIES
+                       ENVIRONMENT "${RODBED_SANITIZER_ENVIRONMENT}")
+endif()
