@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Same-sitting speed comparison on the paper's small bed: LIGGGHTS 3.8 on volume-equivalent
-# spheres (the peer anchor in ../shared/peers/liggghts) against rodbed on rods, on 1 and 2 cores.
+# spheres (the peer anchor in PEER_DIR) against rodbed on rods, on 1 and 2 cores.
 # usage: bench/compare_liggghts.sh [STEPS] [REPEATS]   (needs scripts/install-peer-tools.sh)
 # Prints one line per run and the ratio of medians rodbed / LIGGGHTS per core count.
 set -euo pipefail

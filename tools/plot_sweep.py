@@ -12,7 +12,7 @@ import numpy as np
 
 from plotkit import plt, read_table, save
 
-SMALL_BED_WEIGHT_PA = 766.7  # validation-targets.md 3.8: 8070 rods over 0.1 m x 0.014 m
+SMALL_BED_WEIGHT_PA = 766.7  # docs/validation-targets.md 3.8: 8070 rods over 0.1 m x 0.014 m
 
 
 def bed_weight_from_runs(sweep_dir):

@@ -13,7 +13,7 @@ import numpy as np
 
 from plotkit import plt, read_table, save
 
-SMALL_BED_WEIGHT_PA = 766.7  # validation-targets.md 3.8
+SMALL_BED_WEIGHT_PA = 766.7  # docs/validation-targets.md 3.8
 
 
 def main():

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Gathers a sweep folder (sweep.csv and the runs U_*/ analysed by `rodbed analyse`) into one
 Markdown page: the sweep plot, each run's figures side by side, and the qualitative statements
-of Mahajan et al. (2018) (validation-targets.md section 2), each with the check that can be made
-from the tables and its outcome.
+of Mahajan et al. (2018) (docs/validation-targets.md section 2), each with the check that can be
+made from the tables and its outcome.
 
 usage: report.py SWEEP_DIR [--out REPORT_MD]"""
 
@@ -20,7 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 FIGURES = ("timeseries.png", "snapshot.png", "mass_flux.png", "orientation_pdf.png",
            "coalignment.png", "coordination.png")
 
-# Statements of the seed paper, numbered as in validation-targets.md section 2.
+# Statements of the seed paper, numbered as in docs/validation-targets.md section 2.
 STATEMENTS = {
     1: "Two regimes: packed bed below U_mf, bubbling well above it, with gas pockets rising "
        "through the centre (time-averaged voidage in the bed higher in the central third than "
@@ -37,7 +37,8 @@ STATEMENTS = {
     7: "Higher in the bed, rods move up in dense groups and rain down in dilute regions: the "
        "coordination number is higher for upward- than for downward-moving rods.",
     8: "Fluidised plateau: the pressure drop carries the bed weight per area (+-3 %, "
-       "validation-targets.md 3.8); the comparison with experiment needs the measured curves.",
+       "docs/validation-targets.md 3.8); the comparison with experiment needs the measured "
+       "curves.",
 }
 
 
@@ -234,7 +235,7 @@ def check_coordination(runs):
     return lines
 
 
-PLATEAU_TOLERANCE = 0.03  # validation-targets.md 3.8
+PLATEAU_TOLERANCE = 0.03  # docs/validation-targets.md 3.8
 
 
 def check_plateau(sweep_csv, runs):

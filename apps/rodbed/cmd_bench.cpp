@@ -27,7 +27,7 @@ namespace rodbed::app {
 namespace {
 
 // OpenFOAM v1912 DPMFoam on the same bed (spheres), particle-steps/s per DEM sub-step
-// (../shared/peers/README.md): what the coupled figure is compared with.
+// (BENCHMARKS.md, peer figures): what the coupled figure is compared with.
 constexpr double kDpmFoamParticleStepsPerSecond = 2.4e5;
 
 // Whole coupled steps (void fraction, rod forces, one gas step, the DEM sub-steps) on the bed,

@@ -15,21 +15,21 @@
 // The contact spring is ten times softer than the paper's (600 N/m, DEM step 1.5e-5 s) to keep
 // the runs short: the weight a fluidised bed puts on the gas does not depend on the stiffness.
 //
-// The slow column: 4000 small rods in a 100 x 14 x 500 mm column (the small bed's width and
-// depth) on the paper's cells (8.33 x 4.67 x 8.33 mm), paper walls (friction 0.33, no-slip gas),
-// U0 = 2 m/s, about twice the Ergun U_mf of 1.05 m/s (validation-targets.md 3.10), window 1-6 s
-// in 0.5 s batches. When it was written (b03dba6) it gave 373.35 +- 3.89 Pa against the buoyant
-// weight 379.70 Pa (-1.7 %) and was asserted within 2 %; at 55eeb7e it gave 370.43 +- 2.43 Pa
-// (-2.44 %), walls and plate carrying 3.03 %. No physics changed in between: every commit to
-// dem/, cfd/, coupling/ and the build since b03dba6 is a DEM speed-up (AVX2 pair and kick loops,
-// force reductions in another order) or the x86-64-v3 build with FMA (47af58b), which change
+// The slow column: 4000 small rods in a 100 x 14 x 500 mm column (the small bed's width and depth)
+// on the paper's cells (8.33 x 4.67 x 8.33 mm), paper walls (friction 0.33, no-slip gas),
+// U0 = 2 m/s, about twice the Ergun U_mf of 1.05 m/s (docs/validation-targets.md 3.10), window
+// 1-6 s in 0.5 s batches. When it was written (b03dba6) it gave 373.35 +- 3.89 Pa against the
+// buoyant weight 379.70 Pa (-1.7 %) and was asserted within 2 %; at 55eeb7e it gave 370.43
+// +- 2.43 Pa (-2.44 %), walls and plate carrying 3.03 %. No physics changed in between: every
+// commit to dem/, cfd/, coupling/ and the build since b03dba6 is a DEM speed-up (AVX2 pair and kick
+// loops, force reductions in another order) or the x86-64-v3 build with FMA (47af58b), which change
 // the round-off and so, the bed being chaotic, the trajectory; the two means differ by 2.92 Pa,
-// 0.64 of their combined standard error (4.59 Pa). The shortfall itself is physics: the rods'
-// own momentum balance puts 2.6-3.0 % of the weight on the walls and the plate (friction 0.33 on
-// a 14 mm deep bed), so the 2 % claim was a tolerance the walls do not leave; the test now asks
-// the reference's 3 % (validation-targets.md 3.8, which names the side-wall friction) and the
-// momentum balance with the walls' share measured at the contacts. The CI-sized column has
-// smooth walls and free-slip gas walls, so only the plate can carry weight.
+// 0.64 of their combined standard error (4.59 Pa). The shortfall itself is physics: the rods' own
+// momentum balance puts 2.6-3.0 % of the weight on the walls and the plate (friction 0.33 on a
+// 14 mm deep bed), so the 2 % claim was a tolerance the walls do not leave; the test now asks the
+// 3 % of docs/validation-targets.md 3.8 (which names the side-wall friction) and the momentum
+// balance with the walls' share measured at the contacts. The CI-sized column has smooth walls and
+// free-slip gas walls, so only the plate can carry weight.
 //
 // Environment variables RODBED_BED_RODS, _U0, _WIDTH, _HEIGHT change the slow column, _SEED the
 // rods' initial jitter (both columns). Command:
@@ -383,7 +383,7 @@ TEST(CouplingFluidisedBed, FluidisedBedCarriesItsWeight) {
                           env_double("RODBED_BED_HEIGHT", 0.5));
   const ColumnResult r = run_column(c, rods, 1.0, 6.0, 0.5);
   expect_column_balance(r, false);
-  // validation-targets.md 3.8: the plateau within 3 % of the buoyant weight (the side walls'
+  // docs/validation-targets.md 3.8: the plateau within 3 % of the buoyant weight (the side walls'
   // friction of a pseudo-2D bed can carry part of it)
   EXPECT_NEAR(r.pressure_drop, r.weight, 0.03 * r.weight);
 }

@@ -1,14 +1,14 @@
-// Frozen packed bed (validation-targets.md 3.11): rods held fixed at the small bed's initial
-// voidage eps0 = 0.4715, all broadside to the vertical flow, gas forced through at U0. Model A
-// gives dp/dz = n F_d / eps0 in the bed (n = (1 - eps0) / V_p), i.e. the table's
+// Frozen packed bed (docs/validation-targets.md 3.11): rods held fixed at the small bed's
+// initial voidage eps0 = 0.4715, all broadside to the vertical flow, gas forced through at U0.
+// Model A gives dp/dz = n F_d / eps0 in the bed (n = (1 - eps0) / V_p), i.e. the table's
 // Delta P = n F_d h0 / eps0 with h0 = 0.106 m. This tests the drag law, the voidage factor,
 // the eps bookkeeping of the satellites and the implicit exchange in the gas solver together.
 //
 // Geometry: 18 rods per cell, each lying along x inside its cell, and the cell depth chosen so
 // that 18 V_p / V_cell = 1 - eps0 exactly: the void fraction is uniform without any rod
 // crossing a face. Free-slip walls keep the flow one-dimensional. The gradient is taken between
-// interior rows (away from the bed's ends). The table is printed in whole pascals; the
-// reference expects the coupled solver within "a few per cent"; with a uniform bed the only
+// interior rows (away from the bed's ends). The table is printed in whole pascals; 3.11
+// expects the coupled solver within "a few per cent"; with a uniform bed the only
 // departures are the gas solver's convergence, so the tolerance is 0.5 % plus the rounding.
 #include <gtest/gtest.h>
 
@@ -83,7 +83,7 @@ TEST(CouplingFrozenBed, PressureDropMatchesModelATable) {
   struct Row {
     const char* drag;
     const char* voidage;
-    double u, table;  // validation-targets.md 3.11, small bed, 90 deg
+    double u, table;  // docs/validation-targets.md 3.11, small bed, 90 deg
   };
   const Row rows[] = {
       {"hoelzer_sommerfeld", "di_felice_ergun", 0.6, 290},  // min rule: Ergun (290 < 293)
@@ -126,7 +126,7 @@ TEST(CouplingFrozenBed, LiteralReadingMultipliesStePerEpsCubedAndStaPerEpsSquare
 // half row gives between none and all of its Ergun share: the tolerance is half a row. The old
 // solver's first face took half the bottom row, so its drop was half a row short in both beds.
 TEST(CouplingFrozenBed, BedOnTheDistributorGivesErgunOverItsWholeHeight) {
-  // HDF at 1.0 m/s: the min rule picks Ergun (701 Pa over h0, validation-targets.md 3.11)
+  // HDF at 1.0 m/s: the min rule picks Ergun (701 Pa over h0, docs/validation-targets.md 3.11)
   const FrozenBed full =
       frozen_bed("hoelzer_sommerfeld", "di_felice_ergun", "consistent", 1.0, kRows);
   EXPECT_NEAR(full.gradient * kH0, 701, 0.005 * 701 + 0.5);

@@ -1,4 +1,4 @@
-// One rod in a large, otherwise empty column (validation-targets.md 3.7).
+// One rod in a large, otherwise empty column (docs/validation-targets.md 3.7).
 //
 // Terminal velocity: a rod falling in still gas and a rod hovering in an upward stream are the
 // same problem seen from two frames, and the second needs no tall domain. The gas enters at
@@ -60,7 +60,7 @@ TEST(CouplingSingleRod, TerminalVelocityBroadsideAndEndOn) {
   struct Row {
     const char* drag;
     Vec3 axis;
-    double terminal;  // validation-targets.md 3.7, small rod
+    double terminal;  // docs/validation-targets.md 3.7, small rod
     double seconds;   // several times U_t / (2 g), the relaxation time of quadratic drag
   };
   const Row rows[] = {{"hoelzer_sommerfeld", Vec3::UnitX(), 5.277, 1.5},

@@ -1,7 +1,7 @@
 // A rod released at 45 deg in a stream that carries its weight turns broadside under the
-// pitching torque (model-equations.md 13.1, 13.4: settling rods turn horizontal at finite Re),
+// pitching torque (docs/model.md section 10: settling rods turn horizontal at finite Re),
 // and keeps its orientation when the torque is off. Same column as the terminal-velocity test:
-// gas up at the broadside terminal velocity of validation-targets.md 3.7, so the rod hovers.
+// gas up at the broadside terminal velocity of docs/validation-targets.md 3.7: the rod hovers.
 //
 // Estimate of the time scale: at Re ~ 1000 C_T(45 deg) ~ 0.32, T = 1/2 rho C_T A_e d_e/2 U^2
 // ~ 4e-8 N m, I_perp = 3.6e-11 kg m^2: angular acceleration ~ 1e3 rad/s^2, so the 45 deg to

@@ -1,7 +1,7 @@
 // Packing with a pouring friction (packing.friction_particle): friction lowers the packing
-// fraction of a poured bed (validation-targets.md 5 (iii)), so rods that fall with less friction
-// pack denser; the case's friction is back in place for the final rest, and the bed is at rest
-// under it. 1000 small-bed rods in a 0.03 m wide slice of the small bed, as in DemPour.
+// fraction of a poured bed (docs/validation-targets.md 5 (iii)), so rods that fall with less
+// friction pack denser; the case's friction is back in place for the final rest, and the bed is
+// at rest under it. 1000 small-bed rods in a 0.03 m wide slice of the small bed, as in DemPour.
 #include <gtest/gtest.h>
 
 #include <cstdio>

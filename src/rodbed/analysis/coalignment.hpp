@@ -1,6 +1,6 @@
 // Spatial autocorrelation of the front-wall orientation, S(r) = <cos 2 (alpha_i - alpha_j)> over
 // pairs at in-plane distance r (Mahajan et al. 2018, Fig. 21; the seed gives no formula, this is
-// the nematic correlation recommended in model-equations.md section 14): 1 for aligned rods,
+// the nematic correlation of docs/model.md section 17): 1 for aligned rods,
 // 0 for uncorrelated ones, -1 for perpendicular ones.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Rod-rod contacts recounted from the geometry of a frame: a pair touches when the distance
-// between the two shaft segments is below the sum of the radii (delta_n > 0, model-equations.md
-// section 3). Used where a frame carries no coordination numbers.
+// between the two shaft segments is below the sum of the radii (delta_n > 0, docs/model.md
+// section 3.1). Used where a frame carries no coordination numbers.
 #pragma once
 
 #include <cstdint>

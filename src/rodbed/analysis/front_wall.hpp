@@ -1,6 +1,6 @@
 // The rods a camera sees through the front wall (y = 0): close to it and nearly parallel to it,
 // with their orientation angle in the wall plane (Mahajan et al. 2018, section 7.4, Eq. 33;
-// thresholds as recommended in model-equations.md section 14, the seed gives none).
+// thresholds as chosen in docs/model.md section 17, the seed gives none).
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// The bed pressure drop read from the gas pressure field (model-equations.md section 14).
+// The bed pressure drop read from the gas pressure field (docs/model.md section 17).
 #pragma once
 
 #include "rodbed/cfd/gas_fields.hpp"

@@ -1,6 +1,6 @@
 // The width- and depth-averaged solids-fraction profile phi_s(z) of a bed, and the bed height
 // taken from it as the height of the steepest fall of phi_s (Mahajan et al. 2018, section 7.2:
-// "the maximum gradient in particle density"; model-equations.md section 14).
+// "the maximum gradient in particle density"; docs/model.md section 17).
 #pragma once
 
 #include <vector>

@@ -37,7 +37,7 @@ struct ContactSpec {
   double rolling_friction_wall = 0.025;      // mu_roll, particle-wall
   std::string tangential_lever = "radius";   // lever arm that fixes k_t: radius | half_length
   bool clip_normal_force = false;            // forbid attractive dashpot force
-  std::string flat_wall_damping = "split";   // split | per_end (model-equations.md section 5)
+  std::string flat_wall_damping = "split";   // split | per_end (docs/model.md section 3.3)
 };
 
 struct WallSpec {

@@ -176,7 +176,7 @@ double GasSolver::pressure_drop() const {
   mean /= static_cast<double>(n[0]) * static_cast<double>(n[1]);
   double dp = mean - settings_.outlet_pressure;
   // hydrostatic head of the gas between the bottom row's pressure (the inlet plane) and the
-  // outlet plane (model-equations.md section 14): p_0 - p_out = rho g_z (z_0 - Lz) at rest
+  // outlet plane (docs/model.md sections 4, 17): p_0 - p_out = rho g_z (z_0 - Lz) at rest
   if (settings_.gravity_on)
     dp -= settings_.density * settings_.gravity[2] * (pressure_height(0) - settings_.domain[2]);
   return dp;

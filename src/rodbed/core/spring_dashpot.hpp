@@ -1,5 +1,5 @@
 // Linear spring-dashpot relations between stiffness, damping, restitution and contact time
-// (model-equations.md section 5, the corrected Table 3 of Mahajan et al. 2018).
+// (docs/model.md section 3.3, the corrected Table 3 of Mahajan et al. 2018).
 #pragma once
 
 #include <cmath>

@@ -287,7 +287,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
       if (pressure_force_) {
         const double vp = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
         // -V_p grad p (Model A); without gravity in the gas equation the hydrostatic part of
-        // grad p is missing, so buoyancy is added explicitly (model-equations.md section 2).
+        // grad p is missing, so buoyancy is added explicitly (docs/model.md section 11).
         pressure = -vp * interpolate_cell_field(g, grad_p_, ps.position[i]);
         if (!gas_gravity_) pressure += vp * buoyancy;
       }

@@ -1,4 +1,4 @@
-// The CFD-DEM loop (Mahajan et al. 2018, section 2 and 5; model-equations.md section 8,
+// The CFD-DEM loop (Mahajan et al. 2018, section 2 and 5; docs/model.md sections 5 and 12,
 // Model A). One step():
 //   1. void fraction and mean rod velocity per cell from the 16 satellites of every rod;
 //   2. per rod: gas velocity and voidage averaged over its satellites (trilinear from the

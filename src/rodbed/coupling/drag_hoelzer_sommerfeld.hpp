@@ -1,6 +1,6 @@
 // Hoelzer & Sommerfeld (2008) single-particle drag for a non-spherical particle, with the
 // seed's spherocylinder projected areas (Mahajan et al. 2018, Eq. 21-24 as corrected in
-// model-equations.md section 11.1).
+// docs/model.md section 8.1).
 #pragma once
 
 #include "rodbed/coupling/drag_shape.hpp"

@@ -1,5 +1,5 @@
 // The shape quantities the drag, lift and torque correlations need, computed once per rod
-// species (model-equations.md sections 0-1). Every correlation is referred to the
+// species (docs/model.md sections 1-2). Every correlation is referred to the
 // volume-equivalent sphere: length d_e, area A_e = pi d_e^2 / 4.
 #pragma once
 

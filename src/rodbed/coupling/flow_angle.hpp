@@ -1,5 +1,5 @@
 // The incidence angle of the slip velocity on a rod and the lift and pitching-torque directions
-// (model-equations.md 13.1). e = u_r / |u_r| with u_r = u_f - v_p, c = e . p:
+// (docs/model.md section 10). e = u_r / |u_r| with u_r = u_f - v_p, c = e . p:
 //   e_L = -sign(c) p_perp / |p_perp|,  p_perp = p - c e,
 //   e_T = sign(c) (e x p) / |e x p|,   sign(0) = +1,
 // both zero when |e x p| < 1e-12 (flow along the axis or broadside: no lift, no torque).

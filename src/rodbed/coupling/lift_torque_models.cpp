@@ -8,7 +8,7 @@ std::span<const ModelEntry<LiftId>> lift_table() {
   static constexpr std::array<ModelEntry<LiftId>, 3> table{{
       {"off", LiftId::off, "no lift (the seed)"},
       {"anisotropic_drag", LiftId::anisotropic_drag,
-       "C_L = (C_D,90 - C_D,0) sin cos from the Sanjeevi fits (model-equations.md 13.4)"},
+       "C_L = (C_D,90 - C_D,0) sin cos from the Sanjeevi fits (docs/model.md section 10)"},
       {"zastawny", LiftId::zastawny, "Zastawny et al. 2012 fit, spheroid AR 2.5"},
   }};
   return table;

@@ -1,5 +1,5 @@
 // Lift and pitching-torque models chosen by name (coupling.lift, coupling.torque,
-// coupling.lift_torque_voidage; model-equations.md 13.4-13.6). "off" reproduces the seed.
+// coupling.lift_torque_voidage; docs/model.md section 10). "off" reproduces the seed.
 #pragma once
 
 #include <span>
@@ -19,7 +19,7 @@ std::span<const ModelEntry<LiftId>> lift_table();
 std::span<const ModelEntry<TorqueId>> torque_table();
 std::span<const ModelEntry<LiftTorqueVoidage>> lift_torque_voidage_table();
 
-// The anisotropic-drag form (model-equations.md 13.1): drag plus lift of a body with an
+// The anisotropic-drag form (docs/model.md section 10): drag plus lift of a body with an
 // axisymmetric resistance, prefactor [cd0 (u.p) p + cd90 (u - (u.p) p)], where prefactor is
 // 1/2 rho_f A_e |u| (times any voidage scaling).
 inline Vec3 anisotropic_drag_force(const Vec3& slip, const Vec3& axis, double cd_end_on,

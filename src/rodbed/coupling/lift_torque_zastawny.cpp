@@ -9,7 +9,7 @@ namespace {
 struct Fit {
   double k1, k2, k3, k4, k5, k6, k7, k8, k9, k10;
 };
-// Zastawny et al. 2012, AR 2.5 coefficient tables (model-equations.md 13.3).
+// Zastawny et al. 2012, AR 2.5 coefficient tables (docs/model.md section 10).
 constexpr Fit kLift{6.079, 0.898, 0.704, -0.028, 1.067, 0.0025, 0.818, 1.049, 0.0, 0.0};
 constexpr Fit kTorque{2.078, 0.279, 0.372, 0.018, 0.98, 0.0, 0.0, 1.0, 0.0, 0.0};
 

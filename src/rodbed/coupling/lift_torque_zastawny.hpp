@@ -1,5 +1,5 @@
 // Zastawny, Mallouppas, Zhao & van Wachem (2012) lift and pitching-torque fits for a prolate
-// spheroid of aspect ratio 2.5 (model-equations.md 13.3, coefficients via public code). Re is
+// spheroid of aspect ratio 2.5 (docs/model.md section 10, coefficients via public code). Re is
 // based on d_e, coefficients on A_e and (torque) the lever d_e / 2. Fitted for 0.1 <= Re <= 300;
 // Re is clamped to >= 0.1 and extrapolated above 300.
 #pragma once

@@ -43,19 +43,20 @@ RodFluidForce RodFluidModel::evaluate(const Vec3& slip, const Vec3& axis, double
   f.cos_theta = angle.cos_theta;
   f.drag_coefficient = drag.coefficient(re_s, angle.sin_theta, angle.cos_theta, s);
   f.voidage_factor = voidage.factor(eps, re_s, f.drag_coefficient, s.sphericity);
-  // F_d = 1/2 rho C_D A_e eps^2 |u_r| u_r G (model-equations.md section 12).
+  // F_d = 1/2 rho C_D A_e eps^2 |u_r| u_r G (docs/model.md section 9).
   f.drag_per_slip = 0.5 * rho * f.drag_coefficient * s.equivalent_area * eps * eps * eval_speed *
                     f.voidage_factor;
   f.drag = f.drag_per_slip * slip;
 
   if (lift == LiftId::off && torque == TorqueId::off) return f;
-  // Lift and torque at the drag's Re_s and scaled like it, or isolated (model-equations.md 13.6).
+  // Lift and torque at the drag's Re_s and scaled like it, or isolated (docs/model.md section 10).
   const bool scaled = lift_torque_voidage == LiftTorqueVoidage::drag;
   const double re_lt = scaled ? re_s : re;
   const double scale = scaled ? eps * eps * f.voidage_factor : 1.0;
   const double dynamic_pressure = 0.5 * rho * speed * speed * scale;  // times A_e: force
   if (lift == LiftId::anisotropic_drag) {
-    // Normal part of the anisotropic-drag form with the Sanjeevi end-on/broadside C_D (13.4).
+    // Normal part of the anisotropic-drag form with the Sanjeevi end-on/broadside C_D
+    // (docs/model.md section 10).
     const Vec3 whole = anisotropic_drag_force(slip, axis, sanjeevi::drag_end_on(re_lt),
                                               sanjeevi::drag_broadside(re_lt),
                                               0.5 * rho * s.equivalent_area * speed * scale);
@@ -67,7 +68,7 @@ RodFluidForce RodFluidModel::evaluate(const Vec3& slip, const Vec3& axis, double
              angle.lift_direction;
   }
   if (torque == TorqueId::zastawny) {
-    // T = 1/2 rho C_T A_e (d_e / 2) |u_r|^2 e_T, times k_T (model-equations.md 13.1, 13.4).
+    // T = 1/2 rho C_T A_e (d_e / 2) |u_r|^2 e_T, times k_T (docs/model.md section 10).
     f.torque = torque_factor * dynamic_pressure * s.equivalent_area * 0.5 * s.equivalent_diameter *
                zastawny::torque_coefficient(re_lt, angle.sin_theta, angle.cos_theta) *
                angle.torque_direction;

@@ -1,5 +1,5 @@
-// The gas force and torque on one rod from the local gas state (Model A, model-equations.md
-// sections 8, 11-13): drag on the superficial footing times a voidage factor, optional lift and
+// The gas force and torque on one rod from the local gas state (Model A, docs/model.md
+// sections 8-10): drag on the superficial footing times a voidage factor, optional lift and
 // pitching torque. The pressure-gradient force -V_p grad p is added by the coupler.
 #pragma once
 

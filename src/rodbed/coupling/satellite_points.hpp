@@ -1,5 +1,5 @@
 // The 16 satellite points that carry a rod's volume to the gas grid (Mahajan et al. 2018,
-// section 5.3, Fig. 10; positions per model-equations.md section 10, recommendation). The rod is
+// section 5.3, Fig. 10; positions as chosen in docs/model.md section 6). The rod is
 // cut into 4 slabs of equal volume along its axis (boundaries at 0 and +-b); each slab holds 4
 // points at its axial centroid, at azimuths 0, 90, 180 and 270 deg (8 points in each of two
 // perpendicular planes through the axis) and at radius rho / sqrt(2), rho being the rod's

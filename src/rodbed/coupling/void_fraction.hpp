@@ -1,5 +1,5 @@
 // Void fraction and mean rod velocity per gas cell from the satellite points (Mahajan et al.
-// 2018, section 5.3; model-equations.md section 10). Every satellite adds V_p / 16 to the cell
+// 2018, section 5.3; docs/model.md section 6). Every satellite adds V_p / 16 to the cell
 // that contains it; a satellite outside the grid box is counted in the nearest cell, so the
 // solids volume on the grid always equals the total rod volume. The per-satellite cells are
 // kept, because the drag reaction goes back to the gas with the same weights.

@@ -25,7 +25,7 @@ VoidageCorrection VoidageCorrection::from_names(std::string_view voidage,
                                                 std::string_view di_felice_log,
                                                 std::string_view scaling) {
   static constexpr std::array<ModelEntry<VoidageScaling>, 2> scalings{{
-      {"consistent", VoidageScaling::consistent, "Model A footing (model-equations.md 12.3)"},
+      {"consistent", VoidageScaling::consistent, "Model A footing (docs/model.md section 9)"},
       {"literal", VoidageScaling::literal, "seed Eq. 27 + 31 read literally"},
   }};
   return {find_model(voidage_table(), voidage, "coupling.voidage"),

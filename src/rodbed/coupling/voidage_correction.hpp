@@ -1,6 +1,6 @@
 // Voidage corrections chosen by name (coupling.voidage, coupling.di_felice_log,
 // coupling.voidage_scaling). Every one is written as a factor G on the Model A footing
-// (model-equations.md section 12):
+// (docs/model.md section 9):
 //   F_d = 1/2 rho_f C_D(Re_s, theta) A_e eps^2 |u_r| u_r G(eps, Re_s),
 // with u_r the interstitial slip and Re_s = rho_f eps |u_r| d_e / mu_f.
 #pragma once

@@ -1,5 +1,5 @@
 // Di Felice (1994) voidage correction and the Ergun-based drag the seed bounds it with
-// (Mahajan et al. 2018, Eq. 27-30; model-equations.md 12.1-12.2).
+// (Mahajan et al. 2018, Eq. 27-30; docs/model.md section 9).
 #pragma once
 
 #include "rodbed/coupling/drag_shape.hpp"

@@ -1,5 +1,5 @@
 // The static-array drag correlations the seed uses as voidage corrections (Mahajan et al. 2018,
-// Eq. 31 and Table 5; normalisation per model-equations.md 12.3). F is the dimensionless force
+// Eq. 31 and Table 5; normalisation per docs/model.md section 9). F is the dimensionless force
 // on a sphere normalised by Stokes drag 3 pi mu d (eps u_r); Re_s is the superficial-slip
 // Reynolds number.
 #pragma once

@@ -1,5 +1,5 @@
 // The linear spring-dashpot contact law with Coulomb friction and rolling friction (Mahajan et
-// al. 2018 Eq. 9-11 and Table 2, signs and corrections from model-equations.md section 4).
+// al. 2018 Eq. 9-11 and Table 2, signs and corrections as in docs/model.md section 3.2).
 // Particle-particle and particle-wall contacts both call contact_force(); a wall is a body with
 // zero velocity and zero inverse inertia.
 #pragma once
@@ -96,7 +96,7 @@ template <bool UpdateHistory>
   out.normal_force = fn_abs;
 
   // Tangential spring: rotate the stored displacement into the current tangent plane keeping
-  // its length, then add v_t dt (Eq. 11, model-equations.md 4).
+  // its length, then add v_t dt (Eq. 11, docs/model.md 3.2).
   const Vec3 v_t = v_ij - vn * n;
   Vec3 d = delta_t - delta_t.dot(n) * n;
   const double old2 = delta_t.squaredNorm();

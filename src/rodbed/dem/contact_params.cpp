@@ -13,7 +13,7 @@ double mean_inertia(const RodShape& s) {
   return (2.0 * s.transverse_inertia + s.axial_inertia) / 3.0;  // <I>, Table 3 row 6
 }
 
-// Normal and tangential oscillators tuned to the same contact time (model-equations.md 5).
+// Normal and tangential oscillators tuned to the same contact time (docs/model.md 3.3).
 PairParams build(const ContactSpec& spec, double m_eff, double m_t, double mu, double mu_roll) {
   PairParams p;
   p.k_n = spec.stiffness_normal;
@@ -76,7 +76,7 @@ ContactParams make_contact_params(const ContactSpec& spec, const std::vector<Rod
     const double m_t = tangential_effective_mass(shapes[a], nullptr, lever);
     cp.wall.push_back(build(spec, m, m_t, spec.friction_wall, spec.rolling_friction_wall));
     // Both caps on one wall act in parallel on one mass; "split" gives each half of it so a
-    // flat drop rebounds with e_n (model-equations.md 5, two simultaneous wall contacts). The
+    // flat drop rebounds with e_n (docs/model.md section 3.3, flat rod on a wall). The
     // springs keep k_n and k_t; only the dashpots change (zeta ~ sqrt(M k)).
     PairParams flat = cp.wall.back();
     if (split) {

@@ -1,5 +1,5 @@
 // Constant contact parameters per pair type (shape i, shape j) and per shape against a wall
-// (model-equations.md section 5, the corrected Table 3 of Mahajan et al. 2018). Built once from
+// (docs/model.md section 3.3, the corrected Table 3 of Mahajan et al. 2018). Built once from
 // the case so the contact loop only indexes a table.
 #pragma once
 
@@ -41,7 +41,7 @@ enum class TangentialLever { radius, half_length };
 double tangential_lever(const RodShape& s, TangentialLever lever);
 
 // Tangential effective mass for a tangential impulse at the contact point (Pournin et al. 2005,
-// model-equations.md section 5): 1/m_t = 1/m_i + 1/m_j + l_i^2/<I_i> + l_j^2/<I_j>. Pass
+// docs/model.md section 3.3): 1/m_t = 1/m_i + 1/m_j + l_i^2/<I_i> + l_j^2/<I_j>. Pass
 // nullptr for j against a wall.
 double tangential_effective_mass(const RodShape& i, const RodShape* j, TangentialLever lever);
 

@@ -267,7 +267,7 @@ void DemSystem::compute_forces(double dt, double near) {
       bi.inv_inertia_transverse = mi.inv_transverse;
       bi.inv_inertia_axial = mi.inv_axial;
       Vec3 fi = Vec3::Zero(), ti_sum = Vec3::Zero();  // accumulated locally, stored once
-      // Walls: each cap centre is its own contact (model-equations.md 3).
+      // Walls: each cap centre is its own contact (docs/model.md section 3.1).
       const double h = gi.half_shaft;
       const double radius = gi.radius;
       const ContactBody wall_body;  // static, infinitely heavy

@@ -27,7 +27,7 @@ void touching_pair_forces_scalar(const TouchingPairs& in, const std::uint32_t* p
     Vec3 nrm;
     if (dist > 1e-12 * rsum) {
       nrm = d * (1.0 / dist);
-    } else {  // shafts intersect: any normal to both axes (model-equations.md 3)
+    } else {  // shafts intersect: any normal to both axes (docs/model.md 3.1)
       nrm = pi.cross(pj);
       if (nrm.squaredNorm() < 1e-20) nrm = pi.unitOrthogonal();
       nrm.normalize();

@@ -1,5 +1,5 @@
 // Closest points of two spherocylinder shafts (line segments), Mahajan et al. 2018 Eq. 3-8 with
-// the corrections of model-equations.md section 3: the segment parameters are clamped, projected
+// the corrections of docs/model.md section 3.1: the segment parameters are clamped, projected
 // and clamped again (the exact minimiser of a convex quadratic on a rectangle), and parallel or
 // nearly parallel shafts take the midpoint of their side-by-side overlap.
 #pragma once
@@ -19,7 +19,7 @@ struct ShaftClosestPoints {
 };
 
 // Below this value of 1 - (p_i . p_j)^2 (angle 1e-12 rad) the shafts count as parallel
-// (model-equations.md 3). The general formula stays exact down to it: its division is
+// (docs/model.md section 3.1). The general formula stays exact down to it: its division is
 // ill-conditioned only along the direction in which the distance hardly changes, and the clamps
 // keep the parameters on the shafts. The midpoint rule's distance error is below angle x length.
 inline constexpr double kParallelThreshold = 1e-24;

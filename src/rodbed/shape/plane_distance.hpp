@@ -1,4 +1,4 @@
-// Distance of a spherocylinder to a plane (model-equations.md section 3, rod-wall contact): the
+// Distance of a spherocylinder to a plane (docs/model.md section 3.1, rod-wall contact): the
 // signed distance of a shaft point is linear along the shaft, so each cap centre is its own
 // contact candidate; a rod lying flat then touches with both ends.
 #pragma once

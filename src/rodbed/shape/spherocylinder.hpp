@@ -18,7 +18,7 @@ struct Spherocylinder {
   [[nodiscard]] double surface_area() const;
   [[nodiscard]] double equivalent_diameter() const;  // d_e = (6 V / pi)^(1/3)
   [[nodiscard]] double sphericity() const;           // pi d_e^2 / A_p
-  // Moments of inertia for density rho (model-equations.md section 6, corrected).
+  // Moments of inertia for density rho (docs/model.md section 2, corrected).
   [[nodiscard]] double axial_inertia(double density) const;       // I_yy
   [[nodiscard]] double transverse_inertia(double density) const;  // I_xx = I_zz
 };

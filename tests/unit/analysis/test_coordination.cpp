@@ -10,7 +10,7 @@ namespace {
 constexpr double kD = 1.5e-3, kL = 6.0e-3, kMm = 1e-3;
 
 TEST(SegmentDistance, ClosestPointTableOfTheValidationTargets) {
-  // validation-targets.md 3.3: rod i at the origin along x, shaft 4.5 mm.
+  // docs/validation-targets.md 3.3: rod i at the origin along x, shaft 4.5 mm.
   const double h = 2.25 * kMm;
   const auto dist = [&](const Vec3& rj, const Vec3& pj) {
     return segment_distance(Vec3(-h, 0, 0), Vec3(h, 0, 0), rj - h * pj, rj + h * pj);

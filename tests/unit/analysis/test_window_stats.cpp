@@ -35,7 +35,7 @@ TEST(WindowStats, NonFiniteSamplesAreSkipped) {
 }
 
 TEST(Regime, PressureDropAgainstBedWeight) {
-  const double w = 766.7;  // small bed (validation-targets.md 3.8)
+  const double w = 766.7;  // small bed (docs/validation-targets.md 3.8)
   EXPECT_EQ(classify_regime(300.0, 0.5, w), Regime::packed);        // Ergun range, quiet
   EXPECT_EQ(classify_regime(760.0, 3.0, w), Regime::fluidised);     // carried, quiet
   EXPECT_EQ(classify_regime(755.0, 80.0, w), Regime::bubbling);     // carried, swinging

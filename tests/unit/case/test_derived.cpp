@@ -1,5 +1,5 @@
-// rodbed info numbers against validation-targets.md (sections 1, 3.1, 3.2, 3.8, 3.10), whose
-// values were computed independently from the paper's parameters.
+// rodbed info numbers against docs/validation-targets.md (sections 1, 3.1, 3.2, 3.8, 3.10),
+// whose values were computed independently from the paper's parameters.
 #include <gtest/gtest.h>
 
 #include "rodbed/case/case_loader.hpp"

@@ -1,5 +1,5 @@
-// Single-rod drag laws against the independently computed values of validation-targets.md 3.5
-// and model-equations.md 11.1 / 13.5 (aspect-ratio-4 rod; the values are size independent).
+// Single-rod drag laws against the independently computed values of docs/validation-targets.md
+// 3.5 and 3.12 (docs/model.md 8.1; aspect-ratio-4 rod; the values are size independent).
 // Tolerances are half a unit of the last printed digit.
 #include <gtest/gtest.h>
 
@@ -84,14 +84,14 @@ TEST(HoelzerSommerfeld, PrintedSeedEquation21IsNotUsed) {
   const double printed = 8 / (re * std::sqrt(par)) + 16 / (re * std::sqrt(perp)) +
                          3 / (std::sqrt(re) * std::pow(perp, 3)) +
                          0.42 * std::pow(10.0, 0.4 * std::pow(-std::log(phi), 0.2)) / perp;
-  EXPECT_NEAR(printed, 0.452, 5e-4);  // validation-targets.md 3.5
+  EXPECT_NEAR(printed, 0.452, 5e-4);  // docs/validation-targets.md 3.5
   const double code = hs(re, 0, LogBase::ln);
   EXPECT_NEAR(code, 0.895, 5e-4);
   EXPECT_GT(std::abs(code - printed), 0.4);
 }
 
 TEST(Sanjeevi, TabulatedValues) {
-  // model-equations.md 13.5 (five decimals) and validation-targets.md 3.5 (three decimals).
+  // docs/validation-targets.md 3.12 (five decimals) and 3.5 (three decimals).
   struct Row {
     double re, c0, c90, c45, tol;
   };

@@ -1,4 +1,4 @@
-// The per-rod drag of each preset inside a uniform frozen bed against validation-targets.md
+// The per-rod drag of each preset inside a uniform frozen bed against docs/validation-targets.md
 // 3.11: Model A gives Delta P = n F_d h0 / eps0 with n = (1 - eps0) / V_p, rods at one
 // incidence angle, F_d at the interstitial slip U / eps0. The table was computed from the
 // correlations independently; it is printed in whole pascals, so the tolerance is 0.5 Pa.

@@ -1,5 +1,5 @@
-// Lift and pitching torque: directions (model-equations.md 13.1), coefficients and the
-// dimensional check (13.5). Reference values were computed in the reference documents.
+// Lift and pitching torque: directions (docs/model.md section 10), coefficients and the
+// dimensional check (docs/validation-targets.md 3.12, values computed independently).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Satellite points (model-equations.md section 10): equal-volume slabs, positions inside the
-// rod, the aspect-ratio-4 numbers of the reference, and the sphere limit.
+// Satellite points (docs/model.md section 6): equal-volume slabs, positions inside the
+// rod, the aspect-ratio-4 numbers of docs/model.md section 6, and the sphere limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,11 +20,11 @@ bool inside(const Vec3& x, double r, double l) {
 TEST(SatellitePoints, AspectRatioFourReferencePositions) {
   const double d = 1.5e-3;
   const SatellitePattern p = SatellitePattern::of_rod(0.5 * d, 3 * d);
-  // model-equations.md section 10: boundaries 0, +-0.9167 d_p; centroids +-0.4583, +-1.3823 d_p.
+  // docs/model.md section 6: boundaries 0, +-0.9167 d_p; centroids +-0.4583, +-1.3823 d_p.
   EXPECT_NEAR(p.slab_boundary / d, 0.9167, 5e-5);
   EXPECT_NEAR(p.inner_centroid / d, 0.4583, 5e-5);
-  // The reference prints 1.3823 d (2.0735 mm); the closed form, worked by hand in units of d
-  // (R = 1/2, h = 3/2, b = 11/12): [R^2 (h^2 - b^2) / 2 + 2/3 h R^3 + R^4 / 4] / (11/48)
+  // The independent evaluation gave 1.3823 d (2.0735 mm); the closed form, worked by hand in
+  // units of d (R = 1/2, h = 3/2, b = 11/12): [R^2 (h^2 - b^2) / 2 + 2/3 h R^3 + R^4 / 4] / (11/48)
   // = 0.3168403 / 0.2291667 = 1.382576. The two agree to 2e-4 d; test the closed form exactly.
   EXPECT_NEAR(p.outer_centroid / d, 1.3823, 5e-4);
   const double hand =

@@ -1,4 +1,4 @@
-// Voidage corrections against validation-targets.md 3.6 (values computed there from the
+// Voidage corrections against docs/validation-targets.md 3.6 (values computed there from the
 // formulas of the original papers; tolerance half a unit of the last printed digit).
 #include <gtest/gtest.h>
 
@@ -50,7 +50,7 @@ TEST(VoidageFactor, TableOnModelAFooting) {
 }
 
 TEST(VoidageFactor, LiteralScalingDividesByEpsSquared) {
-  // seed Eq. 27 + 31 literally: g times the drag at the interstitial slip (model-equations 12.3).
+  // seed Eq. 27 + 31 literally: g times the drag at the interstitial slip (docs/model.md 9).
   for (const Row& r : kRows) {
     const auto lit = [&](const char* n) {
       return VoidageCorrection::from_names(n, "log10", "literal").factor(r.eps, r.re, 1.0, 0.78);
@@ -78,7 +78,7 @@ TEST(VoidageFactor, IsolatedSphereLimitsAndRawTenneti) {
 }
 
 TEST(VoidageFactor, StokesLimitsMatchCarmanKozenyReadings) {
-  // model-equations.md 12.3: at eps = 0.45, Re_s -> 0 Tenneti gives 55.6 (total force) and Tang
+  // docs/model.md section 9: at eps = 0.45, Re_s -> 0 Tenneti gives 55.6 (total force) and Tang
   // 27.6 (drag only), against Carman-Kozeny 60.4 and 27.2.
   EXPECT_NEAR(tenneti::force(0.45, 1e-12), 55.6, 0.05);
   EXPECT_NEAR(tang::force(0.45, 1e-12), 27.6, 0.05);

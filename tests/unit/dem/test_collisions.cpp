@@ -1,5 +1,5 @@
-// Binary collisions against the linear spring-dashpot solution (model-equations.md 5,
-// validation-targets.md 3.2): restitution within 1 % and contact duration within 2 % at the
+// Binary collisions against the linear spring-dashpot solution (docs/model.md section 3.3,
+// docs/validation-targets.md 3.2): restitution within 1 % and contact duration within 2 % at the
 // case's DEM step (5e-6 s = t_c/22 for a small-rod pair), for e_n = 0.43 and 0.9, rod-rod
 // (broadside, end-on, crossing), rod-sphere, and rod-wall (end-on, flat with both damping rules).
 // Plus energy conservation for e_n = 1 and its second-order convergence.
@@ -103,7 +103,8 @@ TEST_P(Collisions, RodOnWall) {
   };
   // A flat rod: two springs in parallel on one mass. "split" gives each end the dashpot of
   // M = m/2 (rebound e_n, duration t_c/sqrt 2); "per_end" uses M = m per end, so the damping
-  // ratio grows by sqrt 2 (e = 0.290 and 0.734 t_c for e_n = 0.43, validation-targets.md 3.2).
+  // ratio grows by sqrt 2 (e = 0.290 and 0.734 t_c for e_n = 0.43,
+  // docs/validation-targets.md 3.2).
   const double ln_e = std::log(e);
   const double xi = -ln_e / std::sqrt(kPi * kPi + ln_e * ln_e);
   const double xi2 = std::sqrt(2.0) * xi;  // damping ratio with per_end

@@ -1,4 +1,5 @@
-// Contact parameters against validation-targets.md 3.2 (small and large rods, k_n = 6000 N/m).
+// Contact parameters against docs/validation-targets.md 3.2 (small and large rods,
+// k_n = 6000 N/m).
 #include <gtest/gtest.h>
 
 #include "dem_test_support.hpp"

@@ -1,6 +1,6 @@
 // Torque-free rotation: an asymmetric body conserves its world-frame angular momentum and its
 // energy; a symmetric rod precesses in the body frame at Omega = (1 - I_yy/I_xx) omega_y
-// (validation-targets.md 3.1).
+// (docs/validation-targets.md 3.1).
 #include <gtest/gtest.h>
 
 #include <cmath>

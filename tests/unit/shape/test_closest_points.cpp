@@ -1,6 +1,6 @@
 // Closest points of two shafts against an independent exact minimiser (edges of the parameter
 // rectangle plus the interior stationary point, in long double), the optimality conditions of
-// a convex quadratic on a rectangle, and the table of validation-targets.md 3.3.
+// a convex quadratic on a rectangle, and the table of docs/validation-targets.md 3.3.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -134,7 +134,7 @@ TEST(ClosestPoints, RandomPairsMatchBruteForceAndOptimality) {
   EXPECT_GT(nearly, 9000);
 }
 
-// validation-targets.md 3.3 (lengths in mm; shaft L = 4.5, d_p = 1.5).
+// docs/validation-targets.md 3.3 (lengths in mm; shaft L = 4.5, d_p = 1.5).
 struct TableRow {
   const char* name;
   Vec3 rj, pj;

@@ -1,6 +1,6 @@
 // Moments of inertia of the spherocylinder against a deterministic quadrature over its volume
 // (slices perpendicular to the axis: a disc of radius a(y) contributes pi a^4 / 2 to I_yy and
-// pi a^4 / 4 + y^2 pi a^2 to I_xx), and against validation-targets.md 3.1.
+// pi a^4 / 4 + y^2 pi a^2 to I_xx), and against docs/validation-targets.md 3.1.
 #include <gtest/gtest.h>
 
 #include <cmath>
