@@ -72,7 +72,7 @@ threads: 1
   EXPECT_GE(timed, 0.95 * loop);
   EXPECT_NEAR(percent, 100.0, 1e-6);
   // A pressure solve takes at least one iteration in every corrector.
-  const auto iterations = perf["hypre_iterations_per_gas_step"];
+  const auto& iterations = perf["hypre_iterations_per_gas_step"];
   ASSERT_EQ(iterations.size(), 3U);
   for (const auto& it : iterations) EXPECT_GE(it.get<double>(), 1.0);
   const double gas_coupling = perf["gas_coupling_s"].get<double>();

@@ -17,7 +17,10 @@ inline Index3 face_dims(const Index3& n, int d) {
 }
 
 inline std::size_t linear(const Index3& dims, const Index3& ijk) {
-  return static_cast<std::size_t>(ijk[0] + dims[0] * (ijk[1] + dims[1] * ijk[2]));
+  const auto n0 = static_cast<std::size_t>(dims[0]);
+  const auto n1 = static_cast<std::size_t>(dims[1]);
+  return static_cast<std::size_t>(ijk[0]) +
+         n0 * (static_cast<std::size_t>(ijk[1]) + n1 * static_cast<std::size_t>(ijk[2]));
 }
 
 inline std::size_t count(const Index3& dims) {
