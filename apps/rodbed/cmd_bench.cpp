@@ -4,6 +4,7 @@
 #include <ctime>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include <fmt/format.h>
@@ -31,14 +32,28 @@ namespace {
 constexpr double kDpmFoamParticleStepsPerSecond = 2.4e5;
 
 // Whole coupled steps (void fraction, rod forces, one gas step, the DEM sub-steps) on the bed,
-// with the gas started hydrostatic at the case's inlet velocity; opts.steps counts DEM
+// with the gas state of the checkpoint (a run's: a bubbling bed goes on bubbling) or, from a
+// packed bed, started hydrostatic at the case's inlet velocity; opts.steps counts DEM
 // sub-steps, rounded up to whole gas steps.
-int bench_coupled(const Case& c, DemSystem& dem, const BenchOptions& opts) {
+int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>& saved_gas,
+                  const BenchOptions& opts) {
   if (!c.gas.enabled || !c.coupling.enabled)
     throw InputError("(command line)", "--coupled", "needs gas.enabled and coupling.enabled");
   GasSolver gas(GasSettings::from_case(c));
+  if (saved_gas && saved_gas->grid.n != gas.fields().grid.n)
+    throw InputError(opts.from, "/gas/cells",
+                     fmt::format("the checkpoint's gas grid is {}x{}x{}, the case's gas.cells "
+                                 "{}x{}x{}",
+                                 saved_gas->grid.n[0], saved_gas->grid.n[1], saved_gas->grid.n[2],
+                                 c.gas.cells[0], c.gas.cells[1], c.gas.cells[2]));
   Coupler coupler(c, dem, gas);
-  gas.initialise_hydrostatic();
+  if (saved_gas) {
+    gas.fields() = *saved_gas;  // as a continued run does (voidage_old included)
+  } else {
+    gas.initialise_hydrostatic();
+  }
+  std::cout << (saved_gas ? "gas                the checkpoint's state\n"
+                          : "gas                hydrostatic start\n");
   const int sub = coupler.dem_substeps();
   const long long macro = std::max<long long>(1, (opts.steps + sub - 1) / sub);
   TimingBreakdown timing;
@@ -61,6 +76,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const BenchOptions& opts) {
   std::cout << timing.table(wall, dem.threads());
   if (opts.json) {
     nlohmann::json j{{"mode", "coupled"},
+                     {"gas_start", saved_gas ? "checkpoint" : "hydrostatic"},
                      {"rods", rods},
                      {"threads", dem.threads()},
                      {"gas_steps", macro},
@@ -115,8 +131,10 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
     if (!common.quiet) std::cerr << s << "\n";
   };
 
+  std::optional<GasFields> saved_gas;  // a run's checkpoint carries the gas state
   if (!opts.from.empty()) {
     Checkpoint cp = read_checkpoint(opts.from);
+    saved_gas = std::move(cp.gas);
     dem.particles() = std::move(cp.particles);
     dem.set_time(cp.meta.time);
     dem.set_step_count(cp.meta.dem_steps);
@@ -160,7 +178,7 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   }
   dem.rebuild_neighbours();
   dem.set_spatial_order(!opts.no_reorder);
-  if (opts.coupled) return bench_coupled(c, dem, opts);
+  if (opts.coupled) return bench_coupled(c, dem, saved_gas, opts);
   const std::size_t builds0 = dem.neighbour_builds();
   const std::size_t reorders0 = dem.reorders();
   const double dt = c.time.dem_step;

@@ -20,8 +20,7 @@ Case load_for_command(const CommonOptions& common) {
 void print_case_warnings(const Case& c) {
   // what the loader allowed on request (Case::warnings), then settings that are probably not meant
   for (const auto& w : c.warnings) std::cerr << "warning: " << c.source_file << ": " << w << "\n";
-  for (const auto& w : case_warnings(c))
-    std::cerr << "warning: " << c.source_file << ": " << w << "\n";
+  for (const auto& w : case_warnings(c)) std::cerr << "warning: " << w << "\n";  // names the file
 }
 
 std::string output_dir(const CommonOptions& common, const Case& c, const std::string& suffix) {

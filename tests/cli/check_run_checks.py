@@ -60,4 +60,27 @@ with tempfile.TemporaryDirectory() as tmp:
     warnings = [l for l in res.stderr.splitlines() if "warning" in l]
     check(res.returncode == 0 and len(warnings) == 1 and "time.average_start" in warnings[0],
           f"average_start >= end: one warning ({warnings})")
+
+    # bench --coupled goes on from a run's gas state (a bubbling bed keeps bubbling) and starts
+    # the gas hydrostatic only from a packed bed; a checkpoint of another grid is refused.
+    res, _, _ = run(case, tmp / "gas_state", "--from", packed, "--set", "time.end=0.005")
+    state = tmp / "gas_state" / "checkpoint.h5"
+
+    def bench(start, *extra):
+        r = subprocess.run([rodbed, "bench", str(case), "--from", str(start), "--coupled",
+                            "--steps", "40", "--json", "--quiet", *extra],
+                           capture_output=True, text=True, timeout=300)
+        lines = r.stdout.strip().splitlines()
+        return r, (json.loads(lines[-1]) if r.returncode == 0 and lines else {})
+
+    from_run, j_run = bench(state)
+    from_packed, j_packed = bench(packed)
+    check(res.returncode == 0 and j_run.get("gas_start") == "checkpoint"
+          and j_packed.get("gas_start") == "hydrostatic",
+          f"bench --coupled: the run's gas state, or hydrostatic from a packed bed "
+          f"({j_run.get('gas_start')}, {j_packed.get('gas_start')}: {from_run.stderr[:200]})")
+    other, _ = bench(state, "--set", "gas.cells=[4,3,12]")
+    check(other.returncode == 2 and "/gas/cells" in other.stderr and str(state) in other.stderr,
+          f"bench --coupled from a checkpoint of another gas grid: exit 2 naming it "
+          f"({other.returncode}: {other.stderr.strip()[:200]})")
 check.exit()
