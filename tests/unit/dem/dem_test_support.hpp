@@ -27,6 +27,18 @@ inline Case empty_case() {
   return c;
 }
 
+// N small rods to be poured into a closed 30 x 30 x 120 mm box (a dense bed once settled).
+inline Case dense_box(long long n, int threads) {
+  Case c = empty_case();
+  c.particles = {small_rod(n)};
+  c.walls.box = true;
+  c.domain = Vec3(0.03, 0.03, 0.12);
+  c.packing.insert_solids_fraction = 0.25;
+  c.neighbour.skin = 0.2e-3;
+  c.threads = threads;
+  return c;
+}
+
 // Rotation that takes the body y axis to the unit vector `axis`.
 inline Quat along(const Vec3& axis) {
   return Quat::FromTwoVectors(Vec3::UnitY(), axis);

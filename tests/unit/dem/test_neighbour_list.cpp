@@ -19,17 +19,6 @@
 namespace rodbed {
 namespace {
 
-Case dense_box(long long n, int threads) {
-  Case c = test::empty_case();
-  c.particles = {test::small_rod(n)};
-  c.walls.box = true;
-  c.domain = Vec3(0.03, 0.03, 0.12);
-  c.packing.insert_solids_fraction = 0.25;
-  c.neighbour.skin = 0.2e-3;
-  c.threads = threads;
-  return c;
-}
-
 void agitate(ParticleStore& ps, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0 / std::sqrt(3.0));
@@ -60,7 +49,7 @@ std::set<std::pair<std::int64_t, std::int64_t>> brute_force_contacts(const Parti
 // An infinite position cannot be put on a cell grid: the build must say so (a RunError the run
 // driver turns into the guard's message), not size a grid from it (std::length_error).
 TEST(NeighbourList, ANonFinitePositionIsARunErrorNotAnEndlessGrid) {
-  const Case c = dense_box(50, 1);
+  const Case c = test::dense_box(50, 1);
   DemSystem dem(c);
   insert_on_lattice(dem, c, 7);
   dem.particles().position[3] = Vec3(0.01, std::numeric_limits<double>::infinity(), 0.05);
@@ -68,7 +57,7 @@ TEST(NeighbourList, ANonFinitePositionIsARunErrorNotAnEndlessGrid) {
 }
 
 TEST(NeighbourList, NeverMissesAContactInAnAgitatedDenseBox) {
-  const Case c = dense_box(2000, 1);
+  const Case c = test::dense_box(2000, 1);
   DemSystem dem(c);
   const std::size_t placed = insert_on_lattice(dem, c, 7);
   ASSERT_EQ(placed, 2000u);
@@ -112,7 +101,7 @@ void prepare(DemSystem& dem, const Case& c) {
 }
 
 TEST(Determinism, TwoRunsWithTheSameThreadCountAreBitIdentical) {
-  const Case c = dense_box(600, 2);
+  const Case c = test::dense_box(600, 2);
   DemSystem a(c), b(c);
   prepare(a, c);
   prepare(b, c);
@@ -127,7 +116,7 @@ TEST(Determinism, TwoRunsWithTheSameThreadCountAreBitIdentical) {
 }
 
 TEST(Determinism, CheckpointRestartContinuesBitIdentically) {
-  const Case c = dense_box(600, 2);
+  const Case c = test::dense_box(600, 2);
   DemSystem a(c);
   prepare(a, c);
   for (int s = 0; s < 300; ++s) a.step(5e-6);
@@ -157,7 +146,7 @@ TEST(Determinism, CheckpointRestartContinuesBitIdentically) {
 // rods are stored in: storing the same bed in reverse order must give the same forces and
 // torques per rod, up to the round-off of a different summation order.
 TEST(StorageOrder, ForcesDoNotDependOnTheOrderRodsAreStoredIn) {
-  const Case c = dense_box(600, 1);
+  const Case c = test::dense_box(600, 1);
   DemSystem a(c);
   prepare(a, c);
   for (int s = 0; s < 300; ++s) a.step(5e-6);

@@ -20,14 +20,8 @@ namespace rodbed {
 namespace {
 
 Case dense_box(long long n, int threads) {
-  Case c = test::empty_case();
-  c.particles = {test::small_rod(n)};
-  c.walls.box = true;
-  c.domain = Vec3(0.03, 0.03, 0.12);
-  c.packing.insert_solids_fraction = 0.25;
-  c.neighbour.skin = 0.2e-3;
+  Case c = test::dense_box(n, threads);
   c.packing.insert_velocity = 1.5;  // so that the rods land within the settling below
-  c.threads = threads;
   return c;
 }
 
