@@ -60,6 +60,7 @@ struct GasSpec {
   double outlet_pressure = 0.0;            // Pa
   int pressure_corrections = 2;
   bool gravity = true;  // eps rho_f g in the gas momentum equation
+  std::string pressure_solver = "auto";  // auto | direct | multigrid
   double solver_tolerance = 1e-10;
   int solver_max_iterations = 500;
   double max_cfl = 0.5;  // only checked (the step is fixed by time.gas_step)

@@ -191,6 +191,13 @@ std::vector<KeyDef> build_schema() {
   add(key("gas.gravity", K::Bool, "-", d.gas.gravity, any(),
           "Include eps rho_f g in the gas momentum equation (buoyancy then comes from grad p).",
           RB_FIELD(bool, c.gas.gravity)));
+  add(key("gas.pressure_solver", K::Choice, "-", d.gas.pressure_solver, any(),
+          "Pressure equation solver: direct (banded Cholesky, exact to round-off; the cheapest "
+          "on small grids), multigrid (hypre PCG with PFMG, to gas.solver_tolerance; the "
+          "cheapest on large grids), or auto (direct when its factor costs at most 1e8 "
+          "multiply-adds, n b^2 / 2 with b the product of the two smaller cell counts: 2.8e6 "
+          "for 12 x 3 x 120 cells, 3.6e8 for 24 x 6 x 240).",
+          RB_FIELD(std::string, c.gas.pressure_solver), {"auto", "direct", "multigrid"}));
   add(key("gas.solver_tolerance", K::Double, "-", d.gas.solver_tolerance, open_closed(0, 1e-2),
           "Relative residual tolerance of the pressure solver.",
           RB_FIELD(double, c.gas.solver_tolerance)));

@@ -24,6 +24,17 @@ GasSettings GasSettings::from_case(const Case& c) {
   s.pressure_corrections = c.gas.pressure_corrections;
   s.gravity_on = c.gas.gravity;
   s.gravity = c.gravity;
+  if (c.gas.pressure_solver == "auto") {
+    s.pressure_method = PressureMethod::automatic;
+  } else if (c.gas.pressure_solver == "direct") {
+    s.pressure_method = PressureMethod::direct;
+  } else if (c.gas.pressure_solver == "multigrid") {
+    s.pressure_method = PressureMethod::multigrid;
+  } else {
+    throw InputError(c.source_file, "gas.pressure_solver",
+                     "unknown pressure solver '" + c.gas.pressure_solver +
+                         "' (expected auto, direct or multigrid)");
+  }
   s.solver_tolerance = c.gas.solver_tolerance;
   s.solver_max_iterations = c.gas.solver_max_iterations;
   s.max_cfl = c.gas.max_cfl;

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "rodbed/case/case.hpp"
+#include "rodbed/cfd/pressure_solver.hpp"
 #include "rodbed/core/types.hpp"
 
 namespace rodbed {
@@ -22,6 +23,7 @@ struct GasSettings {
   int pressure_corrections = 2;  // PISO corrector steps
   bool gravity_on = true;        // eps rho_f g in the momentum equation
   Vec3 gravity = Vec3(0, 0, -9.81);
+  PressureMethod pressure_method = PressureMethod::automatic;
   double solver_tolerance = 1e-10;  // relative residual of the pressure solve
   int solver_max_iterations = 500;
   double max_cfl = 0.5;  // reported against, not enforced: the gas step is fixed

@@ -3,7 +3,9 @@
 #include <HYPRE_struct_ls.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -26,17 +28,56 @@ struct PressureSolver::Hypre {
   std::vector<double> values, rhs;
 };
 
+// The banded factor, the order of the cells in it (the largest extent slowest, so that the band
+// is the product of the two smaller ones) and a copy of the matrix for the residual.
+struct PressureSolver::Direct {
+  BandedCholesky factor;
+  std::vector<std::size_t> band_index;  // cell (x fastest) -> row of the factor
+  System matrix;
+  std::vector<double> work, residual;
+};
+
 namespace {
 // Stencil entry 0 is the centre, 1..6 the neighbours -x, +x, -y, +y, -z, +z.
 constexpr std::array<std::array<HYPRE_Int, 3>, 7> kOffsets{
     {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
 }  // namespace
 
-PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations)
-    : cells_(cells),
-      tolerance_(tolerance),
-      max_iterations_(max_iterations),
-      hypre_(std::make_unique<Hypre>()) {
+// The two smaller extents multiply to the band; the factor costs about n b^2 / 2.
+double PressureSolver::direct_cost(std::array<int, 3> cells) {
+  std::sort(cells.begin(), cells.end());
+  const double n = static_cast<double>(cells[0]) * cells[1] * cells[2];
+  const double band = static_cast<double>(cells[0]) * cells[1];
+  return 0.5 * n * band * band;
+}
+
+PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations,
+                               PressureMethod method)
+    : cells_(cells), tolerance_(tolerance), max_iterations_(max_iterations) {
+  direct_ = method == PressureMethod::direct ||
+            (method == PressureMethod::automatic && direct_cost(cells) <= kDirectCostLimit);
+  if (direct_) {
+    direct_state_ = std::make_unique<Direct>();
+    auto& d = *direct_state_;
+    // Axes from the smallest extent (fastest in the factor) to the largest (slowest).
+    std::array<std::size_t, 3> axes{0, 1, 2};
+    std::stable_sort(axes.begin(), axes.end(),
+                     [&](std::size_t a, std::size_t b) { return cells[a] < cells[b]; });
+    std::array<std::size_t, 3> band_stride{};
+    band_stride[axes[0]] = 1;
+    band_stride[axes[1]] = static_cast<std::size_t>(cells[axes[0]]);
+    band_stride[axes[2]] = band_stride[axes[1]] * static_cast<std::size_t>(cells[axes[1]]);
+    const auto nx = static_cast<std::size_t>(cells[0]), ny = static_cast<std::size_t>(cells[1]),
+               nz = static_cast<std::size_t>(cells[2]);
+    d.band_index.resize(nx * ny * nz);
+    for (std::size_t k = 0; k < nz; ++k)
+      for (std::size_t j = 0; j < ny; ++j)
+        for (std::size_t i = 0; i < nx; ++i)
+          d.band_index[i + nx * (j + ny * k)] =
+              i * band_stride[0] + j * band_stride[1] + k * band_stride[2];
+    return;
+  }
+  hypre_ = std::make_unique<Hypre>();
   // Each rank solves the whole (small) gas grid on its own.
   const MPI_Comm comm = MPI_COMM_SELF;
   auto& h = *hypre_;
@@ -59,6 +100,7 @@ PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int m
 }
 
 PressureSolver::~PressureSolver() {
+  if (!hypre_) return;
   auto& h = *hypre_;
   if (h.pcg != nullptr) HYPRE_StructPCGDestroy(h.pcg);
   if (h.pfmg != nullptr) HYPRE_StructPFMGDestroy(h.pfmg);
@@ -70,15 +112,20 @@ PressureSolver::~PressureSolver() {
 }
 
 void PressureSolver::set_matrix(const System& system) {
-  auto& h = *hypre_;
   const std::size_t n = system.diag.size();
-  h.values.resize(7 * n);
-  for (std::size_t c = 0; c < n; ++c) {
+  for (std::size_t c = 0; c < n; ++c)
     if (!std::isfinite(system.diag[c]) || !(system.diag[c] > 0))
       throw RunError(
           fmt::format("gas pressure equation: non-positive or non-finite diagonal "
                       "{} in cell {}",
                       system.diag[c], c));
+  if (direct_) {
+    set_direct_matrix(system);
+    return;
+  }
+  auto& h = *hypre_;
+  h.values.resize(7 * n);
+  for (std::size_t c = 0; c < n; ++c) {
     h.values[7 * c] = system.diag[c];
     for (std::size_t dir = 0; dir < 6; ++dir) h.values[7 * c + 1 + dir] = -system.off[dir][c];
   }
@@ -107,9 +154,86 @@ void PressureSolver::set_matrix(const System& system) {
   HYPRE_StructPCGSetup(h.pcg, h.matrix, h.b, h.x);
 }
 
+void PressureSolver::set_direct_matrix(const System& system) {
+  auto& d = *direct_state_;
+  const std::size_t n = system.diag.size();
+  const auto nx = static_cast<std::size_t>(cells_[0]), ny = static_cast<std::size_t>(cells_[1]);
+  d.matrix.diag = system.diag;
+  for (std::size_t dir = 0; dir < 6; ++dir) d.matrix.off[dir] = system.off[dir];
+  const std::size_t band =
+      std::max({d.band_index[std::min<std::size_t>(1, n - 1)], d.band_index[std::min(nx, n - 1)],
+                d.band_index[std::min(nx * ny, n - 1)]});
+  d.factor.reset(n, band);
+  // The lower triangle: each cell's -x, -y, -z neighbours come before it in any axis order.
+  const std::array<std::size_t, 3> stride{1, nx, nx * ny};
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::size_t p = d.band_index[c];
+    d.factor.lower(p, p) = system.diag[c];
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const double coef = system.off[2 * axis][c];
+      if (coef != 0) d.factor.lower(p, d.band_index[c - stride[axis]]) = -coef;
+    }
+  }
+  if (!d.factor.factor())
+    throw RunError(
+        "gas pressure equation: the matrix is not positive definite (its banded Cholesky "
+        "factor has a non-positive pivot); the gas state is not physical");
+}
+
+PressureSolveResult PressureSolver::solve_direct(const std::vector<double>& rhs,
+                                                 std::vector<double>& x) {
+  auto& d = *direct_state_;
+  const std::size_t n = rhs.size();
+  const auto nx = static_cast<std::size_t>(cells_[0]), ny = static_cast<std::size_t>(cells_[1]);
+  const std::array<std::size_t, 3> stride{1, nx, nx * ny};
+  const auto& m = d.matrix;
+  auto residual_norm = [&]() {
+    double squares = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+      double ax = m.diag[c] * x[c];
+      for (std::size_t dir = 0; dir < 6; ++dir) {
+        const double coef = m.off[dir][c];
+        if (coef == 0) continue;
+        const std::size_t nb = dir % 2 == 0 ? c - stride[dir / 2] : c + stride[dir / 2];
+        ax -= coef * x[nb];
+      }
+      d.residual[c] = rhs[c] - ax;
+      squares += d.residual[c] * d.residual[c];
+    }
+    return std::sqrt(squares);
+  };
+  double rhs_norm = 0;
+  for (const double v : rhs) rhs_norm += v * v;
+  rhs_norm = std::sqrt(rhs_norm);
+  d.residual.resize(n);
+  d.work.resize(n);
+  PressureSolveResult result;
+  if (rhs_norm == 0) {
+    std::fill(x.begin(), x.end(), 0.0);
+    return result;
+  }
+  // x = A^-1 rhs, then refinement steps x += A^-1 (rhs - A x) while round-off leaves the
+  // residual above the tolerance.
+  std::fill(x.begin(), x.end(), 0.0);
+  d.residual = rhs;
+  for (int solves = 1; solves <= std::min(max_iterations_, 4); ++solves) {
+    for (std::size_t c = 0; c < n; ++c) d.work[d.band_index[c]] = d.residual[c];
+    d.factor.solve(d.work);
+    for (std::size_t c = 0; c < n; ++c) x[c] += d.work[d.band_index[c]];
+    result.iterations = solves;
+    result.relative_residual = residual_norm() / rhs_norm;
+    if (result.relative_residual <= tolerance_) break;
+  }
+  return result;
+}
+
 PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
-  auto& h = *hypre_;
-  if (h.pcg == nullptr) throw RunError("gas pressure solve called before set_matrix");
+  if (direct_) {
+    if (direct_state_->factor.size() == 0)
+      throw RunError("gas pressure solve called before set_matrix");
+  } else if (hypre_->pcg == nullptr) {
+    throw RunError("gas pressure solve called before set_matrix");
+  }
   double rhs_squares = 0, x_squares = 0;
   for (std::size_t c = 0; c < rhs.size(); ++c) {
     if (!std::isfinite(rhs[c]) || !std::isfinite(x[c]))
@@ -125,6 +249,27 @@ PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::v
     throw RunError(
         "gas pressure equation: the right-hand side or the pressure is too large to solve (its "
         "norm overflows); the gas state is not physical");
+  PressureSolveResult result;
+  if (direct_) {
+    result = solve_direct(rhs, x);
+  } else {
+    result = solve_multigrid(rhs, x);
+  }
+  bool finite = true;
+  for (const double v : x) finite = finite && std::isfinite(v);
+  if (!finite || !(result.relative_residual <= tolerance_)) {
+    throw RunError(fmt::format(
+        "gas pressure solve did not converge: relative residual {:.3e} after {} iterations "
+        "(gas.solver_tolerance {:.1e}, gas.solver_max_iterations {}){}",
+        result.relative_residual, result.iterations, tolerance_, max_iterations_,
+        finite ? "" : "; the pressure is not finite"));
+  }
+  return result;
+}
+
+PressureSolveResult PressureSolver::solve_multigrid(const std::vector<double>& rhs,
+                                                    std::vector<double>& x) {
+  auto& h = *hypre_;
   h.rhs = rhs;  // hypre takes non-const pointers
   HYPRE_StructVectorSetBoxValues(h.b, h.lower.data(), h.upper.data(), h.rhs.data());
   HYPRE_StructVectorAssemble(h.b);
@@ -138,15 +283,6 @@ PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::v
   result.iterations = static_cast<int>(iterations);
   HYPRE_ClearAllErrors();  // a "not converged" flag is judged below, not by hypre
   HYPRE_StructVectorGetBoxValues(h.x, h.lower.data(), h.upper.data(), x.data());
-  bool finite = true;
-  for (const double v : x) finite = finite && std::isfinite(v);
-  if (!finite || !(result.relative_residual <= tolerance_)) {
-    throw RunError(fmt::format(
-        "gas pressure solve did not converge: relative residual {:.3e} after {} iterations "
-        "(gas.solver_tolerance {:.1e}, gas.solver_max_iterations {}){}",
-        result.relative_residual, result.iterations, tolerance_, max_iterations_,
-        finite ? "" : "; the pressure is not finite"));
-  }
   return result;
 }
 

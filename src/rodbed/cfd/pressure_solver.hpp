@@ -1,13 +1,19 @@
 // The pressure equation of the PISO corrector: a symmetric 7-point system on the cell-centred
-// grid, solved with hypre's structured interface (PCG preconditioned by PFMG multigrid).
-// The caller fills the coefficients; this class only owns the hypre objects.
+// grid, solved either directly (a banded Cholesky factor, exact to round-off: the cheapest on
+// grids as small as the paper's) or with hypre's structured interface (PCG preconditioned by
+// PFMG multigrid: the cheapest on large grids). The caller fills the coefficients.
 #pragma once
 
 #include <array>
 #include <memory>
 #include <vector>
 
+#include "rodbed/cfd/banded_cholesky.hpp"
+
 namespace rodbed {
+
+// automatic: direct when the banded factor costs at most kDirectCostLimit multiply-adds.
+enum class PressureMethod { automatic, direct, multigrid };
 
 struct PressureSolveResult {
   int iterations = 0;
@@ -24,7 +30,8 @@ class PressureSolver {
     std::vector<double> rhs;
   };
 
-  PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations);
+  PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations,
+                 PressureMethod method = PressureMethod::automatic);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
@@ -35,14 +42,28 @@ class PressureSolver {
   // Solves with the matrix of the last set_matrix for right-hand side rhs, with x as the
   // initial guess; x is overwritten with the solution. Throws RunError when the relative
   // residual does not reach the tolerance or the input is not finite.
+  // For the direct method `iterations` counts the triangular solves (one, plus one per step of
+  // iterative refinement when round-off leaves the residual above the tolerance).
   PressureSolveResult solve(const std::vector<double>& rhs, std::vector<double>& x);
+
+  bool direct() const { return direct_; }
+  // Multiply-adds of the banded factor of a grid with these cells (the band is the product of
+  // the two smaller extents: the largest is ordered slowest).
+  static double direct_cost(std::array<int, 3> cells);
+  static constexpr double kDirectCostLimit = 1e8;
 
  private:
   struct Hypre;
+  struct Direct;
+  void set_direct_matrix(const System& system);
+  PressureSolveResult solve_direct(const std::vector<double>& rhs, std::vector<double>& x);
+  PressureSolveResult solve_multigrid(const std::vector<double>& rhs, std::vector<double>& x);
   std::array<int, 3> cells_;
   double tolerance_;
   int max_iterations_;
+  bool direct_ = false;
   std::unique_ptr<Hypre> hypre_;
+  std::unique_ptr<Direct> direct_state_;
 };
 
 }  // namespace rodbed

@@ -99,6 +99,7 @@ TEST(GasBalance, ExplicitForceEntersTheMomentumBalance) {
 TEST(GasBalance, UnconvergedPressureSolveIsARunError) {
   GasSettings s = free_slip_column();
   s.wall_condition = WallCondition::no_slip;
+  s.pressure_method = PressureMethod::multigrid;  // the direct solver has no iteration limit
   s.solver_max_iterations = 1;
   s.solver_tolerance = 1e-12;
   GasSolver solver(s);

@@ -1,0 +1,65 @@
+#include "rodbed/cfd/banded_cholesky.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rodbed {
+
+void BandedCholesky::reset(std::size_t n, std::size_t bandwidth) {
+  n_ = n;
+  b_ = std::min(bandwidth, n == 0 ? 0 : n - 1);
+  columns_.assign(n_ * (b_ + 1), 0.0);
+  inverse_diagonal_.assign(n_, 0.0);
+}
+
+// Right-looking, column by column: take the pivot, scale the column below it, and subtract its
+// outer product from the (b x b) triangle that follows; every update is a contiguous axpy.
+bool BandedCholesky::factor() {
+  const std::size_t w = b_ + 1;
+  for (std::size_t j = 0; j < n_; ++j) {
+    double* col_j = &columns_[j * w];
+    const double pivot = col_j[0];
+    if (!(pivot > 0) || !std::isfinite(pivot)) return false;
+    col_j[0] = std::sqrt(pivot);
+    const double inverse = 1.0 / col_j[0];
+    inverse_diagonal_[j] = inverse;
+    const std::size_t below = std::min(b_, n_ - 1 - j);
+    for (std::size_t t = 1; t <= below; ++t) col_j[t] *= inverse;
+    for (std::size_t t = 1; t <= below; ++t) {
+      // Column k = j + t, rows k .. j + below: A(i, k) -= L(i, j) L(k, j).
+      const double l_kj = col_j[t];
+      double* col_k = &columns_[(j + t) * w];
+      const double* l_ij = col_j + t;
+      const std::size_t length = below - t + 1;
+#pragma omp simd
+      for (std::size_t s = 0; s < length; ++s) col_k[s] -= l_kj * l_ij[s];
+    }
+  }
+  return true;
+}
+
+void BandedCholesky::solve(std::vector<double>& x) const {
+  const std::size_t w = b_ + 1;
+  // Forward, L y = rhs, by columns: y_j, then remove its share from the rows below.
+  for (std::size_t j = 0; j < n_; ++j) {
+    const double* col_j = &columns_[j * w];
+    const std::size_t below = std::min(b_, n_ - 1 - j);
+    const double y = x[j] * inverse_diagonal_[j];
+    x[j] = y;
+    double* rest = &x[j];
+#pragma omp simd
+    for (std::size_t t = 1; t <= below; ++t) rest[t] -= col_j[t] * y;
+  }
+  // Backward, L^T x = y: row j of L^T is column j of L.
+  for (std::size_t j = n_; j-- > 0;) {
+    const double* col_j = &columns_[j * w];
+    const std::size_t below = std::min(b_, n_ - 1 - j);
+    const double* rest = &x[j];
+    double sum = 0;
+#pragma omp simd reduction(+ : sum)
+    for (std::size_t t = 1; t <= below; ++t) sum += col_j[t] * rest[t];
+    x[j] = (x[j] - sum) * inverse_diagonal_[j];
+  }
+}
+
+}  // namespace rodbed
