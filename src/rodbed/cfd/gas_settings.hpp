@@ -27,7 +27,7 @@ struct GasSettings {
   double solver_tolerance = 1e-10;  // relative residual of the pressure solve
   int solver_max_iterations = 500;
   double max_cfl = 0.5;  // reported against, not enforced: the gas step is fixed
-  // The momentum predictor is solved by symmetric Gauss-Seidel sweeps; the system is strongly
+  // The momentum predictor is solved by red-black Gauss-Seidel sweeps; the system is strongly
   // diagonally dominant at the gas steps used here, so a few sweeps suffice.
   double momentum_tolerance = 1e-9;  // relative residual
   int momentum_max_sweeps = 200;

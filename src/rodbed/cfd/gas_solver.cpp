@@ -2,7 +2,7 @@
 // Mahajan 2018, Eq. 18-19). The steps of one gas step:
 //   1. assemble the momentum equation of every unknown face velocity: implicit time term,
 //      upwind convection with the fluxes of the previous step, viscous Laplacian, drag K;
-//   2. predictor: solve it with the old pressure (symmetric Gauss-Seidel);
+//   2. predictor: solve it with the old pressure (red-black Gauss-Seidel);
 //   3. pressure_corrections times: u = H(u)/a_P - (eps V / a_P) grad p with the continuity
 //      equation including d(eps)/dt gives a Poisson equation with coefficient eps^2 V / a_P
 //      per face (CFDEM's eps^2/A for Model A), solved by hypre; then correct u.
@@ -328,7 +328,11 @@ inline double pressure_difference(const FaceSystem& c, std::size_t fi, const std
 
 }  // namespace
 
-// The predictor stays serial: a Gauss-Seidel sweep's result depends on the order of the faces.
+// Red-black Gauss-Seidel: the faces with i + j + k even, then the odd ones. A face's
+// neighbours all have the other parity, so each half sweep updates independent unknowns and
+// runs over threads; the norms are summed by lattice rows in row order. The result is the same
+// on any number of threads, which a lexicographic sweep's is not (it depends on the order of
+// the unknowns, and would depend on the rank count once the grid is distributed).
 void GasSolver::solve_predictor() {
   const double vol = fields_.grid.cell_volume();
   const double p_out = settings_.outlet_pressure;
@@ -337,33 +341,67 @@ void GasSolver::solve_predictor() {
   for (int d = 0; d < 3; ++d) {
     auto& c = momentum_->comp[ud(d)];
     auto& u = component(fields_, d);
-    const std::size_t m = c.b.size();
+    const int nx = c.dims[0];
+    const int rows = c.dims[1] * c.dims[2];
+    const auto row_start = [&](int r) {
+      return static_cast<std::size_t>(r % c.dims[1]) * c.stride[1] +
+             static_cast<std::size_t>(r / c.dims[1]) * c.stride[2];
+    };
+    auto& row_squares = row_squares_;
+    row_squares.assign(static_cast<std::size_t>(rows), 0.0);
+    const auto sum_rows = [&]() {
+      double total = 0;
+      for (const double v : row_squares) total += v;
+      return total;
+    };
     // right-hand side with the old pressure (kept in hat_ as scratch)
     auto& rhs = hat_[ud(d)];
-    double rhs_norm = 0;
-    for (std::size_t fi = 0; fi < m; ++fi) {
-      if (!c.unknown[fi]) continue;
-      rhs[fi] =
-          c.b[fi] - c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
-      rhs_norm += rhs[fi] * rhs[fi];
-    }
-    rhs_norm = std::sqrt(rhs_norm);
-    const auto residual = [&]() {
-      double r2 = 0;
-      for (std::size_t fi = 0; fi < m; ++fi) {
+#pragma omp parallel for schedule(static)
+    for (int r = 0; r < rows; ++r) {
+      double squares = 0;
+      const std::size_t f0 = row_start(r);
+      for (std::size_t fi = f0; fi < f0 + static_cast<std::size_t>(nx); ++fi) {
         if (!c.unknown[fi]) continue;
-        const double r = rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi];
-        r2 += r * r;
+        rhs[fi] =
+            c.b[fi] - c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
+        squares += rhs[fi] * rhs[fi];
       }
+      row_squares[static_cast<std::size_t>(r)] = squares;
+    }
+    const double rhs_norm = std::sqrt(sum_rows());
+    const auto residual = [&]() {
+#pragma omp parallel for schedule(static)
+      for (int r = 0; r < rows; ++r) {
+        double squares = 0;
+        const std::size_t f0 = row_start(r);
+        for (std::size_t fi = f0; fi < f0 + static_cast<std::size_t>(nx); ++fi) {
+          if (!c.unknown[fi]) continue;
+          const double res = rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi];
+          squares += res * res;
+        }
+        row_squares[static_cast<std::size_t>(r)] = squares;
+      }
+      const double r2 = sum_rows();
       return rhs_norm > 0 ? std::sqrt(r2) / rhs_norm : std::sqrt(r2);
+    };
+    const auto half_sweep = [&](int parity) {
+#pragma omp parallel for schedule(static)
+      for (int r = 0; r < rows; ++r) {
+        const int first = (parity + r % c.dims[1] + r / c.dims[1]) % 2;
+        const std::size_t f0 = row_start(r);
+        for (int i = first; i < nx; i += 2) {
+          const std::size_t fi = f0 + static_cast<std::size_t>(i);
+          if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
+        }
+      }
     };
     double rel = residual();
     int sweeps = 0;
     while (rel > settings_.momentum_tolerance && sweeps < settings_.momentum_max_sweeps) {
-      for (std::size_t fi = 0; fi < m; ++fi)  // forward sweep
-        if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
-      for (std::size_t fi = m; fi-- > 0;)  // backward sweep
-        if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
+      for (int twice = 0; twice < 2; ++twice) {
+        half_sweep(0);
+        half_sweep(1);
+      }
       sweeps += 2;
       rel = residual();
     }

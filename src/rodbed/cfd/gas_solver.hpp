@@ -26,10 +26,10 @@ struct GasStepReport {
   int pressure_iterations = 0;   // most hypre iterations among the step's pressure solves
   double pressure_residual = 0;  // largest final relative residual among them
   std::vector<PressureSolveResult> pressure_solves;  // every corrector, in order
-  double continuity_error = 0;   // max |net mass imbalance| of a cell / max cell throughput
-  double max_cfl = 0;            // max over cells of dt (|u|/dx + |v|/dy + |w|/dz)
-  bool cfl_exceeded = false;     // max_cfl above GasSettings::max_cfl (reported, not enforced)
-  int momentum_sweeps = 0;       // Gauss-Seidel sweeps of the predictor (largest component)
+  double continuity_error = 0;  // max |net mass imbalance| of a cell / max cell throughput
+  double max_cfl = 0;           // max over cells of dt (|u|/dx + |v|/dy + |w|/dz)
+  bool cfl_exceeded = false;    // max_cfl above GasSettings::max_cfl (reported, not enforced)
+  int momentum_sweeps = 0;  // red-black Gauss-Seidel sweeps of the predictor (largest component)
   double momentum_residual = 0;  // its final relative residual
   // The exchange force -K (u - u_s) + f_expl (at the new velocity) that the gas's momentum
   // equations took over the box (N), and the part the side walls hold: the half cells between
@@ -108,6 +108,7 @@ class GasSolver {
   GasStepReport report_;
   PressureSolver::System pressure_system_;  // kept to avoid reallocating every correction
   std::array<std::vector<double>, 3> hat_, r_;
+  std::vector<double> row_squares_;  // per lattice row, summed in row order (predictor)
 };
 
 }  // namespace rodbed
