@@ -194,9 +194,9 @@ std::vector<KeyDef> build_schema() {
   add(key("gas.pressure_solver", K::Choice, "-", d.gas.pressure_solver, any(),
           "Pressure equation solver: direct (banded Cholesky, exact to round-off; the cheapest "
           "on small grids), multigrid (hypre PCG with PFMG, to gas.solver_tolerance; the "
-          "cheapest on large grids), or auto (direct when its factor costs at most 1e8 "
-          "multiply-adds, n b^2 / 2 with b the product of the two smaller cell counts: 2.8e6 "
-          "for 12 x 3 x 120 cells, 3.6e8 for 24 x 6 x 240).",
+          "cheapest on large grids), or auto (direct when the band b, the product of the two "
+          "smaller cell counts, is at most 96: its factor costs b^2 / 2 multiply-adds per "
+          "cell; 12 x 3 x 120 cells: b = 36, 24 x 6 x 240: b = 144).",
           RB_FIELD(std::string, c.gas.pressure_solver), {"auto", "direct", "multigrid"}));
   add(key("gas.solver_tolerance", K::Double, "-", d.gas.solver_tolerance, open_closed(0, 1e-2),
           "Relative residual tolerance of the pressure solver.",

@@ -43,19 +43,18 @@ constexpr std::array<std::array<HYPRE_Int, 3>, 7> kOffsets{
     {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
 }  // namespace
 
-// The two smaller extents multiply to the band; the factor costs about n b^2 / 2.
-double PressureSolver::direct_cost(std::array<int, 3> cells) {
+std::size_t PressureSolver::direct_band(std::array<int, 3> cells) {
   std::sort(cells.begin(), cells.end());
-  const double n = static_cast<double>(cells[0]) * cells[1] * cells[2];
-  const double band = static_cast<double>(cells[0]) * cells[1];
-  return 0.5 * n * band * band;
+  return static_cast<std::size_t>(cells[0]) * static_cast<std::size_t>(cells[1]);
 }
 
 PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations,
                                PressureMethod method)
     : cells_(cells), tolerance_(tolerance), max_iterations_(max_iterations) {
   direct_ = method == PressureMethod::direct ||
-            (method == PressureMethod::automatic && direct_cost(cells) <= kDirectCostLimit);
+            (method == PressureMethod::automatic && direct_band(cells) <= kDirectBandLimit &&
+             8.0 * static_cast<double>(direct_band(cells) + 1) * cells[0] * cells[1] * cells[2] <=
+                 kDirectBytesLimit);
   if (direct_) {
     direct_state_ = std::make_unique<Direct>();
     auto& d = *direct_state_;

@@ -12,7 +12,8 @@
 
 namespace rodbed {
 
-// automatic: direct when the banded factor costs at most kDirectCostLimit multiply-adds.
+// automatic: direct when the band (the product of the two smaller cell counts) is at most
+// kDirectBandLimit and the factor fits in kDirectBytesLimit.
 enum class PressureMethod { automatic, direct, multigrid };
 
 struct PressureSolveResult {
@@ -47,10 +48,14 @@ class PressureSolver {
   PressureSolveResult solve(const std::vector<double>& rhs, std::vector<double>& x);
 
   bool direct() const { return direct_; }
-  // Multiply-adds of the banded factor of a grid with these cells (the band is the product of
-  // the two smaller extents: the largest is ordered slowest).
-  static double direct_cost(std::array<int, 3> cells);
-  static constexpr double kDirectCostLimit = 1e8;
+  // Band of the direct solver's factor for these cells: the product of the two smaller extents
+  // (the largest is ordered slowest). The factor costs b^2 / 2 multiply-adds per cell. Per gas
+  // step (two correctors) the direct solve was 5x faster than the multigrid at b = 36 (12 x 3 x
+  // 120 cells), 1.4x faster at b = 72 (24 x 3 x 240), 1.1x slower at b = 108 (36 x 3 x 120) and
+  // 2.3x slower at b = 144 (24 x 6 x 240) (BENCHMARKS.md).
+  static std::size_t direct_band(std::array<int, 3> cells);
+  static constexpr std::size_t kDirectBandLimit = 96;
+  static constexpr double kDirectBytesLimit = 1024.0 * 1024.0 * 1024.0;
 
  private:
   struct Hypre;

@@ -169,11 +169,13 @@ INSTANTIATE_TEST_SUITE_P(LargestExtentOnEachAxis, PressureSolvers,
 
 TEST(PressureSolver, AutomaticChoiceIsDirectOnThePapersGridAndMultigridOnLargeOnes) {
   EXPECT_TRUE(PressureSolver({12, 3, 120}, 1e-10, 500).direct());
-  EXPECT_FALSE(PressureSolver({24, 6, 240}, 1e-10, 500).direct());
-  EXPECT_FALSE(PressureSolver({384, 3, 120}, 1e-10, 500).direct());
-  // The cost estimate is n b^2 / 2 with b the product of the two smaller extents.
-  EXPECT_DOUBLE_EQ(PressureSolver::direct_cost({12, 3, 120}), 0.5 * 4320 * 36.0 * 36.0);
-  EXPECT_DOUBLE_EQ(PressureSolver::direct_cost({120, 3, 12}), 0.5 * 4320 * 36.0 * 36.0);
+  EXPECT_TRUE(PressureSolver({24, 3, 240}, 1e-10, 500).direct());    // band 72
+  EXPECT_FALSE(PressureSolver({24, 6, 240}, 1e-10, 500).direct());   // band 144
+  EXPECT_FALSE(PressureSolver({384, 3, 120}, 1e-10, 500).direct());  // band 360
+  // The band is the product of the two smaller extents, whichever axes they lie on.
+  EXPECT_EQ(PressureSolver::direct_band({12, 3, 120}), 36u);
+  EXPECT_EQ(PressureSolver::direct_band({120, 3, 12}), 36u);
+  EXPECT_EQ(PressureSolver::direct_band({3, 120, 12}), 36u);
 }
 
 TEST(PressureSolver, DirectSolverRefusesAMatrixThatIsNotPositiveDefinite) {
