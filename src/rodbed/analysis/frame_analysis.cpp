@@ -82,6 +82,7 @@ void FrameAnalysis::add(const RodFrame& frame) {
         std::clamp(static_cast<int>(std::floor(r.z / section_height_)), 0, n_sections - 1);
     orientation_[3 + static_cast<std::size_t>(s)].pdf.add(r.alpha_deg);
   }
+  shares_.add(frame.time, side, centre);
   align_all_.add(wall);
   align_side_.add(side);
   align_centre_.add(centre);
@@ -139,6 +140,8 @@ void FrameAnalysis::write(const std::string& dir) const {
       counts.row({static_cast<double>(g), orientation_[g].pdf.total()});
     }
     counts.close();
+    shares_.write_frames(dir + "/orientation_frames.csv");
+    shares_.write_shares(dir + "/orientation_shares.csv");
   }
   {
     CsvWriter w(dir + "/coalignment.csv",

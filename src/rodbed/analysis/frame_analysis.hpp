@@ -3,6 +3,8 @@
 //   mass_flux.csv              Eq. 32 maps on the front-view grid of the gas cells (Figs 17-18)
 //   orientation_pdf.csv        Eq. 33 for front-wall rods: all, near a side wall (centre within
 //                              one rod length L_p of it), the centre, and by height section
+//   orientation_frames.csv     per frame: front-wall rods standing and lying, by group
+//   orientation_shares.csv     the window's standing and lying shares with their SE
 //   coalignment.csv            S(r) for all, side and centre front-wall rods (Fig. 21)
 //   coordination_sections.csv  CN (3D and 2D) and v_z per section of half the bed width
 //   coordination_frames.csv    the same per frame (the points of Figs 23-24)
@@ -18,6 +20,7 @@
 #include "rodbed/analysis/coordination.hpp"
 #include "rodbed/analysis/front_wall.hpp"
 #include "rodbed/analysis/mass_flux.hpp"
+#include "rodbed/analysis/orientation_fractions.hpp"
 #include "rodbed/analysis/orientation_pdf.hpp"
 #include "rodbed/case/case.hpp"
 
@@ -51,6 +54,7 @@ class FrameAnalysis {
   double section_height_ = 0;  // m
   FluxMapAccumulator flux_;
   std::vector<Group> orientation_;  // all, side, centre, then one per height section
+  OrientationFractions shares_;
   CoalignmentAccumulator align_all_, align_side_, align_centre_;
   std::vector<SectionSample> sections_;
   std::vector<double> profile_sum_;
