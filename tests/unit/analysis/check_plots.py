@@ -60,6 +60,11 @@ def make_run(run, u, rng):
     write(os.path.join(a, "orientation_pdf.csv"),
           ["alpha_deg", "pdf_all", "pdf_side", "pdf_centre", "pdf_z_0.000_0.050",
            "pdf_z_0.050_0.100"], zip(alpha, pdf, pdf, pdf, pdf, pdf))
+    write(os.path.join(a, "orientation_shares.csv"),
+          ["group_index", "frames", "rods_per_frame", "standing_share", "standing_se",
+           "lying_share", "lying_se", "se_reliable"],
+          [[0, 50, 700, 0.3, 0.01, 0.4, 0.01, 1], [1, 50, 90, 0.6, np.nan, 0.2, 0.02, 0],
+           [2, 50, 610, 0.25, 0.01, 0.45, 0.01, 1]])
     r = (np.arange(24) + 0.5) * 0.5e-3
     s = np.exp(-r / 1e-3)
     write(os.path.join(a, "coalignment.csv"),
@@ -120,7 +125,8 @@ def main():
                    "plot_coalignment.py": "coalignment.png",
                    "plot_coordination.py": "coordination.png", "plot_snapshot.py": "snapshot.png"}
         found = sorted(f for f in os.listdir(tools) if f.startswith("plot_") and f.endswith(".py"))
-        missing = set(found) - set(scripts) - {"plot_sweep.py", "plot_sweeps_compare.py"}
+        missing = set(found) - set(scripts) - {"plot_sweep.py", "plot_sweeps_compare.py",
+                                               "plot_orientation_compare.py"}
         if missing:
             raise SystemExit(f"FAIL: no check for {sorted(missing)}")
         for script, png in scripts.items():
@@ -160,6 +166,16 @@ def main():
                         "A=" + os.path.join(sweep, "sweep.csv"),
                         "B=" + os.path.join(sweep, "sweep.csv"), "--out", compare], check=True)
         check_png(compare)
+        orientation = os.path.join(tmp, "orientation_compare.png")
+        shares = os.path.join(tmp, "orientation_shares.csv")
+        subprocess.run([py, os.path.join(tools, "plot_orientation_compare.py"),
+                        "A=" + os.path.join(run, "analysis"), "B=" + os.path.join(run, "analysis"),
+                        "--out", orientation, "--csv", shares], check=True)
+        check_png(orientation)
+        with open(shares, encoding="utf-8") as f:
+            lines = f.read().splitlines()
+        if len(lines) != 7 or not lines[2].startswith("A,side,50"):
+            raise SystemExit(f"FAIL: plot_orientation_compare.py --csv wrote {lines}")
         subprocess.run([py, os.path.join(tools, "report.py"), sweep], check=True)
         with open(os.path.join(sweep, "report.md"), encoding="utf-8") as f:
             report = f.read()
