@@ -171,7 +171,9 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     mine.drag.assign(cells, Vec3::Zero());
     mine.lift.assign(cells, Vec3::Zero());
     mine.beta.assign(cells, 0.0);
-    mine.drag_total = mine.lift_total = mine.rotational_total = Vec3::Zero();
+    // Totals in locals, stored once: the threads' partial structs share cache lines, and a
+    // store per rod into them made the second thread slower than none (false sharing).
+    Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero(), rotational_total = Vec3::Zero();
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {
       // Gas velocity and voidage at the rod: mean over its satellites, of the values of the
@@ -209,10 +211,13 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
         mine.lift[c] += w * r.lift;
         mine.beta[c] += w * r.drag_per_slip;
       }
-      mine.drag_total += r.drag;
-      mine.lift_total += r.lift;
-      mine.rotational_total += r.rotational;
+      drag_total += r.drag;
+      lift_total += r.lift;
+      rotational_total += r.rotational;
     }
+    mine.drag_total = drag_total;
+    mine.lift_total = lift_total;
+    mine.rotational_total = rotational_total;
 #pragma omp barrier
     const auto [c0, c1] = chunk_range(cells, nt, t);
     for (std::size_t c = c0; c < c1; ++c) {
@@ -261,6 +266,9 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
     // per cell. Giving the rods the extra K V (u_new - u_old), shared in proportion to their
     // implicit drag coefficients, is the drag linearised about the new gas velocity, and it
     // makes the exchange conserve momentum exactly.
+    // Sums in locals, stored once (see compute_rod_forces: no stores into shared lines per item).
+    Vec3 force_on_gas = Vec3::Zero(), force_on_particles = Vec3::Zero(),
+         pressure_gradient_force = Vec3::Zero();
     const auto [c0, c1] = chunk_range(cells, nt, t);
     for (std::size_t c = c0; c < c1; ++c) {
       const int i = static_cast<int>(c % static_cast<std::size_t>(g.n[0]));
@@ -270,7 +278,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
       const Vec3 u_new = f.exchange_velocity(i, j, k);
       const double kk = f.exchange_coefficient[c];
       const Vec3 on_gas = vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
-      mine.force_on_gas += on_gas;
+      force_on_gas += on_gas;
       extra[c] =
           cell_beta_[c] > 0 ? Vec3(kk * vc * (u_new - u_before[c]) / cell_beta_[c]) : Vec3::Zero();
       if (pressure_force_) grad_p_[c] = gas_.cell_pressure_gradient(i, j, k);
@@ -282,7 +290,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
       for (int s = 0; s < kSatellites; ++s)
         correction += w * rod_[i].drag_per_slip * extra[voidage_.cell(i, s)];
       const Vec3 exchange = rod_[i].drag + correction + rod_[i].lift;
-      mine.force_on_particles += exchange;
+      force_on_particles += exchange;
       Vec3 pressure = Vec3::Zero();
       if (pressure_force_) {
         const double vp = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
@@ -291,10 +299,13 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
         pressure = -vp * interpolate_cell_field(g, grad_p_, ps.position[i]);
         if (!gas_gravity_) pressure += vp * buoyancy;
       }
-      mine.pressure_gradient_force += pressure;
+      pressure_gradient_force += pressure;
       ps.fluid_force[i] = exchange + pressure;
       ps.fluid_torque[i] = rod_[i].torque + rod_[i].rotational;
     }
+    mine.force_on_gas = force_on_gas;
+    mine.force_on_particles = force_on_particles;
+    mine.pressure_gradient_force = pressure_gradient_force;
   }
   // Partial sums in thread order: deterministic; one thread sums in the serial order.
   for (std::size_t q = 0; q < threads; ++q) {
