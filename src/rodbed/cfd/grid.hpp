@@ -37,6 +37,13 @@ struct Grid {
   }
   // Cell that contains point x (clamped to the grid, so points on the boundary belong to it).
   [[nodiscard]] std::array<int, 3> locate(const Vec3& x) const;
+  // Linear index of the cell a point's volume is counted in: the cell that contains it, or the
+  // nearest one for a point outside the box (clamped into the box first, so that a point far
+  // outside cannot overflow the integer cell index; docs/model.md section 6).
+  [[nodiscard]] std::size_t nearest_cell(const Vec3& x) const {
+    const auto c = locate(x.cwiseMax(Vec3::Zero()).cwiseMin(length));
+    return index(c[0], c[1], c[2]);
+  }
   [[nodiscard]] Vec3 cell_centre(int i, int j, int k) const {
     const Vec3 h = spacing();
     return {(i + 0.5) * h[0], (j + 0.5) * h[1], (k + 0.5) * h[2]};

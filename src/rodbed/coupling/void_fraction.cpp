@@ -44,10 +44,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       for (int k = 0; k < kSatellites; ++k) {
         const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
         const Vec3 x = ps.position[i] + r;
-        // Points outside the box go to the nearest cell (clamped first, so that a rod far
-        // outside cannot overflow the integer cell index).
-        const auto c = g.locate(x.cwiseMax(Vec3::Zero()).cwiseMin(g.length));
-        const std::size_t ci = g.index(c[0], c[1], c[2]);
+        const std::size_t ci = g.nearest_cell(x);
         pos_[slot(i, k)] = x;
         cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
         mine.solids[ci] += share;

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "rodbed/cfd/gas_fields.hpp"
-#include "rodbed/coupling/satellite_points.hpp"
 #include "rodbed/dem/particles.hpp"
+#include "rodbed/shape/satellite_points.hpp"
 
 namespace rodbed {
 

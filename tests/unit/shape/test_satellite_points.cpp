@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "rodbed/coupling/satellite_points.hpp"
+#include "rodbed/shape/satellite_points.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
 namespace rodbed {

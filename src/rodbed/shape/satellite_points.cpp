@@ -1,4 +1,4 @@
-#include "rodbed/coupling/satellite_points.hpp"
+#include "rodbed/shape/satellite_points.hpp"
 
 #include <cmath>
 
