@@ -36,7 +36,8 @@ rodbed_test_dir(unit/dem rodbed_dem unit)
 rodbed_test_dir(unit/cfd rodbed_cfd unit)
 rodbed_test_dir(unit/coupling rodbed_coupling unit)
 rodbed_test_dir(unit/io rodbed_io unit)
-rodbed_test_dir(unit/analysis rodbed_analysis unit)
+# The analysis tests compare its recomputed void fraction with the coupling's deposition.
+rodbed_test_dir(unit/analysis "rodbed_analysis;rodbed_coupling" unit)
 rodbed_test_dir(unit/setup rodbed_setup unit)
 rodbed_test_dir(integration rodbed_sim integration)
 # Fault injection: damaged checkpoints, full disks, failed writes (docs/faults.md). OpenMP

@@ -31,6 +31,9 @@ void FluxMapAccumulator::add(const RodView& rods) {
     if (s >= density_.size()) {
       throw InputError("mass flux: rod shape index " + std::to_string(s) + " has no density");
     }
+    // The rod's whole volume goes to the cell of its centre, not spread by satellites: the
+    // front-view map counts rods as a camera does, so the flux and the velocity map of a cell
+    // are made of the same rods (rho (1 - eps) v = sum(m v) / V_cell over them).
     const std::size_t c = grid_.locate(rods.position[i].x(), rods.position[i].z());
     const double v = rods.volume(i);
     const Vec3& u = rods.velocity[i];

@@ -8,6 +8,8 @@
 namespace rodbed::analysis {
 
 double RodView::volume(std::size_t i) const {
+  if (diameter_per_rod.empty()) return shapes[shape[i]].volume;
+  // A frame stores each rod's sizes, not the shape table: the formula RodShape::make uses.
   return Spherocylinder::from_total_length(diameter(i), total_length(i)).volume();
 }
 
@@ -39,6 +41,7 @@ RodView view_of(const ParticleStore& store) {
   RodView v;
   v.position = std::span<const Vec3>(store.position.data(), n);
   v.axis = std::span<const Vec3>(store.axis.data(), n);
+  v.orientation = std::span<const Quat>(store.orientation.data(), n);
   v.velocity = std::span<const Vec3>(store.velocity.data(), n);
   v.shape = std::span<const std::int32_t>(store.shape.data(), n);
   v.shapes = store.shapes;

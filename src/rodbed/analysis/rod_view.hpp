@@ -15,7 +15,10 @@ namespace rodbed::analysis {
 
 struct RodView {
   std::span<const Vec3> position;
-  std::span<const Vec3> axis;      // unit axis; its sign carries no meaning
+  std::span<const Vec3> axis;  // unit axis; its sign carries no meaning
+  // Body -> world rotations where known (a ParticleStore); empty for a frame, which stores the
+  // axis but not the roll about it.
+  std::span<const Quat> orientation;
   std::span<const Vec3> velocity;  // may be empty where only geometry is needed
   std::span<const std::int32_t> shape;
   // Sizes either per rod (a RodFrame stores them) or per shape (a ParticleStore's table).
@@ -30,7 +33,11 @@ struct RodView {
   [[nodiscard]] double total_length(std::size_t i) const {
     return length_per_rod.empty() ? shapes[shape[i]].total_length() : length_per_rod[i];
   }
-  [[nodiscard]] double shaft_length(std::size_t i) const { return total_length(i) - diameter(i); }
+  // The shape table's own values where the view has one, so that measurements on a store see
+  // the very numbers the DEM and the coupling use.
+  [[nodiscard]] double shaft_length(std::size_t i) const {
+    return diameter_per_rod.empty() ? shapes[shape[i]].shaft_length : total_length(i) - diameter(i);
+  }
   [[nodiscard]] double volume(std::size_t i) const;
 };
 

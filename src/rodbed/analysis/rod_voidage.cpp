@@ -1,20 +1,27 @@
 #include "rodbed/analysis/rod_voidage.hpp"
 
-#include "rodbed/core/error.hpp"
+#include <map>
+#include <utility>
+
+#include "rodbed/shape/satellite_points.hpp"
 
 namespace rodbed::analysis {
 
-std::vector<double> voidage_from_rods(const RodView& rods, const Grid& grid, int points_per_rod) {
-  if (points_per_rod < 1) throw InputError("rod voidage: at least one point per rod");
+std::vector<double> voidage_from_rods(const RodView& rods, const Grid& grid) {
   std::vector<double> solids(grid.cells(), 0.0);
+  std::map<std::pair<double, double>, SatellitePattern> patterns;  // by radius and shaft length
   for (std::size_t i = 0; i < rods.size(); ++i) {
-    const Vec3 half = rods.axis[i].normalized() * (0.5 * rods.shaft_length(i));
-    const double share = rods.volume(i) / points_per_rod;
-    for (int k = 0; k < points_per_rod; ++k) {
-      const double s = points_per_rod == 1 ? 0.0 : -1.0 + 2.0 * k / (points_per_rod - 1);
-      const auto c = grid.locate(rods.position[i] + s * half);
-      solids[grid.index(c[0], c[1], c[2])] += share;
-    }
+    const double radius = 0.5 * rods.diameter(i), shaft = rods.shaft_length(i);
+    auto it = patterns.find({radius, shaft});
+    if (it == patterns.end())
+      it =
+          patterns.emplace(std::pair{radius, shaft}, SatellitePattern::of_rod(radius, shaft)).first;
+    const Mat3 rot = rods.orientation.empty()
+                         ? Quat::FromTwoVectors(Vec3::UnitY(), rods.axis[i]).toRotationMatrix()
+                         : rods.orientation[i].toRotationMatrix();
+    const double share = rods.volume(i) / kSatellites;
+    for (const Vec3& body : it->second.body)
+      solids[grid.nearest_cell(rods.position[i] + rot * body)] += share;
   }
   const double v = grid.cell_volume();
   for (double& x : solids) x = 1.0 - x / v;

@@ -64,6 +64,9 @@ void for_each_slice(double radius, double shaft, double pz, double bin, Visit&& 
   }
 }
 
+// Not the coupling's 16 satellites (docs/model.md section 6): the paper's bed-height rule
+// differentiates phi_s(z) on bins much finer than the gas cells, where 4 satellite planes per rod
+// would make an upright rod four spikes; each rod is sliced exactly (total V_p) instead.
 void deposit_rod(const Vec3& centre, const Vec3& axis_in, double diameter, double total_length,
                  double bin, std::vector<double>& volume_per_bin) {
   const int n_bins = static_cast<int>(volume_per_bin.size());

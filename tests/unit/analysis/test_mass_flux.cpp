@@ -2,7 +2,6 @@
 
 #include "rod_lattice.hpp"
 #include "rodbed/analysis/mass_flux.hpp"
-#include "rodbed/analysis/rod_voidage.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
@@ -61,21 +60,6 @@ TEST(MassFlux, MissingDensityIsAnInputError) {
   f.shape[0] = 1;
   FluxMapAccumulator acc(small_bed_grid(), {kRho});
   EXPECT_THROW(acc.add(view_of(f)), InputError);
-}
-
-TEST(RodVoidage, SolidsVolumeIsConservedOnTheGrid) {
-  const Grid g({12, 3, 120}, Vec3(0.1, 0.014, 1.0));
-  RodFrame f;
-  for (int n = 0; n < 50; ++n) {
-    test::add_rod(f, Vec3(0.005 + 0.0018 * n, 0.003 + 0.0001 * n, 0.05 + 0.003 * n),
-                  test::axis_at_deg(7.0 * n), kD, kL);
-  }
-  const std::vector<double> eps = voidage_from_rods(view_of(f), g);
-  double solids = 0;
-  for (const double e : eps) solids += (1.0 - e) * g.cell_volume();
-  const double v_p = Spherocylinder::from_total_length(kD, kL).volume();
-  EXPECT_NEAR(solids, 50 * v_p, 1e-12 * 50 * v_p);
-  for (const double e : eps) EXPECT_LE(e, 1.0);
 }
 
 }  // namespace
