@@ -1,84 +1,69 @@
 #include "rodbed/analysis/contact_count.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <unordered_map>
+#include <map>
+#include <utility>
+
+#include "rodbed/dem/neighbour_list.hpp"
 
 namespace rodbed::analysis {
 
-double segment_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1) {
-  const Vec3 d1 = a1 - a0, d2 = b1 - b0, r = a0 - b0;
-  const double aa = d1.squaredNorm(), ee = d2.squaredNorm(), f = d2.dot(r);
-  const double tiny = 1e-30;
-  double s = 0, t = 0;
-  if (aa <= tiny && ee <= tiny) return r.norm();
-  if (aa <= tiny) {
-    t = std::clamp(f / ee, 0.0, 1.0);
+namespace {
+
+// The rods' geometry as a store the neighbour list can read: the view's shape table, or one
+// shape per distinct size for a frame (which stores sizes per rod). IDs are view indices.
+ParticleStore geometry_store(const RodView& rods) {
+  ParticleStore ps;
+  const std::size_t n = rods.size();
+  ps.reserve(n);
+  std::vector<std::int32_t> shape(n, 0);
+  if (rods.diameter_per_rod.empty()) {
+    ps.shapes.assign(rods.shapes.begin(), rods.shapes.end());
+    std::copy(rods.shape.begin(), rods.shape.end(), shape.begin());
   } else {
-    const double c = d1.dot(r);
-    if (ee <= tiny) {
-      s = std::clamp(-c / aa, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = aa * ee - b * b;
-      // Parallel segments: any s is a closest point of the lines; start from s = 0 and clamp.
-      s = denom > 1e-14 * aa * ee ? std::clamp((b * f - c * ee) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / ee;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / aa, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / aa, 0.0, 1.0);
-      }
+    std::map<std::pair<double, double>, std::int32_t> by_size;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::pair size{rods.diameter(i), rods.total_length(i)};
+      auto [it, added] = by_size.try_emplace(size, static_cast<std::int32_t>(ps.shapes.size()));
+      if (added) ps.shapes.push_back(RodShape::make("", size.first, size.second, 0.0));
+      shape[i] = it->second;
     }
   }
-  return ((a0 + s * d1) - (b0 + t * d2)).norm();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Quat q = rods.orientation.empty() ? Quat::FromTwoVectors(Vec3::UnitY(), rods.axis[i])
+                                            : rods.orientation[i];
+    ps.add(static_cast<std::int64_t>(i), shape[i], rods.position[i], q);
+    ps.axis[i] = rods.axis[i];  // the view's axis as it is, not one recomputed from q
+  }
+  return ps;
+}
+
+}  // namespace
+
+std::vector<RodPair> touching_pairs(const RodView& rods) {
+  std::vector<RodPair> pairs;
+  if (rods.size() == 0) return pairs;
+  const ParticleStore ps = geometry_store(rods);
+  NeighbourList list;
+  list.build(ps, {}, 0.0, 1, {});
+  pairs.reserve(list.partner.size());
+  for (std::size_t a = 0; a + 1 < list.begin.size(); ++a) {
+    for (std::uint32_t k = list.begin[a]; k < list.begin[a + 1]; ++k) {
+      const std::uint32_t i = list.order[a], j = list.order[list.partner[k]];
+      pairs.push_back({std::min(i, j), std::max(i, j)});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const RodPair& x, const RodPair& y) {
+    return x.i < y.i || (x.i == y.i && x.j < y.j);
+  });
+  return pairs;
 }
 
 std::vector<std::int32_t> count_contacts(const RodView& rods) {
-  const std::size_t n = rods.size();
-  std::vector<std::int32_t> cn(n, 0);
-  if (n == 0) return cn;
-  double reach = 0;  // largest tip-to-tip length: pairs further apart than this cannot touch
-  for (std::size_t i = 0; i < n; ++i) reach = std::max(reach, rods.total_length(i));
-  const auto key = [reach](const Vec3& x) {
-    const auto c = [reach](double v) { return static_cast<std::int64_t>(std::floor(v / reach)); };
-    return std::array<std::int64_t, 3>{c(x.x()), c(x.y()), c(x.z())};
-  };
-  const auto hash = [](const std::array<std::int64_t, 3>& k) {
-    return static_cast<std::size_t>((k[0] * 73856093) ^ (k[1] * 19349663) ^ (k[2] * 83492791));
-  };
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::size_t>, decltype(hash)> cells(
-      n, hash);
-  for (std::size_t i = 0; i < n; ++i) cells[key(rods.position[i])].push_back(i);
-
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 pi = rods.axis[i].normalized() * (0.5 * rods.shaft_length(i));
-    const Vec3 a0 = rods.position[i] - pi, a1 = rods.position[i] + pi;
-    const auto k = key(rods.position[i]);
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          const auto it = cells.find({k[0] + dx, k[1] + dy, k[2] + dz});
-          if (it == cells.end()) continue;
-          for (const std::size_t j : it->second) {
-            if (j <= i) continue;
-            const double touch = 0.5 * (rods.diameter(i) + rods.diameter(j));
-            if ((rods.position[j] - rods.position[i]).norm() >
-                0.5 * (rods.total_length(i) + rods.total_length(j))) {
-              continue;
-            }
-            const Vec3 pj = rods.axis[j].normalized() * (0.5 * rods.shaft_length(j));
-            if (segment_distance(a0, a1, rods.position[j] - pj, rods.position[j] + pj) < touch) {
-              ++cn[i];
-              ++cn[j];
-            }
-          }
-        }
-      }
-    }
+  std::vector<std::int32_t> cn(rods.size(), 0);
+  for (const RodPair& p : touching_pairs(rods)) {
+    ++cn[p.i];
+    ++cn[p.j];
   }
   return cn;
 }

@@ -1,6 +1,8 @@
-// Rod-rod contacts recounted from the geometry of a frame: a pair touches when the distance
-// between the two shaft segments is below the sum of the radii (delta_n > 0, docs/model.md
-// section 3.1). Used where a frame carries no coordination numbers.
+// Rod-rod contacts recounted from the geometry of a frame, with the DEM's own search: its
+// neighbour list built with zero skin holds exactly the pairs whose shafts are closer than
+// R_i + R_j (delta_n > 0, docs/model.md section 3.1), found by the closest-point routine and the
+// comparison the contact loop uses, so parallel shafts and tip-tip contacts count as the DEM
+// counts them. Used where a frame carries no coordination numbers.
 #pragma once
 
 #include <cstdint>
@@ -10,9 +12,13 @@
 
 namespace rodbed::analysis {
 
-// Shortest distance between segments [a0, a1] and [b0, b1] (clamped closest points; parallel
-// and degenerate segments included).
-double segment_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1);
+struct RodPair {
+  std::uint32_t i = 0, j = 0;  // indices into the view, i < j
+  bool operator==(const RodPair&) const = default;
+};
+
+// The touching pairs (walls not counted), sorted by i, then j.
+std::vector<RodPair> touching_pairs(const RodView& rods);
 
 // Number of rods each rod overlaps (walls not counted).
 std::vector<std::int32_t> count_contacts(const RodView& rods);

@@ -7,21 +7,7 @@
 namespace rodbed::analysis {
 namespace {
 
-constexpr double kD = 1.5e-3, kL = 6.0e-3, kMm = 1e-3;
-
-TEST(SegmentDistance, ClosestPointTableOfTheValidationTargets) {
-  // docs/validation-targets.md 3.3: rod i at the origin along x, shaft 4.5 mm.
-  const double h = 2.25 * kMm;
-  const auto dist = [&](const Vec3& rj, const Vec3& pj) {
-    return segment_distance(Vec3(-h, 0, 0), Vec3(h, 0, 0), rj - h * pj, rj + h * pj);
-  };
-  const double c30 = std::cos(kPi / 6), s30 = std::sin(kPi / 6);
-  EXPECT_NEAR(dist(Vec3(0, 0, 1.2) * kMm, Vec3::UnitY()), 1.2 * kMm, 1e-15);
-  EXPECT_NEAR(dist(Vec3(5.9, 0, 0) * kMm, Vec3::UnitX()), 1.4 * kMm, 1e-15);
-  EXPECT_NEAR(dist(Vec3(1.0, 1.4, 0) * kMm, Vec3::UnitX()), 1.4 * kMm, 1e-15);
-  EXPECT_NEAR(dist(Vec3(0, 3.7, 0) * kMm, Vec3::UnitY()), 1.45 * kMm, 1e-15);
-  EXPECT_NEAR(dist(Vec3(1.0, 0.5, 1.0) * kMm, Vec3(c30, s30, 0)), 1.0 * kMm, 1e-12);
-}
+constexpr double kD = 1.5e-3, kL = 6.0e-3;
 
 // Rods lying along x on a lattice: touching with 1 % overlap along y and z, a gap along x.
 RodFrame stack(int nx, int ny, int nz) {
