@@ -349,39 +349,33 @@ void GasSolver::solve_predictor() {
     };
     auto& row_squares = row_squares_;
     row_squares.assign(static_cast<std::size_t>(rows), 0.0);
-    const auto sum_rows = [&]() {
-      double total = 0;
-      for (const double v : row_squares) total += v;
-      return total;
-    };
-    // right-hand side with the old pressure (kept in hat_ as scratch)
-    auto& rhs = hat_[ud(d)];
-#pragma omp parallel for schedule(static)
-    for (int r = 0; r < rows; ++r) {
-      double squares = 0;
-      const std::size_t f0 = row_start(r);
-      for (std::size_t fi = f0; fi < f0 + static_cast<std::size_t>(nx); ++fi) {
-        if (!c.unknown[fi]) continue;
-        rhs[fi] =
-            c.b[fi] - c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
-        squares += rhs[fi] * rhs[fi];
-      }
-      row_squares[static_cast<std::size_t>(r)] = squares;
-    }
-    const double rhs_norm = std::sqrt(sum_rows());
-    const auto residual = [&]() {
+    // Sum over the unknowns of value(fi)^2, by lattice rows over threads, rows added in order.
+    const auto sum_of_squares = [&](const auto& value) {
 #pragma omp parallel for schedule(static)
       for (int r = 0; r < rows; ++r) {
         double squares = 0;
         const std::size_t f0 = row_start(r);
         for (std::size_t fi = f0; fi < f0 + static_cast<std::size_t>(nx); ++fi) {
           if (!c.unknown[fi]) continue;
-          const double res = rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi];
-          squares += res * res;
+          const double v = value(fi);
+          squares += v * v;
         }
         row_squares[static_cast<std::size_t>(r)] = squares;
       }
-      const double r2 = sum_rows();
+      double total = 0;
+      for (const double v : row_squares) total += v;
+      return total;
+    };
+    // right-hand side with the old pressure (kept in hat_ as scratch)
+    auto& rhs = hat_[ud(d)];
+    const double rhs_norm = std::sqrt(sum_of_squares([&](std::size_t fi) {
+      rhs[fi] =
+          c.b[fi] - c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
+      return rhs[fi];
+    }));
+    const auto residual = [&]() {
+      const double r2 = sum_of_squares(
+          [&](std::size_t fi) { return rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi]; });
       return rhs_norm > 0 ? std::sqrt(r2) / rhs_norm : std::sqrt(r2);
     };
     const auto half_sweep = [&](int parity) {
