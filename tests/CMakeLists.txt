@@ -45,6 +45,28 @@ rodbed_test_dir(integration rodbed_sim integration)
 # loaded machine.
 rodbed_test_dir(faults rodbed_sim faults ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 
+# The particle field list (src/rodbed/dem/rod_fields.hpp): the DEM and the checkpoint code
+# compiled again with the fields of field_list/extra_fields.hpp added, one line each, and
+# linked only to layers that never see the particle store (so no object file meets a store of
+# the other layout).
+file(GLOB field_list_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rodbed/dem/*.cpp)
+list(APPEND field_list_sources
+     ${PROJECT_SOURCE_DIR}/src/rodbed/io/atomic_file.cpp
+     ${PROJECT_SOURCE_DIR}/src/rodbed/io/checkpoint_checks.cpp
+     ${PROJECT_SOURCE_DIR}/src/rodbed/io/checkpoint_reader.cpp
+     ${PROJECT_SOURCE_DIR}/src/rodbed/io/checkpoint_writer.cpp
+     ${PROJECT_SOURCE_DIR}/src/rodbed/io/file_writes.cpp
+     ${PROJECT_SOURCE_DIR}/src/rodbed/io/hdf5_handles.cpp)
+add_executable(test_field_list field_list/test_field_list.cpp ${field_list_sources}
+                               ${CMAKE_CURRENT_SOURCE_DIR}/support/gtest_main_mpi.cpp)
+target_include_directories(test_field_list PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                   ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_field_list PRIVATE
+                           RODBED_EXTRA_FIELDS_HEADER="field_list/extra_fields.hpp")
+target_link_libraries(test_field_list PRIVATE rodbed_shape rodbed_case rodbed_cfd HDF5::HDF5
+                                              GTest::gtest rodbed_options)
+gtest_discover_tests(test_field_list PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # Command-line tests: malformed case files must give exit code 2 and name the file and key.
 add_test(NAME cli.bad_cases
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_cases.py

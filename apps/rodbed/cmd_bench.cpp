@@ -94,20 +94,12 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
 // The rods of `ps` in a random order (a bed whose rods have mixed for a long time is stored in
 // no spatial order: measures how much the engine depends on the memory order it is given).
 ParticleStore shuffled(const ParticleStore& ps, std::uint64_t seed) {
-  std::vector<std::size_t> perm(ps.n_owned);
-  std::iota(perm.begin(), perm.end(), std::size_t{0});
-  std::shuffle(perm.begin(), perm.end(), std::mt19937_64(seed));
-  ParticleStore out;
-  out.shapes = ps.shapes;
-  out.reserve(ps.n_owned);
-  for (const std::size_t i : perm) {
-    const std::size_t k = out.add(ps.id[i], ps.shape[i], ps.position[i], ps.orientation[i],
-                                  ps.velocity[i], ps.omega[i]);
-    out.force[k] = ps.force[i];
-    out.torque[k] = ps.torque[i];
-    out.fluid_force[k] = ps.fluid_force[i];
-    out.fluid_torque[k] = ps.fluid_torque[i];
-  }
+  std::vector<std::uint32_t> order(ps.n_owned);
+  std::iota(order.begin(), order.end(), std::uint32_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(seed));
+  ParticleStore out = ps;
+  out.truncate(ps.n_owned);
+  out.permute(order);
   return out;
 }
 

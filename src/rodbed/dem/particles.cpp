@@ -1,5 +1,9 @@
 #include "rodbed/dem/particles.hpp"
 
+#include <algorithm>
+#include <type_traits>
+#include <utility>
+
 #include "rodbed/dem/permute.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
@@ -19,68 +23,47 @@ RodShape RodShape::make(std::string name, double diameter, double total_length, 
   return s;
 }
 
+std::size_t ParticleStore::add_zero() {
+  visit_fields([](const char*, auto& field, unsigned) {
+    field.push_back(FieldValue<typename std::decay_t<decltype(field)>::value_type>::zero());
+  });
+  return size() - 1;
+}
+
 std::size_t ParticleStore::add(std::int64_t gid, std::int32_t shape_index, const Vec3& pos,
                                const Quat& q, const Vec3& vel, const Vec3& w) {
-  id.push_back(gid);
-  shape.push_back(shape_index);
-  position.push_back(pos);
-  orientation.push_back(q.normalized());
-  axis.push_back(q.normalized() * Vec3::UnitY());
-  velocity.push_back(vel);
-  omega.push_back(w);
-  force.push_back(Vec3::Zero());
-  torque.push_back(Vec3::Zero());
-  fluid_force.push_back(Vec3::Zero());
-  fluid_torque.push_back(Vec3::Zero());
-  n_owned = id.size();
-  return id.size() - 1;
+  const std::size_t i = add_zero();
+  id[i] = gid;
+  shape[i] = shape_index;
+  position[i] = pos;
+  orientation[i] = q.normalized();
+  axis[i] = q.normalized() * Vec3::UnitY();
+  velocity[i] = vel;
+  omega[i] = w;
+  n_owned = size();
+  return i;
 }
 
 void ParticleStore::clear() {
-  id.clear();
-  shape.clear();
-  position.clear();
-  orientation.clear();
-  axis.clear();
-  velocity.clear();
-  omega.clear();
-  force.clear();
-  torque.clear();
-  fluid_force.clear();
-  fluid_torque.clear();
+  visit_fields([](const char*, auto& field, unsigned) { field.clear(); });
   n_owned = 0;
 }
 
 void ParticleStore::reserve(std::size_t n) {
-  id.reserve(n);
-  shape.reserve(n);
-  position.reserve(n);
-  orientation.reserve(n);
-  axis.reserve(n);
-  velocity.reserve(n);
-  omega.reserve(n);
-  force.reserve(n);
-  torque.reserve(n);
-  fluid_force.reserve(n);
-  fluid_torque.reserve(n);
+  visit_fields([n](const char*, auto& field, unsigned) { field.reserve(n); });
 }
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
-  // A member added to the store changes its size: add it below, then update the count.
-  static_assert(sizeof(ParticleStore) == sizeof(std::vector<RodShape>) +
-                                             11 * sizeof(std::vector<Vec3>) + sizeof(std::size_t),
-                "ParticleStore::permute must move every per-rod array");
-  permute_by_gather(id, order);
-  permute_by_gather(shape, order);
-  permute_by_gather(position, order);
-  permute_by_gather(orientation, order);
-  permute_by_gather(axis, order);
-  permute_by_gather(velocity, order);
-  permute_by_gather(omega, order);
-  permute_by_gather(force, order);
-  permute_by_gather(torque, order);
-  permute_by_gather(fluid_force, order);
-  permute_by_gather(fluid_torque, order);
+  visit_fields([&order](const char*, auto& field, unsigned) { permute_by_gather(field, order); });
+}
+
+void ParticleStore::swap_rods(std::size_t i, std::size_t j) {
+  visit_fields([i, j](const char*, auto& field, unsigned) { std::swap(field[i], field[j]); });
+}
+
+void ParticleStore::truncate(std::size_t n) {
+  visit_fields([n](const char*, auto& field, unsigned) { field.resize(n); });
+  n_owned = std::min(n_owned, n);
 }
 
 }  // namespace rodbed

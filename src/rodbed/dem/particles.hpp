@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rodbed/core/types.hpp"
+#include "rodbed/dem/rod_fields.hpp"
 
 namespace rodbed {
 
@@ -30,32 +31,44 @@ struct RodShape {
 struct ParticleStore {
   std::vector<RodShape> shapes;
 
-  std::vector<std::int64_t> id;     // stable global ID
-  std::vector<std::int32_t> shape;  // index into shapes
-  std::vector<Vec3> position;       // centre of mass (m)
-  std::vector<Quat> orientation;    // body -> world rotation
-  std::vector<Vec3> axis;           // unit rod axis in the world frame = R(q) e_y
-  std::vector<Vec3> velocity;       // m/s
-  std::vector<Vec3> omega;          // angular velocity, world frame (rad/s)
-  std::vector<Vec3> force;          // total force of the current step (N)
-  std::vector<Vec3> torque;         // total torque of the current step, world frame (N m)
-  std::vector<Vec3> fluid_force;    // gas force, held fixed over DEM sub-steps (N)
-  std::vector<Vec3> fluid_torque;   // gas torque, world frame (N m)
+#define RODBED_DECLARE_ROD_FIELD(type, name, uses) std::vector<type> name;
+  RODBED_ROD_FIELDS(RODBED_DECLARE_ROD_FIELD)
+#undef RODBED_DECLARE_ROD_FIELD
 
   std::size_t n_owned = 0;
 
-  [[nodiscard]] std::size_t size() const { return id.size(); }
+  [[nodiscard]] std::size_t size() const {
+    return id.size();
+  }
   // Appends an owned rod (ghosts must be cleared first); returns its index.
   std::size_t add(std::int64_t gid, std::int32_t shape_index, const Vec3& pos, const Quat& q,
                   const Vec3& vel = Vec3::Zero(), const Vec3& w = Vec3::Zero());
+  // Appends a rod whose every field is its zero (FieldValue); the caller fills it in.
+  std::size_t add_zero();
   void clear();
   void reserve(std::size_t n);
   // Rods in a new order: the rod at index k becomes the one at order[k] (a permutation of
-  // [0, size()); owned rods must stay in front). IDs move with their rods. Every per-rod array
-  // of the store is permuted here: a new one must be added.
+  // [0, size()); owned rods must stay in front). IDs move with their rods.
   void permute(const std::vector<std::uint32_t>& order);
+  // Exchanges rods i and j in every field.
+  void swap_rods(std::size_t i, std::size_t j);
+  // Drops the rods from index n on (all fields).
+  void truncate(std::size_t n);
+  // Calls visit(name, array, uses) for every field of the list, in its order.
+  template <class Visit>
+  void visit_fields(Visit&& visit) {
+#define RODBED_VISIT_ROD_FIELD(type, name, uses) visit(#name, name, static_cast<unsigned>(uses));
+    RODBED_ROD_FIELDS(RODBED_VISIT_ROD_FIELD)
+  }
+  template <class Visit>
+  void visit_fields(Visit&& visit) const {
+    RODBED_ROD_FIELDS(RODBED_VISIT_ROD_FIELD)
+#undef RODBED_VISIT_ROD_FIELD
+  }
   // Recomputes axis[i] from orientation[i].
-  void update_axis(std::size_t i) { axis[i] = orientation[i] * Vec3::UnitY(); }
+  void update_axis(std::size_t i) {
+    axis[i] = orientation[i] * Vec3::UnitY();
+  }
 };
 
 }  // namespace rodbed

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -10,14 +11,6 @@
 namespace rodbed {
 
 namespace {
-
-void check_finite(const std::string& path, const std::vector<Vec3>& v, const ParticleStore& p,
-                  const char* dataset) {
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!v[i].allFinite())
-      throw InputError(path, dataset,
-                       fmt::format("rod {} (row {}) has a non-finite value", p.id[i], i));
-}
 
 void check_finite(const std::string& path, const std::vector<double>& v, const char* dataset) {
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -67,14 +60,22 @@ void check_rods(const std::string& path, const ParticleStore& p) {
   if (twice != ids.end())
     throw InputError(path, "/particles/id",
                      fmt::format("rod ID {} is used by more than one rod", *twice));
-  check_finite(path, p.position, p, "/particles/position");
-  check_finite(path, p.axis, p, "/particles/axis");
-  check_finite(path, p.velocity, p, "/particles/velocity");
-  check_finite(path, p.omega, p, "/particles/omega");
-  check_finite(path, p.force, p, "/particles/force");
-  check_finite(path, p.torque, p, "/particles/torque");
-  check_finite(path, p.fluid_force, p, "/particles/fluid_force");
-  check_finite(path, p.fluid_torque, p, "/particles/fluid_torque");
+  // Every real-valued field of the list but the quaternions, which must be unit ones (below).
+  p.visit_fields([&](const char* name, const auto& field, unsigned uses) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    using Value = FieldValue<T>;
+    if constexpr (std::is_same_v<typename Value::Scalar, double> && !std::is_same_v<T, Quat>) {
+      if ((uses & kCheckpointed) == 0) return;
+      for (std::size_t i = 0; i < field.size(); ++i) {
+        double scalars[Value::kScalars];
+        Value::to_scalars(field[i], scalars);
+        for (const double x : scalars)
+          if (!std::isfinite(x))
+            throw InputError(path, std::string("/particles/") + name,
+                             fmt::format("rod {} (row {}) has a non-finite value", p.id[i], i));
+      }
+    }
+  });
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Quat& q = p.orientation[i];
     const double norm = q.norm();

@@ -5,18 +5,12 @@
 #include "rodbed/core/error.hpp"
 #include "rodbed/io/checkpoint.hpp"
 #include "rodbed/io/checkpoint_checks.hpp"
+#include "rodbed/io/hdf5_columns.hpp"
 #include "rodbed/io/hdf5_handles.hpp"
 
 namespace rodbed {
 
 namespace {
-
-std::vector<Vec3> vectors_of(const std::vector<double>& rows) {
-  std::vector<Vec3> out(rows.size() / 3);
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = {rows[3 * i], rows[3 * i + 1], rows[3 * i + 2]};
-  return out;
-}
 
 void require_rows(const std::string& path, std::size_t have, std::size_t want, const char* what) {
   if (have != want)
@@ -93,33 +87,18 @@ std::vector<RodShape> read_shapes(const h5::File& f) {
 }
 
 void read_particles(const h5::File& f, ParticleStore& p) {
-  p.id = h5::read_int64(f, "/particles/id");
+  p.id = h5::read_field<std::int64_t>(f, "/particles/id");
   const std::size_t n = p.id.size();
-  p.shape = h5::read_int32(f, "/particles/shape");
-  p.position = vectors_of(h5::read_doubles(f, "/particles/position", 3));
-  const auto q = h5::read_doubles(f, "/particles/orientation", 4);
-  p.orientation.resize(q.size() / 4);
-  for (std::size_t i = 0; i < p.orientation.size(); ++i) {
-    // Stored w,x,y,z; Eigen's constructor takes (w, x, y, z) too. Not normalised: bit-exact.
-    p.orientation[i] = Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
-  }
-  p.axis = vectors_of(h5::read_doubles(f, "/particles/axis", 3));
-  p.velocity = vectors_of(h5::read_doubles(f, "/particles/velocity", 3));
-  p.omega = vectors_of(h5::read_doubles(f, "/particles/omega", 3));
-  p.force = vectors_of(h5::read_doubles(f, "/particles/force", 3));
-  p.torque = vectors_of(h5::read_doubles(f, "/particles/torque", 3));
-  p.fluid_force = vectors_of(h5::read_doubles(f, "/particles/fluid_force", 3));
-  p.fluid_torque = vectors_of(h5::read_doubles(f, "/particles/fluid_torque", 3));
-  require_rows(f.name, p.shape.size(), n, "/particles/shape");
-  require_rows(f.name, p.position.size(), n, "/particles/position");
-  require_rows(f.name, p.orientation.size(), n, "/particles/orientation");
-  require_rows(f.name, p.axis.size(), n, "/particles/axis");
-  require_rows(f.name, p.velocity.size(), n, "/particles/velocity");
-  require_rows(f.name, p.omega.size(), n, "/particles/omega");
-  require_rows(f.name, p.force.size(), n, "/particles/force");
-  require_rows(f.name, p.torque.size(), n, "/particles/torque");
-  require_rows(f.name, p.fluid_force.size(), n, "/particles/fluid_force");
-  require_rows(f.name, p.fluid_torque.size(), n, "/particles/fluid_torque");
+  p.visit_fields([&](const char* name, auto& field, unsigned uses) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    const std::string path = std::string("/particles/") + name;
+    if ((uses & kCheckpointed) != 0) {
+      field = h5::read_field<T>(f, path);
+      require_rows(f.name, field.size(), n, path.c_str());
+    } else {
+      field.assign(n, FieldValue<T>::zero());
+    }
+  });
   const std::int64_t owned = h5::read_scalar_int64(f, "/particles/n_owned");
   if (owned < 0 || static_cast<std::size_t>(owned) > n) {
     throw InputError(f.name, "/particles/n_owned",
@@ -135,25 +114,22 @@ void read_particles(const h5::File& f, ParticleStore& p) {
 }
 
 std::vector<ContactRecord> read_contacts(const h5::File& f) {
-  const auto id_i = h5::read_int64(f, "/contacts/id_i");
-  const auto id_j = h5::read_int64(f, "/contacts/id_j");
-  const auto wall = h5::read_int32(f, "/contacts/wall");
-  const auto end = h5::read_int32(f, "/contacts/end");
-  const auto delta = vectors_of(h5::read_doubles(f, "/contacts/tangential_displacement", 3));
-  const std::size_t n = id_i.size();
-  require_rows(f.name, id_j.size(), n, "/contacts/id_j");
-  require_rows(f.name, wall.size(), n, "/contacts/wall");
-  require_rows(f.name, end.size(), n, "/contacts/end");
-  require_rows(f.name, delta.size(), n, "/contacts/tangential_displacement");
+  const std::size_t n = h5::read_field<std::int64_t>(f, "/contacts/id_i").size();
   std::vector<ContactRecord> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = {id_i[i], id_j[i], wall[i], end[i], delta[i]};
+  ContactRecord::visit_members([&](const char* name, auto member) {
+    using T = std::decay_t<decltype(ContactRecord{}.*member)>;
+    const std::string path = std::string("/contacts/") + name;
+    const auto column = h5::read_field<T>(f, path);
+    require_rows(f.name, column.size(), n, path.c_str());
+    for (std::size_t i = 0; i < n; ++i) out[i].*member = column[i];
+  });
   return out;
 }
 
 NeighbourReference read_neighbours(const h5::File& f, std::size_t rods) {
   NeighbourReference ref;
-  ref.position = vectors_of(h5::read_doubles(f, "/neighbours/position", 3));
-  ref.axis = vectors_of(h5::read_doubles(f, "/neighbours/axis", 3));
+  ref.position = h5::read_field<Vec3>(f, "/neighbours/position");
+  ref.axis = h5::read_field<Vec3>(f, "/neighbours/axis");
   ref.force_chunks = h5::read_int64(f, "/neighbours/force_chunks");
   require_rows(f.name, ref.position.size(), rods, "/neighbours/position");
   require_rows(f.name, ref.axis.size(), rods, "/neighbours/axis");
@@ -177,8 +153,8 @@ GasFields read_gas(const h5::File& f) {
   g.voidage = h5::read_doubles(f, "/gas/voidage");
   g.voidage_old = h5::read_doubles(f, "/gas/voidage_old");
   g.exchange_coefficient = h5::read_doubles(f, "/gas/exchange_coefficient");
-  g.solids_velocity = vectors_of(h5::read_doubles(f, "/gas/solids_velocity", 3));
-  g.explicit_source = vectors_of(h5::read_doubles(f, "/gas/explicit_source", 3));
+  g.solids_velocity = h5::read_field<Vec3>(f, "/gas/solids_velocity");
+  g.explicit_source = h5::read_field<Vec3>(f, "/gas/explicit_source");
   require_rows(f.name, g.u.size(), nu, "/gas/u");
   require_rows(f.name, g.v.size(), nv, "/gas/v");
   require_rows(f.name, g.w.size(), nw, "/gas/w");

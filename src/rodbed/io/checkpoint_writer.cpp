@@ -4,21 +4,12 @@
 #include "rodbed/core/version.hpp"
 #include "rodbed/io/atomic_file.hpp"
 #include "rodbed/io/checkpoint.hpp"
+#include "rodbed/io/hdf5_columns.hpp"
 #include "rodbed/io/hdf5_handles.hpp"
 
 namespace rodbed {
 
 namespace {
-
-std::vector<double> rows_of(const std::vector<Vec3>& v) {
-  std::vector<double> out(3 * v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    out[3 * i] = v[i].x();
-    out[3 * i + 1] = v[i].y();
-    out[3 * i + 2] = v[i].z();
-  }
-  return out;
-}
 
 void require_rows(const std::string& path, std::size_t have, std::size_t want, const char* what) {
   if (have != want) {
@@ -71,66 +62,35 @@ void write_shapes(const h5::File& f, const std::vector<RodShape>& shapes) {
 
 void write_particles(const h5::File& f, const ParticleStore& p) {
   const std::size_t n = p.size();
-  require_rows(f.name, p.shape.size(), n, "particles.shape");
-  require_rows(f.name, p.position.size(), n, "particles.position");
-  require_rows(f.name, p.orientation.size(), n, "particles.orientation");
-  require_rows(f.name, p.axis.size(), n, "particles.axis");
-  require_rows(f.name, p.velocity.size(), n, "particles.velocity");
-  require_rows(f.name, p.omega.size(), n, "particles.omega");
-  require_rows(f.name, p.force.size(), n, "particles.force");
-  require_rows(f.name, p.torque.size(), n, "particles.torque");
-  require_rows(f.name, p.fluid_force.size(), n, "particles.fluid_force");
-  require_rows(f.name, p.fluid_torque.size(), n, "particles.fluid_torque");
+  p.visit_fields([&](const char* name, const auto& field, unsigned) {
+    require_rows(f.name, field.size(), n, name);
+  });
   if (p.n_owned > n)
     throw RunError(fmt::format("checkpoint {}: n_owned {} > {} rods", f.name, p.n_owned, n));
 
   (void)h5::create_group(f, "/particles");
   h5::write_scalar(f, "/particles/n_owned", static_cast<std::int64_t>(p.n_owned));
-  h5::write(f, "/particles/id", p.id);
-  h5::write(f, "/particles/shape", p.shape);
-  h5::write(f, "/particles/position", rows_of(p.position), 3);
-  std::vector<double> q(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    q[4 * i] = p.orientation[i].w();
-    q[4 * i + 1] = p.orientation[i].x();
-    q[4 * i + 2] = p.orientation[i].y();
-    q[4 * i + 3] = p.orientation[i].z();
-  }
-  h5::write(f, "/particles/orientation", q, 4);
-  h5::write(f, "/particles/axis", rows_of(p.axis), 3);
-  h5::write(f, "/particles/velocity", rows_of(p.velocity), 3);
-  h5::write(f, "/particles/omega", rows_of(p.omega), 3);
-  h5::write(f, "/particles/force", rows_of(p.force), 3);
-  h5::write(f, "/particles/torque", rows_of(p.torque), 3);
-  h5::write(f, "/particles/fluid_force", rows_of(p.fluid_force), 3);
-  h5::write(f, "/particles/fluid_torque", rows_of(p.fluid_torque), 3);
+  p.visit_fields([&](const char* name, const auto& field, unsigned uses) {
+    if ((uses & kCheckpointed) != 0) h5::write_field(f, std::string("/particles/") + name, field);
+  });
 }
 
 void write_contacts(const h5::File& f, const std::vector<ContactRecord>& contacts) {
   (void)h5::create_group(f, "/contacts");
-  std::vector<std::int64_t> id_i, id_j;
-  std::vector<std::int32_t> wall, end;
-  std::vector<Vec3> delta;
-  for (const auto& c : contacts) {
-    id_i.push_back(c.id_i);
-    id_j.push_back(c.id_j);
-    wall.push_back(c.wall);
-    end.push_back(c.end);
-    delta.push_back(c.tangential_displacement);
-  }
-  h5::write(f, "/contacts/id_i", id_i);
-  h5::write(f, "/contacts/id_j", id_j);
-  h5::write(f, "/contacts/wall", wall);
-  h5::write(f, "/contacts/end", end);
-  h5::write(f, "/contacts/tangential_displacement", rows_of(delta), 3);
+  ContactRecord::visit_members([&](const char* name, auto member) {
+    std::vector<std::decay_t<decltype(ContactRecord{}.*member)>> column;
+    column.reserve(contacts.size());
+    for (const auto& c : contacts) column.push_back(c.*member);
+    h5::write_field(f, std::string("/contacts/") + name, column);
+  });
 }
 
 void write_neighbours(const h5::File& f, const NeighbourReference& ref, std::size_t rods) {
   require_rows(f.name, ref.position.size(), rods, "neighbours.position");
   require_rows(f.name, ref.axis.size(), rods, "neighbours.axis");
   (void)h5::create_group(f, "/neighbours");
-  h5::write(f, "/neighbours/position", rows_of(ref.position), 3);
-  h5::write(f, "/neighbours/axis", rows_of(ref.axis), 3);
+  h5::write_field(f, "/neighbours/position", ref.position);
+  h5::write_field(f, "/neighbours/axis", ref.axis);
   h5::write(f, "/neighbours/force_chunks", ref.force_chunks);
 }
 
@@ -158,8 +118,8 @@ void write_gas(const h5::File& f, const GasFields& g) {
   h5::write(f, "/gas/voidage", g.voidage);
   h5::write(f, "/gas/voidage_old", g.voidage_old);
   h5::write(f, "/gas/exchange_coefficient", g.exchange_coefficient);
-  h5::write(f, "/gas/solids_velocity", rows_of(g.solids_velocity), 3);
-  h5::write(f, "/gas/explicit_source", rows_of(g.explicit_source), 3);
+  h5::write_field(f, "/gas/solids_velocity", g.solids_velocity);
+  h5::write_field(f, "/gas/explicit_source", g.explicit_source);
 }
 
 }  // namespace
