@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "rodbed/case/closure_shapes.hpp"
+#include "rodbed/case/derived.hpp"
 #include "rodbed/case/schema.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/spring_dashpot.hpp"
@@ -411,11 +412,7 @@ void validate_case_physics(const Case& c) {
                                      dt, shortest_contact, 0.1 * shortest_contact));
     }
   }
-  const double ratio = c.time.gas_step / c.time.dem_step;
-  if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 0.999)
-    throw InputError(f, "time.gas_step",
-                     fmt::format("{:g} s is not a whole multiple of time.dem_step {:g} s",
-                                 c.time.gas_step, c.time.dem_step));
+  (void)dem_steps_per_gas_step(c);  // refuses a gas step that is not a whole multiple
   if (c.gas.cell_size.maxCoeff() > 0) {
     for (int d = 0; d < 3; ++d) {
       const double n = c.domain[d] / c.gas.cell_size[d];

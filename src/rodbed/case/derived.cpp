@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
+#include "rodbed/core/error.hpp"
 #include "rodbed/core/spring_dashpot.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
@@ -66,6 +69,16 @@ CaseInfo compute_case_info(const Case& c) {
                                    c.particles[0].density, c.gas.density, c.gas.viscosity, g);
   }
   return info;
+}
+
+int dem_steps_per_gas_step(const Case& c) {
+  const double ratio = c.time.gas_step / c.time.dem_step;
+  const double whole = std::round(ratio);
+  if (!std::isfinite(ratio) || whole < 1 || std::abs(ratio - whole) > 1e-6 * ratio)
+    throw InputError(c.source_file, "time.gas_step",
+                     fmt::format("{:g} s is not a whole multiple of time.dem_step {:g} s",
+                                 c.time.gas_step, c.time.dem_step));
+  return static_cast<int>(whole);
 }
 
 }  // namespace rodbed

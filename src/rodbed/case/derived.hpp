@@ -33,6 +33,10 @@ struct CaseInfo {
 
 CaseInfo compute_case_info(const Case& c);
 
+// DEM sub-steps per gas step, time.gas_step / time.dem_step: the one place that computes it.
+// Throws InputError naming the case file and time.gas_step when it is not a whole multiple.
+[[nodiscard]] int dem_steps_per_gas_step(const Case& c);
+
 // Superficial velocity at which the Ergun pressure drop over a bed of voidage eps carries the
 // buoyant weight (Ergun 1952 with d = phi d_e).
 double ergun_minimum_fluidisation(double eps, double phi, double d_e, double rho_p, double rho_f,

@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include "rodbed/case/derived.hpp"
 #include "rodbed/cfd/gas_rotation.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/parallel_chunks.hpp"
@@ -26,10 +27,7 @@ Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas)
       dem_dt_(c.time.dem_step),
       gravity_(c.gravity),
       gas_density_(c.gas.density) {
-  const double ratio = gas_dt_ / dem_dt_;
-  substeps_ = static_cast<int>(std::lround(ratio));
-  if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6 * ratio)
-    throw InputError(c.source_file, "time.gas_step", "must be a whole multiple of time.dem_step");
+  substeps_ = dem_steps_per_gas_step(c);
   for (const RodShape& s : dem.particles().shapes) {
     shapes_.push_back(DragShape::of_rod(s.radius, s.shaft_length));
     resistance_.push_back(RotationalResistance::of_rod(s.radius, s.shaft_length, c.gas.viscosity));

@@ -144,7 +144,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   }
 
   const double macro = c.time.gas_step;
-  const int sub_steps = static_cast<int>(std::llround(c.time.gas_step / c.time.dem_step));
+  const int sub_steps = dem_steps_per_gas_step(c);
   const long long total_macro = std::llround(c.time.end / macro);
   const long long every_row = steps_per(c.output.timeseries_interval, macro);
   const long long every_snapshot = steps_per(c.output.snapshot_interval, macro);
