@@ -42,11 +42,11 @@ struct Rig {
     dem = std::make_unique<DemSystem>(c);
     gas = std::make_unique<GasSolver>(GasSettings::from_case(c));
   }
-  // After the rods are placed: void fraction, then the gas initial state that uses it.
+  // After the rods are placed: void fraction, then the gas initial state that uses it
+  // (CouplerStart::fresh).
   void start() {
     dem->rebuild_neighbours();
-    coupler = std::make_unique<Coupler>(c, *dem, *gas);
-    gas->initialise_hydrostatic();
+    coupler = std::make_unique<Coupler>(c, *dem, *gas, CouplerStart::fresh);
   }
 };
 

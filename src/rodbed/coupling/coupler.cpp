@@ -13,7 +13,7 @@
 
 namespace rodbed {
 
-Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas)
+Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas, CouplerStart start)
     : dem_(dem),
       gas_(gas),
       model_(RodFluidModel::from_case(c.coupling, c.gas)),
@@ -32,7 +32,10 @@ Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas)
     shapes_.push_back(DragShape::of_rod(s.radius, s.shaft_length));
     resistance_.push_back(RotationalResistance::of_rod(s.radius, s.shaft_length, c.gas.viscosity));
   }
-  update_void_fraction();
+  if (start == CouplerStart::fresh) {
+    update_void_fraction();
+    gas_.initialise_hydrostatic();  // over the void fraction just deposited
+  }
 }
 
 void Coupler::update_void_fraction() {

@@ -46,13 +46,17 @@ struct CouplingReport {
   double dem_seconds = 0;            // the DEM sub-steps (step() only)
 };
 
+// How a coupled run begins. fresh: the rods are deposited, voidage_old = voidage (no d eps/dt
+// at the first step) and the gas starts hydrostatic over that void fraction. continued: the gas
+// fields are those of the saved run (voidage_old included) and are left exactly as they are.
+enum class CouplerStart { fresh, continued };
+
 class Coupler {
  public:
-  Coupler(const Case& c, DemSystem& dem, GasSolver& gas);
+  // Make it after the rods are placed (and, for a continued run, the gas fields restored).
+  Coupler(const Case& c, DemSystem& dem, GasSolver& gas, CouplerStart start);
 
-  // Deposits the current rods and sets voidage_old = voidage (no d eps/dt at the first step);
-  // call after the rods are placed, before GasSolver::initialise_hydrostatic() (which uses the
-  // void fraction). The constructor calls it once.
+  // Deposits the current rods and sets voidage_old = voidage (a fresh start does this).
   void update_void_fraction();
 
   // One gas step, then gas_step / dem_step DEM sub-steps with the fluid forces held fixed.

@@ -130,17 +130,14 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
       gas_steps = st.meta.gas_steps;
     }
   }
-  // The coupler deposits the rods when it is made; a continued run keeps the gas state exactly
-  // as saved (voidage_old included), a new one starts from the hydrostatic gas of that voidage.
+  // A continued run keeps the gas state exactly as saved (voidage_old included); a new one
+  // starts from the hydrostatic gas over the rods' void fraction.
   std::unique_ptr<Coupler> coupler;
-  if (gas) {
-    const GasFields saved = gas->fields();
-    if (c.coupling.enabled) coupler = std::make_unique<Coupler>(c, dem, *gas);
-    if (continuing) {
-      gas->fields() = saved;
-    } else {
-      gas->initialise_hydrostatic();
-    }
+  if (gas && c.coupling.enabled) {
+    coupler = std::make_unique<Coupler>(c, dem, *gas,
+                                        continuing ? CouplerStart::continued : CouplerStart::fresh);
+  } else if (gas && !continuing) {
+    gas->initialise_hydrostatic();
   }
 
   const double macro = c.time.gas_step;
