@@ -5,6 +5,8 @@
 // change to the code.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -29,9 +31,22 @@ double temperature_of(std::int64_t id) {
   return 300.0 + 0.125 * static_cast<double>(id);
 }
 
+// Scalar by scalar, doubles by their bit patterns (so -0.0 differs from 0.0 and NaNs compare).
 template <class T>
 bool same_bits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
+  using Value = FieldValue<T>;
+  typename Value::Scalar sa[Value::kScalars];
+  typename Value::Scalar sb[Value::kScalars];
+  Value::to_scalars(a, sa);
+  Value::to_scalars(b, sb);
+  for (std::size_t k = 0; k < Value::kScalars; ++k) {
+    if constexpr (std::is_floating_point_v<typename Value::Scalar>) {
+      if (std::bit_cast<std::uint64_t>(sa[k]) != std::bit_cast<std::uint64_t>(sb[k])) return false;
+    } else if (sa[k] != sb[k]) {
+      return false;
+    }
+  }
+  return true;
 }
 
 ParticleStore five_rods() {
