@@ -56,9 +56,6 @@ class Coupler {
   // Make it after the rods are placed (and, for a continued run, the gas fields restored).
   Coupler(const Case& c, DemSystem& dem, GasSolver& gas, CouplerStart start);
 
-  // Deposits the current rods and sets voidage_old = voidage (a fresh start does this).
-  void update_void_fraction();
-
   // One gas step, then gas_step / dem_step DEM sub-steps with the fluid forces held fixed.
   void step();
   [[nodiscard]] double time() const { return dem_.time(); }
@@ -84,6 +81,8 @@ class Coupler {
   [[nodiscard]] Vec3 sampled_gas_velocity(std::size_t i) const;
 
  private:
+  // Deposits the current rods and sets voidage_old = voidage (a fresh start does this).
+  void update_void_fraction();
   void compute_rod_forces(const std::vector<Vec3>& cell_velocity);
   void apply_after_gas_step(const std::vector<Vec3>& cell_velocity_before);
   void reset_report();

@@ -1,6 +1,6 @@
 // How one value of a particle or contact field is stored as scalars: its scalar type, how many
 // scalars it has, its zero, and the conversion both ways. The field lists (rod_fields.hpp,
-// contact_fields.hpp) are written in these types; checkpoint columns and the byte packing of a
+// contact_record.hpp) are written in these types; checkpoint columns and the byte packing of a
 // migrating rod are derived from this, so a field of a new type needs one specialisation here.
 #pragma once
 

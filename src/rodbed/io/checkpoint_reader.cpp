@@ -87,14 +87,16 @@ std::vector<RodShape> read_shapes(const h5::File& f) {
 }
 
 void read_particles(const h5::File& f, ParticleStore& p) {
-  p.id = h5::read_field<std::int64_t>(f, "/particles/id");
-  const std::size_t n = p.id.size();
   p.visit_fields([&](const char* name, auto& field, unsigned uses) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    const std::string path = std::string("/particles/") + name;
+    if ((uses & kCheckpointed) != 0)
+      field = h5::read_field<T>(f, std::string("/particles/") + name);
+  });
+  const std::size_t n = p.id.size();  // the rods' count: every field has one row per rod
+  p.visit_fields([&](const char* name, auto& field, unsigned uses) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
     if ((uses & kCheckpointed) != 0) {
-      field = h5::read_field<T>(f, path);
-      require_rows(f.name, field.size(), n, path.c_str());
+      require_rows(f.name, field.size(), n, (std::string("/particles/") + name).c_str());
     } else {
       field.assign(n, FieldValue<T>::zero());
     }
@@ -114,14 +116,16 @@ void read_particles(const h5::File& f, ParticleStore& p) {
 }
 
 std::vector<ContactRecord> read_contacts(const h5::File& f) {
-  const std::size_t n = h5::read_field<std::int64_t>(f, "/contacts/id_i").size();
-  std::vector<ContactRecord> out(n);
+  std::vector<ContactRecord> out;
+  bool first = true;  // the first column sets the count, the others must match it
   ContactRecord::visit_members([&](const char* name, auto member) {
     using T = std::decay_t<decltype(ContactRecord{}.*member)>;
     const std::string path = std::string("/contacts/") + name;
     const auto column = h5::read_field<T>(f, path);
-    require_rows(f.name, column.size(), n, path.c_str());
-    for (std::size_t i = 0; i < n; ++i) out[i].*member = column[i];
+    if (first) out.resize(column.size());
+    first = false;
+    require_rows(f.name, column.size(), out.size(), path.c_str());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i].*member = column[i];
   });
   return out;
 }

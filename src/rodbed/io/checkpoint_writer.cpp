@@ -63,7 +63,7 @@ void write_shapes(const h5::File& f, const std::vector<RodShape>& shapes) {
 void write_particles(const h5::File& f, const ParticleStore& p) {
   const std::size_t n = p.size();
   p.visit_fields([&](const char* name, const auto& field, unsigned) {
-    require_rows(f.name, field.size(), n, name);
+    require_rows(f.name, field.size(), n, (std::string("particles.") + name).c_str());
   });
   if (p.n_owned > n)
     throw RunError(fmt::format("checkpoint {}: n_owned {} > {} rods", f.name, p.n_owned, n));
