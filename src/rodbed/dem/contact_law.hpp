@@ -1,19 +1,19 @@
 // The linear spring-dashpot contact law with Coulomb friction and rolling friction (Mahajan et
 // al. 2018 Eq. 9-11 and Table 2, signs and corrections as in docs/model.md section 3.2).
-// Particle-particle and particle-wall contacts both call contact_force(); a wall is a body with
-// zero velocity and zero inverse inertia.
+// Particle-particle and particle-wall contacts both call contact_force() with the contact's frame
+// (contact_frame.hpp); a wall is a body with zero velocity and zero inverse inertia.
 #pragma once
 
 #include <cmath>
 
 #include "rodbed/core/types.hpp"
+#include "rodbed/dem/contact_frame.hpp"
 #include "rodbed/dem/contact_params.hpp"
 
 namespace rodbed {
 
-// What the law needs to know about one body at the contact.
+// What the law needs to know about one body's inertia (its lever is in the frame).
 struct ContactBody {
-  Vec3 lever = Vec3::Zero();          // r_c - r (m)
   Vec3 axis = Vec3::UnitY();          // rod axis (world)
   double inv_inertia_transverse = 0;  // 1 / I_xx (0 for a wall)
   double inv_inertia_axial = 0;       // 1 / I_yy
@@ -57,9 +57,11 @@ inline double spring_overlap(double overlap, double vn, double dt) {
 
 // The share of a contact that begins or ends within half a step (overlap <= 0): the normal
 // force on i, zero unless |overlap| < |v_n| dt / 2. No friction or history.
-inline Vec3 near_contact_force(const PairParams& p, bool clip_normal, const Vec3& n, double overlap,
-                               const Vec3& v_ij, double dt) {
-  const double vn = v_ij.dot(n);
+inline Vec3 near_contact_force(const PairParams& p, bool clip_normal, const ContactFrame& frame,
+                               double dt) {
+  const Vec3& n = frame.normal;
+  const double overlap = frame.overlap;
+  const double vn = frame.velocity_ij.dot(n);
   const double f = dashpot_fraction(overlap, vn, dt);
   if (f <= 0) return Vec3::Zero();
   double fn = p.k_n * spring_overlap(overlap, vn, dt) -
@@ -68,17 +70,22 @@ inline Vec3 near_contact_force(const PairParams& p, bool clip_normal, const Vec3
   return -fn * n;
 }
 
-// n: unit normal from i towards j; overlap > 0; v_ij: velocity of j relative to i at the contact
-// point, predicted at the end of the step; omega_ij = omega_i - omega_j; delta_t: the contact's
+// frame: overlap > 0, velocities predicted at the end of the step; delta_t: the contact's
 // tangential spring (updated in place when UpdateHistory).
 //
 // The dashpots see the predicted end-of-step velocity corrected by the spring's change over the
 // step, v (1 - omega^2 dt^2 / 2): a Taylor step of dv/dt = -omega^2 x. This keeps the restitution
 // of a binary collision within 0.2 % at dt = t_c/20 (1.2 % without it).
 template <bool UpdateHistory>
-[[gnu::always_inline]] inline ContactOutput contact_force(
-    const PairParams& p, bool clip_normal, const Vec3& n, double overlap, const Vec3& v_ij,
-    const Vec3& omega_ij, const ContactBody& bi, const ContactBody& bj, Vec3& delta_t, double dt) {
+[[gnu::always_inline]] inline ContactOutput contact_force(const PairParams& p, bool clip_normal,
+                                                          const ContactFrame& frame,
+                                                          const ContactBody& bi,
+                                                          const ContactBody& bj, Vec3& delta_t,
+                                                          double dt) {
+  const Vec3& n = frame.normal;
+  const double overlap = frame.overlap;
+  const Vec3& v_ij = frame.velocity_ij;
+  const Vec3& omega_ij = frame.omega_ij;
   ContactOutput out;
   // Normal: F_n,i = -k_n delta n + zeta_n v_n (Eq. 10).
   const double vn = v_ij.dot(n);
@@ -122,8 +129,8 @@ template <bool UpdateHistory>
   if (w2 > 0) {
     const double w = std::sqrt(w2);
     const Vec3 e = omega_ij * (1.0 / w);
-    const double li = bi.lever.norm();
-    const double lj = bj.lever.norm();
+    const double li = frame.lever_i.norm();
+    const double lj = frame.lever_j.norm();
     const double base = p.mu_roll * fn_abs;
     const double dw = dt * base * (li * bi.inv_inertia_along(e) + lj * bj.inv_inertia_along(e));
     const double scale = dw > w ? w / dw : 1.0;

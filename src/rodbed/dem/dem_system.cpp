@@ -13,6 +13,7 @@
 #include "rodbed/dem/permute.hpp"
 #include "rodbed/dem/rigid_body.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
+#include "rodbed/dem/wall_contacts.hpp"
 #include "rodbed/shape/closest_points.hpp"
 
 namespace rodbed {
@@ -153,14 +154,109 @@ void DemSystem::update_force_chunks() {
   force_chunks_build_ = list_.builds();
 }
 
-// `near`: gaps below it may close within half a step, so their dashpot share is applied (see
-// near_contact_force); a pure filter, so any bound >= dt x the largest surface-point speed gives
-// the same forces.
+// Pass 1 over the pairs [k0, k1) of thread t: closest points and a kind per pair
+// (pair_classify.hpp, four pairs at a time with AVX2). The kinds go to index lists by
+// branch-free appends, so no branch depends on whether a pair touches (the predictor misses such
+// branches about every other pair). With UpdateHistory the touching flags are updated and the
+// springs of pairs that just separated reset.
+template <bool UpdateHistory>
+DemSystem::PairCounts DemSystem::classify_chunk(int t, std::uint32_t k0, std::uint32_t k1,
+                                                double near) {
+  PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
+  const std::size_t np = k1 - k0;
+  work.t_i.resize(np);
+  work.t_j.resize(np);
+  work.touching.resize(np);
+  work.near.resize(np);
+  work.separated.resize(np);
+  work.kind.resize(np);
+  classify_pairs(reinterpret_cast<const double*>(geom_.data()), list_.owner.data() + k0,
+                 list_.partner.data() + k0, np, near, work.t_i.data(), work.t_j.data(),
+                 work.kind.data());
+  PairCounts n;
+  std::size_t n_sep = 0;
+  for (std::uint32_t k = k0; k < k1; ++k) {
+    // Counts from bits, not comparisons, which the compiler may turn into branches.
+    const unsigned kind = work.kind[k - k0];
+    const unsigned touch = kind >> 1;  // kPairTouching = 2, kPairNear = 1
+    work.touching[n.touching] = k;
+    n.touching += touch;
+    work.near[n.near] = k;
+    n.near += kind & 1u;
+    if constexpr (UpdateHistory) {
+      // A spring is zero whenever its flag is, so only pairs that just separated need a reset.
+      work.separated[n_sep] = k;
+      n_sep += (touch ^ 1u) & list_.touching[k];
+      list_.touching[k] = static_cast<std::uint8_t>(touch);
+    }
+  }
+  if constexpr (UpdateHistory)
+    for (std::size_t m = 0; m < n_sep; ++m) list_.history[work.separated[m]].setZero();
+  return n;
+}
+
+PairBatch DemSystem::pair_batch(int t, std::uint32_t k0, double dt) {
+  const PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
+  PairBatch b;
+  b.geom = geom_.data();
+  b.motion = motion_.data();
+  b.owner = list_.owner.data();
+  b.partner = list_.partner.data();
+  b.t_i = work.t_i.data();
+  b.t_j = work.t_j.data();
+  b.first_pair = k0;
+  b.history = list_.history.data();
+  b.params = params_.pair.data();
+  b.n_shapes = params_.n_shapes;
+  b.clip_normal = params_.clip_normal_force;
+  b.dt = dt;
+  return b;
+}
+
+WallBatch DemSystem::wall_batch(double dt, double near) {
+  WallBatch b;
+  b.geom = geom_.data();
+  b.motion = motion_.data();
+  b.walls = walls_.data();
+  b.wall_begin = list_.wall_begin.data();
+  b.wall = list_.wall.data();
+  b.history = list_.wall_history.data();
+  b.touching = list_.wall_touching.data();
+  b.params = params_.wall.data();
+  b.params_flat = params_.wall_flat.data();
+  b.clip_normal = params_.clip_normal_force;
+  b.dt = dt;
+  b.near = near;
+  return b;
+}
+
+// Ordered reduction over the thread buffers: the same sum for the same thread count. By rod
+// index, so the rods' arrays stream through the cache (by slot they would be read in the cell
+// order's permutation, which the prefetcher cannot follow).
+void DemSystem::sum_thread_forces(std::size_t first, std::size_t end) {
+  for (std::size_t i = first; i < end; ++i) {
+    const std::size_t slot = list_.slot[i];
+    const RodShape& s = ps_.shapes[ps_.shape[i]];
+    Vec3 f = s.mass * gravity_ + ps_.fluid_force[i];
+    Vec3 tq = ps_.fluid_torque[i];
+    for (std::size_t b = 0; b < thread_written_.size(); ++b) {
+      const auto [first_written, end_written] = thread_written_[b];
+      if (slot < first_written || slot >= end_written) continue;
+      f += thread_force_[b][slot];
+      tq += thread_torque_[b][slot];
+    }
+    ps_.force[i] = f;
+    ps_.torque[i] = tq;
+  }
+}
+
+// The contact passes in order, each thread over its chunk of slots into its own buffers, then
+// the buffers summed per rod with gravity and the fluid's force. `near`: gaps below it may close
+// within half a step, so their dashpot share is applied (see near_contact_force); a pure filter,
+// so any bound >= dt x the largest surface-point speed gives the same forces.
 template <bool UpdateHistory>
 void DemSystem::compute_forces(double dt, double near) {
   const std::size_t n = ps_.size();
-  const bool clip = params_.clip_normal_force;
-  const std::size_t ns = params_.n_shapes;
   update_force_chunks();
 #pragma omp parallel num_threads(threads_)
   {
@@ -179,160 +275,27 @@ void DemSystem::compute_forces(double dt, double near) {
     T.resize(n);
     std::fill(F.begin() + ch.begin, F.begin() + written_end, Vec3::Zero());
     std::fill(T.begin() + ch.begin, T.begin() + written_end, Vec3::Zero());
-    ThreadStats st;
-    // Pass 1 over the chunk's pairs: closest points and a kind per pair (pair_classify.hpp,
-    // four pairs at a time with AVX2). The kinds go to index lists by branch-free appends, so no
-    // branch depends on whether a pair touches (the predictor misses such branches about every
-    // other pair).
     const std::uint32_t k0 = list_.begin[ch.begin], k1 = list_.begin[ch.end];
-    PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
-    const std::size_t np = k1 - k0;
-    work.t_i.resize(np);
-    work.t_j.resize(np);
-    work.touching.resize(np);
-    work.near.resize(np);
-    work.separated.resize(np);
-    work.kind.resize(np);
-    classify_pairs(reinterpret_cast<const double*>(geom_.data()), list_.owner.data() + k0,
-                   list_.partner.data() + k0, np, near, work.t_i.data(), work.t_j.data(),
-                   work.kind.data());
-    std::size_t n_touch = 0, n_near = 0, n_sep = 0;
-    for (std::uint32_t k = k0; k < k1; ++k) {
-      // Counts from bits, not comparisons, which the compiler may turn into branches.
-      const unsigned kind = work.kind[k - k0];
-      const unsigned touch = kind >> 1;  // kPairTouching = 2, kPairNear = 1
-      work.touching[n_touch] = k;
-      n_touch += touch;
-      work.near[n_near] = k;
-      n_near += kind & 1u;
-      if constexpr (UpdateHistory) {
-        // A spring is zero whenever its flag is, so only pairs that just separated need a reset.
-        work.separated[n_sep] = k;
-        n_sep += (touch ^ 1u) & list_.touching[k];
-        list_.touching[k] = static_cast<std::uint8_t>(touch);
-      }
-    }
-    if constexpr (UpdateHistory)
-      for (std::size_t m = 0; m < n_sep; ++m) list_.history[work.separated[m]].setZero();
-    // Pass 2: touching pairs, the full contact law (pair_contacts.hpp, four at a time).
-    TouchingPairs touching;
-    touching.geom = geom_.data();
-    touching.motion = motion_.data();
-    touching.owner = list_.owner.data();
-    touching.partner = list_.partner.data();
-    touching.t_i = work.t_i.data();
-    touching.t_j = work.t_j.data();
-    touching.first_pair = k0;
-    touching.history = list_.history.data();
-    touching.params = params_.pair.data();
-    touching.n_shapes = ns;
-    touching.clip_normal = clip;
-    touching.dt = dt;
+    const PairCounts counts = classify_chunk<UpdateHistory>(t, k0, k1, near);
+    const PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
+    const PairBatch pairs = pair_batch(t, k0, dt);
     ForceSums sums;
     sums.force = F.data();
     sums.torque = T.data();
-    touching_pair_forces<UpdateHistory>(touching, work.touching.data(), n_touch, sums);
-    st.max_overlap = std::max(st.max_overlap, sums.max_overlap);
-    st.max_overlap_fraction = std::max(st.max_overlap_fraction, sums.max_overlap_fraction);
-    st.contacts_particle += n_touch;
-    // Pass 3: gaps that may close within half a step (see near_contact_force).
-    for (std::size_t m = 0; m < n_near; ++m) {
-      const std::uint32_t k = work.near[m];
-      const std::uint32_t i = list_.owner[k], j = list_.partner[k];  // slots
-      const BodyGeometry &gi = geom_[i], &gj = geom_[j];
-      const BodyMotion &mi = motion_[i], &mj = motion_[j];
-      const Vec3& ri = gi.position;
-      const double ti = work.t_i[k - k0];
-      const Vec3 d = gj.position - ri + work.t_j[k - k0] * gj.axis - ti * gi.axis;  // s_j - s_i
-      const double dist = std::sqrt(d.squaredNorm()), rsum = gi.radius + gj.radius;
-      const Vec3 nrm = d * (1.0 / dist);
-      const Vec3 rc = ri + ti * gi.axis + gi.radius * nrm;
-      const Vec3 vij =
-          mj.velocity + mj.omega.cross(rc - gj.position) - mi.velocity - mi.omega.cross(rc - ri);
-      const Vec3 f =
-          near_contact_force(params_.pair[static_cast<std::size_t>(mi.shape) * ns + mj.shape], clip,
-                             nrm, rsum - dist, vij, dt);
-      F[i] += f;
-      F[j] -= f;
-      T[i] += (rc - ri).cross(f);
-      T[j] -= (rc - gj.position).cross(f);
-    }
-    for (std::size_t i = ch.begin; i < ch.end; ++i) {  // slots
-      const BodyGeometry& gi = geom_[i];
-      const BodyMotion& mi = motion_[i];
-      const Vec3& ri = gi.position;
-      const Vec3& pi = gi.axis;
-      ContactBody bi;
-      bi.axis = pi;
-      bi.inv_inertia_transverse = mi.inv_transverse;
-      bi.inv_inertia_axial = mi.inv_axial;
-      Vec3 fi = Vec3::Zero(), ti_sum = Vec3::Zero();  // accumulated locally, stored once
-      // Walls: each cap centre is its own contact (docs/model.md section 3.1).
-      const double h = gi.half_shaft;
-      const double radius = gi.radius;
-      const ContactBody wall_body;  // static, infinitely heavy
-      for (std::uint32_t k = list_.wall_begin[i]; k < list_.wall_begin[i + 1]; ++k) {
-        const Wall& w = walls_[list_.wall[k]];
-        const Vec3 caps[2] = {ri - h * pi, ri + h * pi};
-        double ov[2];
-        for (int e = 0; e < 2; ++e) ov[e] = radius - (caps[e] - w.point).dot(w.normal);
-        const int n_caps = (h > 0) ? 2 : 1;  // a sphere has one centre
-        const bool flat = n_caps == 2 && ov[0] > -near && ov[1] > -near;
-        const PairParams& pw = flat ? params_.wall_flat[mi.shape] : params_.wall[mi.shape];
-        for (int e = 0; e < n_caps; ++e) {
-          Vec3& hist = list_.wall_history[2 * k + e];
-          const Vec3 rc = caps[e] - radius * w.normal;
-          if (ov[e] <= 0) {
-            if constexpr (UpdateHistory) {
-              if (list_.wall_touching[2 * k + e] != 0) {
-                hist.setZero();
-                list_.wall_touching[2 * k + e] = 0;
-              }
-            }
-            if (ov[e] > -near) {
-              const Vec3 vij = -(mi.velocity + mi.omega.cross(rc - ri));
-              const Vec3 f = near_contact_force(pw, clip, -w.normal, ov[e], vij, dt);
-              fi += f;
-              ti_sum += (rc - ri).cross(f);
-            }
-            continue;
-          }
-          bi.lever = rc - ri;
-          const Vec3 vij = -(mi.velocity + mi.omega.cross(bi.lever));
-          const ContactOutput out = contact_force<UpdateHistory>(pw, clip, -w.normal, ov[e], vij,
-                                                                 mi.omega, bi, wall_body, hist, dt);
-          if constexpr (UpdateHistory) list_.wall_touching[2 * k + e] = 1;
-          fi += out.force_i;
-          ti_sum += bi.lever.cross(out.force_i) + out.rolling_i;
-          ++st.contacts_wall;
-          st.max_overlap = std::max(st.max_overlap, ov[e]);
-          st.max_overlap_fraction = std::max(st.max_overlap_fraction, ov[e] * mi.inv_diameter);
-        }
-      }
-      F[i] += fi;
-      T[i] += ti_sum;
-      st.wall_force += fi;
-    }
-    thread_stats_[static_cast<std::size_t>(t)] = st;
+    touching_pair_forces<UpdateHistory>(pairs, work.touching.data(), counts.touching, sums);
+    near_pair_forces(pairs, work.near.data(), counts.near, sums);
+    WallTally walls;
+    wall_contact_forces<UpdateHistory>(wall_batch(dt, near), ch.begin, ch.end, F.data(), T.data(),
+                                       walls);
+    ThreadStats& st = thread_stats_[static_cast<std::size_t>(t)];
+    st.contacts_particle = counts.touching;
+    st.contacts_wall = walls.contacts;
+    st.max_overlap = std::max(sums.max_overlap, walls.max_overlap);
+    st.max_overlap_fraction = std::max(sums.max_overlap_fraction, walls.max_overlap_fraction);
+    st.wall_force = walls.force;
 #pragma omp barrier
-    // Ordered reduction over the thread buffers: the same sum for the same thread count.
     const Chunk rc = thread_chunk(n, t, threads_);
-    // By rod index, so the rods' arrays stream through the cache (by slot they would be read in
-    // the cell order's permutation, which the prefetcher cannot follow).
-    for (std::size_t i = rc.begin; i < rc.end; ++i) {
-      const std::size_t slot = list_.slot[i];
-      const RodShape& s = ps_.shapes[ps_.shape[i]];
-      Vec3 f = s.mass * gravity_ + ps_.fluid_force[i];
-      Vec3 tq = ps_.fluid_torque[i];
-      for (std::size_t b = 0; b < thread_written_.size(); ++b) {
-        const auto [first, end] = thread_written_[b];
-        if (slot < first || slot >= end) continue;
-        f += thread_force_[b][slot];
-        tq += thread_torque_[b][slot];
-      }
-      ps_.force[i] = f;
-      ps_.torque[i] = tq;
-    }
+    sum_thread_forces(rc.begin, rc.end);
   }
   if constexpr (UpdateHistory) {
     ThreadStats all;

@@ -30,7 +30,9 @@
 #include "rodbed/dem/contact_record.hpp"
 #include "rodbed/dem/neighbour_list.hpp"
 #include "rodbed/dem/neighbour_reference.hpp"
+#include "rodbed/dem/pair_contacts.hpp"
 #include "rodbed/dem/particles.hpp"
+#include "rodbed/dem/wall_contacts.hpp"
 #include "rodbed/dem/walls.hpp"
 
 namespace rodbed {
@@ -101,6 +103,15 @@ class DemSystem {
   // dt x the fastest surface point (from fill_scratch or the step's fused loop).
   template <bool UpdateHistory>
   void compute_forces(double dt, double near);
+  // The passes of compute_forces (see there).
+  struct PairCounts {
+    std::size_t touching = 0, near = 0;
+  };
+  template <bool UpdateHistory>
+  PairCounts classify_chunk(int t, std::uint32_t k0, std::uint32_t k1, double near);
+  PairBatch pair_batch(int t, std::uint32_t k0, double dt);
+  WallBatch wall_batch(double dt, double near);
+  void sum_thread_forces(std::size_t first, std::size_t end);
   // The pair loop's compact copies of rods [first, n); returns the speed bound for `near`.
   double fill_scratch(std::size_t first, double dt);
   void ensure_list();

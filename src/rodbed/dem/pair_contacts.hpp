@@ -1,7 +1,9 @@
-// The second pass of the contact loop: the contact law (contact_law.hpp) for the pairs the
-// classifying pass (pair_classify.hpp) found touching, their forces and torques added to one
-// thread's buffers. With AVX2 four pairs go at once; a group with intersecting shafts (no
-// normal from the closest points) goes through the scalar law, as do the last count % 4.
+// The rod-rod passes of the contact loop, after the classifying pass (pair_classify.hpp): the
+// contact law (contact_law.hpp) for the pairs found touching, and the share of the pairs whose
+// gap may close within the step, each pair's frame built once (contact_frame.hpp), the forces
+// and torques added to one thread's buffers. With AVX2 four touching pairs go at once; a group
+// with intersecting shafts (no normal from the closest points) goes through the scalar law, as
+// do the last count % 4.
 #pragma once
 
 #include <cstddef>
@@ -13,7 +15,7 @@
 
 namespace rodbed {
 
-struct TouchingPairs {
+struct PairBatch {
   const BodyGeometry* geom = nullptr;      // by slot
   const BodyMotion* motion = nullptr;      // by slot
   const std::uint32_t* owner = nullptr;    // slot of rod i of pair k
@@ -21,7 +23,7 @@ struct TouchingPairs {
   const double* t_i = nullptr;             // closest-point parameters of pair k at [k - first_pair]
   const double* t_j = nullptr;
   std::uint32_t first_pair = 0;
-  Vec3* history = nullptr;             // tangential spring of pair k
+  Vec3* history = nullptr;             // tangential spring of pair k (touching pairs only)
   const PairParams* params = nullptr;  // [shape_i * n_shapes + shape_j]
   std::size_t n_shapes = 1;
   bool clip_normal = false;
@@ -39,12 +41,17 @@ struct ForceSums {
 // The pairs pairs[0..count) (indices k), in that order. UpdateHistory: write the tangential
 // springs back (false for the initial force evaluation of a run).
 template <bool UpdateHistory>
-void touching_pair_forces(const TouchingPairs& in, const std::uint32_t* pairs, std::size_t count,
+void touching_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
                           ForceSums& out);
 
 // One pair at a time: the reference of the tests and the path of builds without AVX2.
 template <bool UpdateHistory>
-void touching_pair_forces_scalar(const TouchingPairs& in, const std::uint32_t* pairs,
-                                 std::size_t count, ForceSums& out);
+void touching_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
+                                 ForceSums& out);
+
+// The pairs pairs[0..count) with a gap that may close within half a step (near_contact_force):
+// normal force only, no history.
+void near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
+                      ForceSums& out);
 
 }  // namespace rodbed

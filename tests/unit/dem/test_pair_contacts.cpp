@@ -93,7 +93,7 @@ Result run(const Bed& b, bool clip, bool four_at_once) {
   r.force.assign(b.geom.size(), Vec3::Zero());
   r.torque.assign(b.geom.size(), Vec3::Zero());
   r.history = b.history;
-  TouchingPairs in;
+  PairBatch in;
   in.geom = b.geom.data();
   in.motion = b.motion.data();
   in.owner = b.owner.data();
