@@ -3,6 +3,8 @@
 namespace rodbed {
 
 InputError::InputError(const std::string& file, const std::string& key, const std::string& what)
-    : std::runtime_error(file + ": " + key + ": " + what), file_(file), key_(key) {}
+    : std::runtime_error((file.empty() ? "" : file + ": ") + key + ": " + what),
+      file_(file),
+      key_(key) {}
 
 }  // namespace rodbed

@@ -4,8 +4,8 @@
 
 #include <span>
 
+#include "rodbed/core/model_registry.hpp"
 #include "rodbed/coupling/drag_shape.hpp"
-#include "rodbed/coupling/model_registry.hpp"
 
 namespace rodbed {
 

@@ -20,8 +20,8 @@
 
 #include <span>
 
+#include "rodbed/core/model_registry.hpp"
 #include "rodbed/core/types.hpp"
-#include "rodbed/coupling/model_registry.hpp"
 
 namespace rodbed {
 
