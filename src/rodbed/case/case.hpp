@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "rodbed/case/contact_models.hpp"
+#include "rodbed/case/coupling_models.hpp"
+#include "rodbed/case/coupling_presets.hpp"
+#include "rodbed/case/gas_models.hpp"
 #include "rodbed/core/types.hpp"
 
 namespace rodbed {
@@ -26,8 +30,10 @@ struct PlaneSpec {
   Vec3 normal = Vec3::UnitZ();  // points into the domain
 };
 
+// The model choices are held by name, as the case file gives them; the defaults are taken from
+// the registries (contact_models.hpp, coupling_models.hpp) so that each name is written once.
 struct ContactSpec {
-  std::string model = "linear_spring_dashpot";
+  std::string model{model_name(contact_models(), ContactModelId::linear_spring_dashpot)};
   double stiffness_normal = 6000.0;          // k_n (N/m)
   double restitution_normal = 0.43;          // e_n
   double restitution_tangential = 0.76;      // e_t (Pournin tangential oscillator)
@@ -35,9 +41,10 @@ struct ContactSpec {
   double friction_wall = 0.33;               // Coulomb, particle-wall
   double rolling_friction_particle = 0.025;  // mu_roll, particle-particle
   double rolling_friction_wall = 0.025;      // mu_roll, particle-wall
-  std::string tangential_lever = "radius";   // lever arm that fixes k_t: radius | half_length
-  bool clip_normal_force = false;            // forbid attractive dashpot force
-  std::string flat_wall_damping = "split";   // split | per_end (docs/model.md section 3.3)
+  std::string tangential_lever{model_name(tangential_levers(), TangentialLever::radius)};
+  bool clip_normal_force = false;  // forbid attractive dashpot force
+  std::string flat_wall_damping{   // docs/model.md section 3.3
+                                model_name(flat_wall_dampings(), FlatWallDamping::split)};
 };
 
 struct WallSpec {
@@ -55,12 +62,12 @@ struct GasSpec {
   double viscosity = 1.568e-5;  // Pa s
   double inlet_velocity = 2.0;  // superficial U0 (m/s)
   std::array<int, 3> cells{12, 3, 120};
-  Vec3 cell_size = Vec3::Zero();           // optional alternative to cells; 0 = from cells
-  std::string wall_condition = "no_slip";  // no_slip | free_slip
-  double outlet_pressure = 0.0;            // Pa
+  Vec3 cell_size = Vec3::Zero();  // optional alternative to cells; 0 = from cells
+  std::string wall_condition{model_name(wall_conditions(), WallCondition::no_slip)};
+  double outlet_pressure = 0.0;  // Pa
   int pressure_corrections = 2;
   bool gravity = true;  // eps rho_f g in the gas momentum equation
-  std::string pressure_solver = "auto";  // auto | direct | multigrid
+  std::string pressure_solver{model_name(pressure_methods(), PressureMethod::automatic)};
   double solver_tolerance = 1e-10;
   int solver_max_iterations = 500;
   double max_cfl = 0.5;  // only checked (the step is fixed by time.gas_step)
@@ -68,17 +75,17 @@ struct GasSpec {
 
 struct CouplingSpec {
   bool enabled = true;
-  std::string preset = "HDF";               // HDF | STE | STA | custom
-  std::string drag = "hoelzer_sommerfeld";  // hoelzer_sommerfeld | sanjeevi
-  std::string voidage = "di_felice_ergun";  // di_felice_ergun | di_felice | tang | tenneti | none
-  std::string di_felice_log = "log10";      // log10 | ln
-  std::string hoelzer_log = "ln";           // ln | log10
-  std::string voidage_scaling = "consistent";  // consistent | literal
-  std::string lift = "off";                    // off | anisotropic_drag | zastawny
-  std::string torque = "off";                  // off | zastawny
-  double torque_factor = 1.0;                  // k_T
-  std::string rotational_torque = "off";       // off | stokes | stokes_dennis
-  std::string lift_torque_voidage = "drag";    // drag | none
+  std::string preset{coupling_presets().front().name};  // the paper's first combination
+  std::string drag{model_name(drag_laws(), DragLawId::hoelzer_sommerfeld)};
+  std::string voidage{model_name(voidage_corrections(), VoidageId::di_felice_ergun)};
+  std::string di_felice_log{model_name(log_bases(), LogBase::log10)};
+  std::string hoelzer_log{model_name(log_bases(), LogBase::ln)};
+  std::string voidage_scaling{model_name(voidage_scalings(), VoidageScaling::consistent)};
+  std::string lift{model_name(lift_models(), LiftId::off)};
+  std::string torque{model_name(torque_models(), TorqueId::off)};
+  double torque_factor = 1.0;  // k_T
+  std::string rotational_torque{model_name(rotational_torques(), RotationalTorqueId::off)};
+  std::string lift_torque_voidage{model_name(lift_torque_voidages(), LiftTorqueVoidage::drag)};
   bool pressure_gradient_force = true;
   double max_exchange_coefficient = 1e6;  // cap on K_sl (kg/m^3/s)
   // Apply the shape-specific closures (Sanjeevi, Zastawny) to rods of another aspect ratio,

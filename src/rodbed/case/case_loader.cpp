@@ -12,6 +12,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "rodbed/case/closure_shapes.hpp"
+#include "rodbed/case/coupling_models.hpp"
+#include "rodbed/case/coupling_presets.hpp"
 #include "rodbed/case/derived.hpp"
 #include "rodbed/case/schema.hpp"
 #include "rodbed/core/error.hpp"
@@ -279,31 +281,25 @@ void check_override_path(const std::string& key) {
   throw InputError("--set", key, fmt::format("unknown key; did you mean '{}'?", suggestion(canon)));
 }
 
+// Writes the preset's drag law and voidage correction (coupling_presets.hpp) into the case;
+// a drag or voidage the file sets to another model conflicts with the preset.
 void apply_preset(Case& c, const std::set<std::string>& set_keys, const std::string& file) {
-  if (c.coupling.preset == "custom") return;
-  struct Preset {
-    const char* name;
-    const char* drag;
-    const char* voidage;
-  };
-  static const Preset presets[] = {{"HDF", "hoelzer_sommerfeld", "di_felice_ergun"},
-                                   {"STE", "sanjeevi", "tenneti"},
-                                   {"STA", "sanjeevi", "tang"}};
-  for (const auto& p : presets) {
-    if (c.coupling.preset != p.name) continue;
-    if (set_keys.count("coupling.drag") && c.coupling.drag != p.drag)
-      throw InputError(file, "coupling.drag",
-                       fmt::format("'{}' conflicts with coupling.preset {} (drag {}); set "
-                                   "coupling.preset: custom to choose the drag law yourself",
-                                   c.coupling.drag, p.name, p.drag));
-    if (set_keys.count("coupling.voidage") && c.coupling.voidage != p.voidage)
-      throw InputError(file, "coupling.voidage",
-                       fmt::format("'{}' conflicts with coupling.preset {} (voidage {}); set "
-                                   "coupling.preset: custom to choose it yourself",
-                                   c.coupling.voidage, p.name, p.voidage));
-    c.coupling.drag = p.drag;
-    c.coupling.voidage = p.voidage;
-  }
+  const CouplingPreset* p = find_coupling_preset(c.coupling.preset);
+  if (p == nullptr) return;  // custom: the file's coupling.drag and coupling.voidage hold
+  const std::string drag(model_name(drag_laws(), p->drag));
+  const std::string voidage(model_name(voidage_corrections(), p->voidage));
+  if (set_keys.count("coupling.drag") && c.coupling.drag != drag)
+    throw InputError(file, "coupling.drag",
+                     fmt::format("'{}' conflicts with coupling.preset {} (drag {}); set "
+                                 "coupling.preset: {} to choose the drag law yourself",
+                                 c.coupling.drag, p->name, drag, kCustomPreset));
+  if (set_keys.count("coupling.voidage") && c.coupling.voidage != voidage)
+    throw InputError(file, "coupling.voidage",
+                     fmt::format("'{}' conflicts with coupling.preset {} (voidage {}); set "
+                                 "coupling.preset: {} to choose it yourself",
+                                 c.coupling.voidage, p->name, voidage, kCustomPreset));
+  c.coupling.drag = drag;
+  c.coupling.voidage = voidage;
 }
 
 Case parse(const YAML::Node& root_in, const std::string& file,

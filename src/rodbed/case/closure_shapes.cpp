@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "rodbed/case/coupling_models.hpp"
 #include "rodbed/core/error.hpp"
 
 namespace rodbed {
@@ -12,25 +13,29 @@ namespace {
 
 struct FittedClosure {
   const char* key;
-  const char* model;
+  std::string model;
   const char* fitted_for;
   double aspect_ratio;
 };
 
-// The closures the case selects that hold for one shape only.
+// The closures the case selects that hold for one shape only (the loader has checked the
+// names against the registries already).
 std::vector<FittedClosure> shape_specific_closures(const CouplingSpec& s) {
   std::vector<FittedClosure> out;
   constexpr double sanjeevi_ar = 4.0, zastawny_ar = 2.5;
   const char* rod = "the spherocylinder of aspect ratio 4 (Sanjeevi et al. 2018)";
   const char* spheroid = "the prolate spheroid of aspect ratio 2.5 (Zastawny et al. 2012)";
-  if (s.drag == "sanjeevi") out.push_back({"coupling.drag", "sanjeevi drag", rod, sanjeevi_ar});
-  if (s.lift == "anisotropic_drag")
-    out.push_back(
-        {"coupling.lift", "anisotropic_drag lift (Sanjeevi C_D0, C_D90)", rod, sanjeevi_ar});
-  if (s.lift == "zastawny")
-    out.push_back({"coupling.lift", "zastawny lift", spheroid, zastawny_ar});
-  if (s.torque == "zastawny")
-    out.push_back({"coupling.torque", "zastawny pitching torque", spheroid, zastawny_ar});
+  const DragLawId drag = find_model(drag_laws(), s.drag, "coupling.drag");
+  const LiftId lift = find_model(lift_models(), s.lift, "coupling.lift");
+  const TorqueId torque = find_model(torque_models(), s.torque, "coupling.torque");
+  if (drag == DragLawId::sanjeevi)
+    out.push_back({"coupling.drag", s.drag + " drag", rod, sanjeevi_ar});
+  if (lift == LiftId::anisotropic_drag)
+    out.push_back({"coupling.lift", s.lift + " lift (Sanjeevi C_D0, C_D90)", rod, sanjeevi_ar});
+  if (lift == LiftId::zastawny)
+    out.push_back({"coupling.lift", s.lift + " lift", spheroid, zastawny_ar});
+  if (torque == TorqueId::zastawny)
+    out.push_back({"coupling.torque", s.torque + " pitching torque", spheroid, zastawny_ar});
   return out;
 }
 

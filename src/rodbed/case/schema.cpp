@@ -5,6 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "rodbed/case/contact_models.hpp"
+#include "rodbed/case/coupling_models.hpp"
+#include "rodbed/case/coupling_presets.hpp"
+#include "rodbed/case/gas_models.hpp"
+
 namespace rodbed {
 
 bool KeyRange::contains(double v) const {
@@ -82,6 +87,16 @@ KeyDef key(std::string path, KeyKind kind, std::string unit, CaseValue def, KeyR
   return k;
 }
 
+// The doc line of a choice key: what the key selects, then every registered name with its
+// description, so that the names and their meaning are written only in the registry.
+template <class Id>
+std::string described(const std::string& doc, ModelTable<Id> table) {
+  std::string list;
+  for (const auto& e : table)
+    list += fmt::format("{}`{}`: {}", list.empty() ? "" : "; ", e.name, e.description);
+  return doc + " " + list + ".";
+}
+
 std::vector<KeyDef> build_schema() {
   using K = KeyKind;
   const Case d;  // defaults come from the struct initialisers
@@ -118,8 +133,9 @@ std::vector<KeyDef> build_schema() {
   add(key("density", K::Double, "kg/m^3", dp.density, positive(), "Solid density.",
           RB_FIELD(double, c.particles[i].density), {}, P));
 
-  add(key("contact.model", K::Choice, "-", d.contact.model, any(), "Contact law.",
-          RB_FIELD(std::string, c.contact.model), {"linear_spring_dashpot"}));
+  add(key("contact.model", K::Choice, "-", d.contact.model, any(),
+          described("Contact law.", contact_models()), RB_FIELD(std::string, c.contact.model),
+          model_names(contact_models())));
   add(key("contact.stiffness_normal", K::Double, "N/m", d.contact.stiffness_normal, positive(),
           "Normal spring constant k_n.", RB_FIELD(double, c.contact.stiffness_normal)));
   add(key("contact.restitution_normal", K::Double, "-", d.contact.restitution_normal,
@@ -141,15 +157,14 @@ std::vector<KeyDef> build_schema() {
           closed(0, 1), "Rolling friction coefficient, particle-wall.",
           RB_FIELD(double, c.contact.rolling_friction_wall)));
   add(key("contact.tangential_lever", K::Choice, "-", d.contact.tangential_lever, any(),
-          "Lever arm l that fixes the constant k_t: radius (side contact) or half_length (tip).",
-          RB_FIELD(std::string, c.contact.tangential_lever), {"radius", "half_length"}));
+          described("Lever arm l that fixes the constant k_t.", tangential_levers()),
+          RB_FIELD(std::string, c.contact.tangential_lever), model_names(tangential_levers())));
   add(key("contact.clip_normal_force", K::Bool, "-", d.contact.clip_normal_force, any(),
           "Clip the normal force at zero (no attraction); raises the effective restitution.",
           RB_FIELD(bool, c.contact.clip_normal_force)));
   add(key("contact.flat_wall_damping", K::Choice, "-", d.contact.flat_wall_damping, any(),
-          "When both ends of a rod touch one wall: split (each end uses M_eff = m/2, so a flat "
-          "drop rebounds with e_n) or per_end (each end uses M_eff = m).",
-          RB_FIELD(std::string, c.contact.flat_wall_damping), {"split", "per_end"}));
+          described("Damping when both ends of a rod touch one wall.", flat_wall_dampings()),
+          RB_FIELD(std::string, c.contact.flat_wall_damping), model_names(flat_wall_dampings())));
 
   add(key("walls.box", K::Bool, "-", d.walls.box, any(),
           "Particle walls on the six faces of the domain box.", RB_FIELD(bool, c.walls.box)));
@@ -179,8 +194,8 @@ std::vector<KeyDef> build_schema() {
           "Alternative to gas.cells: cell edge lengths; must tile domain.size. 0 = use cells.",
           RB_FIELD(Vec3, c.gas.cell_size)));
   add(key("gas.wall_condition", K::Choice, "-", d.gas.wall_condition, any(),
-          "Gas boundary condition on the four side walls.",
-          RB_FIELD(std::string, c.gas.wall_condition), {"no_slip", "free_slip"}));
+          described("Gas boundary condition on the four side walls.", wall_conditions()),
+          RB_FIELD(std::string, c.gas.wall_condition), model_names(wall_conditions())));
   add(key("gas.outlet_pressure", K::Double, "Pa", d.gas.outlet_pressure, any(),
           "Fixed reference pressure at the outlet (top).",
           RB_FIELD(double, c.gas.outlet_pressure)));
@@ -192,12 +207,8 @@ std::vector<KeyDef> build_schema() {
           "Include eps rho_f g in the gas momentum equation (buoyancy then comes from grad p).",
           RB_FIELD(bool, c.gas.gravity)));
   add(key("gas.pressure_solver", K::Choice, "-", d.gas.pressure_solver, any(),
-          "Pressure equation solver: direct (banded Cholesky, exact to round-off; the cheapest "
-          "on small grids), multigrid (hypre PCG with PFMG, to gas.solver_tolerance; the "
-          "cheapest on large grids), or auto (direct when the band b, the product of the two "
-          "smaller cell counts, is at most 96: its factor costs b^2 / 2 multiply-adds per "
-          "cell; 12 x 3 x 120 cells: b = 36, 24 x 6 x 240: b = 144).",
-          RB_FIELD(std::string, c.gas.pressure_solver), {"auto", "direct", "multigrid"}));
+          described("Pressure equation solver.", pressure_methods()),
+          RB_FIELD(std::string, c.gas.pressure_solver), model_names(pressure_methods())));
   add(key("gas.solver_tolerance", K::Double, "-", d.gas.solver_tolerance, open_closed(0, 1e-2),
           "Relative residual tolerance of the pressure solver.",
           RB_FIELD(double, c.gas.solver_tolerance)));
@@ -212,41 +223,45 @@ std::vector<KeyDef> build_schema() {
   add(key("coupling.enabled", K::Bool, "-", d.coupling.enabled, any(),
           "Exchange momentum between gas and rods.", RB_FIELD(bool, c.coupling.enabled)));
   add(key("coupling.preset", K::Choice, "-", d.coupling.preset, any(),
-          "The paper's drag combinations: HDF = hoelzer_sommerfeld + di_felice_ergun, STE = "
-          "sanjeevi + tenneti, STA = sanjeevi + tang; custom = use coupling.drag/voidage.",
-          RB_FIELD(std::string, c.coupling.preset), {"HDF", "STE", "STA", "custom"}));
-  add(key("coupling.drag", K::Choice, "-", d.coupling.drag, any(),
-          "Single-rod drag law (set by the preset unless preset is custom).",
-          RB_FIELD(std::string, c.coupling.drag), {"hoelzer_sommerfeld", "sanjeevi"}));
-  add(key("coupling.voidage", K::Choice, "-", d.coupling.voidage, any(),
-          "Voidage correction G(eps, Re_s) (set by the preset unless preset is custom).",
-          RB_FIELD(std::string, c.coupling.voidage),
-          {"di_felice_ergun", "di_felice", "tang", "tenneti", "none"}));
+          fmt::format("The paper's drag combinations: {}; {} = use coupling.drag/voidage.",
+                      describe_coupling_presets(), kCustomPreset),
+          RB_FIELD(std::string, c.coupling.preset), coupling_preset_names()));
   add(key(
-      "coupling.di_felice_log", K::Choice, "-", d.coupling.di_felice_log, any(),
-      "Logarithm in Di Felice's exponent: log10 (Di Felice 1994) or ln (as printed in the seed).",
-      RB_FIELD(std::string, c.coupling.di_felice_log), {"log10", "ln"}));
+      "coupling.drag", K::Choice, "-", d.coupling.drag, any(),
+      described("Single-rod drag law (set by the preset unless preset is custom).", drag_laws()),
+      RB_FIELD(std::string, c.coupling.drag), model_names(drag_laws())));
+  add(key("coupling.voidage", K::Choice, "-", d.coupling.voidage, any(),
+          described("Voidage correction G(eps, Re_s) (set by the preset unless preset is custom).",
+                    voidage_corrections()),
+          RB_FIELD(std::string, c.coupling.voidage), model_names(voidage_corrections())));
+  add(key("coupling.di_felice_log", K::Choice, "-", d.coupling.di_felice_log, any(),
+          described("Logarithm in Di Felice's exponent (decadic in Di Felice 1994, natural as "
+                    "printed in the seed).",
+                    log_bases()),
+          RB_FIELD(std::string, c.coupling.di_felice_log), model_names(log_bases())));
   add(key("coupling.hoelzer_log", K::Choice, "-", d.coupling.hoelzer_log, any(),
-          "Logarithm in the Newton term of Hoelzer-Sommerfeld.",
-          RB_FIELD(std::string, c.coupling.hoelzer_log), {"ln", "log10"}));
+          described("Logarithm in the Newton term of Hoelzer-Sommerfeld.", log_bases()),
+          RB_FIELD(std::string, c.coupling.hoelzer_log), model_names(log_bases())));
   add(key("coupling.voidage_scaling", K::Choice, "-", d.coupling.voidage_scaling, any(),
-          "Tang/Tenneti normalisation: consistent (Model A footing) or literal (seed Eq. 27+31).",
-          RB_FIELD(std::string, c.coupling.voidage_scaling), {"consistent", "literal"}));
+          described("Tang/Tenneti normalisation.", voidage_scalings()),
+          RB_FIELD(std::string, c.coupling.voidage_scaling), model_names(voidage_scalings())));
   add(key("coupling.lift", K::Choice, "-", d.coupling.lift, any(),
-          "Hydrodynamic lift: off (the paper), anisotropic_drag (Sanjeevi C_D0/C_D90), zastawny.",
-          RB_FIELD(std::string, c.coupling.lift), {"off", "anisotropic_drag", "zastawny"}));
+          described("Hydrodynamic lift.", lift_models()), RB_FIELD(std::string, c.coupling.lift),
+          model_names(lift_models())));
   add(key("coupling.torque", K::Choice, "-", d.coupling.torque, any(),
-          "Hydrodynamic pitching torque: off (the paper) or zastawny (AR 2.5 fit).",
-          RB_FIELD(std::string, c.coupling.torque), {"off", "zastawny"}));
+          described("Hydrodynamic pitching torque.", torque_models()),
+          RB_FIELD(std::string, c.coupling.torque), model_names(torque_models())));
   add(key("coupling.rotational_torque", K::Choice, "-", d.coupling.rotational_torque, any(),
-          "Rotational resistance torque against the rod's rotation relative to the gas (half "
-          "its vorticity): off (the paper), stokes (Re_R << 1), stokes_dennis (Re_R up to 1000).",
-          RB_FIELD(std::string, c.coupling.rotational_torque), {"off", "stokes", "stokes_dennis"}));
+          described("Rotational resistance torque against the rod's rotation relative to the "
+                    "gas (half its vorticity).",
+                    rotational_torques()),
+          RB_FIELD(std::string, c.coupling.rotational_torque), model_names(rotational_torques())));
   add(key("coupling.torque_factor", K::Double, "-", d.coupling.torque_factor, closed(0, 100),
           "Multiplier k_T on the pitching torque.", RB_FIELD(double, c.coupling.torque_factor)));
   add(key("coupling.lift_torque_voidage", K::Choice, "-", d.coupling.lift_torque_voidage, any(),
-          "Voidage factor on lift and torque: drag (same G as the drag) or none.",
-          RB_FIELD(std::string, c.coupling.lift_torque_voidage), {"drag", "none"}));
+          described("Voidage factor on lift and torque.", lift_torque_voidages()),
+          RB_FIELD(std::string, c.coupling.lift_torque_voidage),
+          model_names(lift_torque_voidages())));
   add(key("coupling.pressure_gradient_force", K::Bool, "-", d.coupling.pressure_gradient_force,
           any(), "Apply -V_p grad p to the rods (Model A).",
           RB_FIELD(bool, c.coupling.pressure_gradient_force)));
@@ -255,9 +270,12 @@ std::vector<KeyDef> build_schema() {
           "Cap on the implicit momentum-exchange coefficient K_sl of a cell.",
           RB_FIELD(double, c.coupling.max_exchange_coefficient)));
   add(key("coupling.allow_shape_mismatch", K::Bool, "-", d.coupling.allow_shape_mismatch, any(),
-          "Apply sanjeevi drag / anisotropic_drag lift (fitted for aspect ratio 4) and zastawny "
-          "lift / torque (aspect ratio 2.5) to rods more than 10 % off that aspect ratio, with a "
-          "warning; false: such a case is refused.",
+          fmt::format("Apply {} drag / {} lift (fitted for aspect ratio 4) and {} lift / torque "
+                      "(aspect ratio 2.5) to rods more than 10 % off that aspect ratio, with a "
+                      "warning; false: such a case is refused.",
+                      model_name(drag_laws(), DragLawId::sanjeevi),
+                      model_name(lift_models(), LiftId::anisotropic_drag),
+                      model_name(lift_models(), LiftId::zastawny)),
           RB_FIELD(bool, c.coupling.allow_shape_mismatch)));
 
   add(key("time.dem_step", K::Double, "s", d.time.dem_step, positive(),

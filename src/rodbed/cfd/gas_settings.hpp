@@ -5,12 +5,11 @@
 #include <array>
 
 #include "rodbed/case/case.hpp"
+#include "rodbed/case/gas_models.hpp"
 #include "rodbed/cfd/pressure_solver.hpp"
 #include "rodbed/core/types.hpp"
 
 namespace rodbed {
-
-enum class WallCondition { no_slip, free_slip };
 
 struct GasSettings {
   double density = 1.2;         // rho_f (kg/m^3)

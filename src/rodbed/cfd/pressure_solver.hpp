@@ -8,13 +8,10 @@
 #include <memory>
 #include <vector>
 
+#include "rodbed/case/gas_models.hpp"
 #include "rodbed/cfd/banded_cholesky.hpp"
 
 namespace rodbed {
-
-// automatic: direct when the band (the product of the two smaller cell counts) is at most
-// kDirectBandLimit and the factor fits in kDirectBytesLimit.
-enum class PressureMethod { automatic, direct, multigrid };
 
 struct PressureSolveResult {
   int iterations = 0;

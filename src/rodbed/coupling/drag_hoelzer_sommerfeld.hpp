@@ -3,6 +3,7 @@
 // docs/model.md section 8.1).
 #pragma once
 
+#include "rodbed/case/coupling_models.hpp"
 #include "rodbed/coupling/drag_shape.hpp"
 
 namespace rodbed::hoelzer_sommerfeld {

@@ -2,16 +2,12 @@
 // resolved once at set-up; evaluating it is a switch, not a virtual call.
 #pragma once
 
-#include <span>
+#include <string_view>
 
-#include "rodbed/core/model_registry.hpp"
+#include "rodbed/case/coupling_models.hpp"
 #include "rodbed/coupling/drag_shape.hpp"
 
 namespace rodbed {
-
-enum class DragLawId { hoelzer_sommerfeld, sanjeevi };
-
-std::span<const ModelEntry<DragLawId>> drag_law_table();
 
 struct DragLaw {
   DragLawId id = DragLawId::hoelzer_sommerfeld;
@@ -23,7 +19,5 @@ struct DragLaw {
   [[nodiscard]] double coefficient(double re, double sin_theta, double cos_theta,
                                    const DragShape& s) const;
 };
-
-LogBase log_base_from_name(std::string_view name, std::string_view key);
 
 }  // namespace rodbed

@@ -36,8 +36,4 @@ struct DragShape {
   }
 };
 
-// Which logarithm a correlation's exponent uses (the seed prints ln where the originals may
-// mean log10; both are selectable).
-enum class LogBase { ln, log10 };
-
 }  // namespace rodbed

@@ -13,12 +13,12 @@ RodFluidModel RodFluidModel::from_case(const CouplingSpec& c, const GasSpec& g) 
   RodFluidModel m;
   m.drag = DragLaw::from_names(c.drag, c.hoelzer_log);
   m.voidage = VoidageCorrection::from_names(c.voidage, c.di_felice_log, c.voidage_scaling);
-  m.lift = find_model(lift_table(), c.lift, "coupling.lift");
-  m.torque = find_model(torque_table(), c.torque, "coupling.torque");
+  m.lift = find_model(lift_models(), c.lift, "coupling.lift");
+  m.torque = find_model(torque_models(), c.torque, "coupling.torque");
   m.rotational_torque =
-      find_model(rotational_torque_table(), c.rotational_torque, "coupling.rotational_torque");
-  m.lift_torque_voidage = find_model(lift_torque_voidage_table(), c.lift_torque_voidage,
-                                     "coupling.lift_torque_voidage");
+      find_model(rotational_torques(), c.rotational_torque, "coupling.rotational_torque");
+  m.lift_torque_voidage =
+      find_model(lift_torque_voidages(), c.lift_torque_voidage, "coupling.lift_torque_voidage");
   m.torque_factor = c.torque_factor;
   m.gas_density = g.density;
   m.gas_viscosity = g.viscosity;

@@ -1,23 +1,11 @@
 #include "rodbed/coupling/rotational_torque.hpp"
 
-#include <array>
 #include <cmath>
 
 #include "rodbed/core/constants.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
 namespace rodbed {
-
-std::span<const ModelEntry<RotationalTorqueId>> rotational_torque_table() {
-  static constexpr std::array<ModelEntry<RotationalTorqueId>, 3> table{{
-      {"off", RotationalTorqueId::off, "no rotational resistance (the seed)"},
-      {"stokes", RotationalTorqueId::stokes,
-       "Stokes resistance of the rod's length-and-volume prolate spheroid (Re_R << 1)"},
-      {"stokes_dennis", RotationalTorqueId::stokes_dennis,
-       "stokes times the sphere's moderate-Re factor of Dennis et al. 1980 (Re_R up to 1000)"},
-  }};
-  return table;
-}
 
 namespace {
 

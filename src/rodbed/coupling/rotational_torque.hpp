@@ -18,16 +18,10 @@
 // torque could be read.
 #pragma once
 
-#include <span>
-
-#include "rodbed/core/model_registry.hpp"
+#include "rodbed/case/coupling_models.hpp"
 #include "rodbed/core/types.hpp"
 
 namespace rodbed {
-
-enum class RotationalTorqueId { off, stokes, stokes_dennis };
-
-std::span<const ModelEntry<RotationalTorqueId>> rotational_torque_table();
 
 // Stokes rotational resistance of one rod species (N m s), for a gas of viscosity mu.
 struct RotationalResistance {

@@ -5,17 +5,11 @@
 // with u_r the interstitial slip and Re_s = rho_f eps |u_r| d_e / mu_f.
 #pragma once
 
-#include <span>
+#include <string_view>
 
-#include "rodbed/core/model_registry.hpp"
-#include "rodbed/coupling/drag_shape.hpp"
+#include "rodbed/case/coupling_models.hpp"
 
 namespace rodbed {
-
-enum class VoidageId { di_felice_ergun, di_felice, tang, tenneti, none };
-enum class VoidageScaling { consistent, literal };
-
-std::span<const ModelEntry<VoidageId>> voidage_table();
 
 struct VoidageCorrection {
   VoidageId id = VoidageId::di_felice_ergun;

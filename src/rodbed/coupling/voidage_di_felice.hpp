@@ -2,7 +2,7 @@
 // (Mahajan et al. 2018, Eq. 27-30; docs/model.md section 9).
 #pragma once
 
-#include "rodbed/coupling/drag_shape.hpp"
+#include "rodbed/case/coupling_models.hpp"
 
 namespace rodbed::di_felice {
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "rodbed/core/error.hpp"
 #include "rodbed/core/spring_dashpot.hpp"
 
 namespace rodbed {
@@ -45,21 +44,12 @@ double tangential_effective_mass(const RodShape& i, const RodShape* j, Tangentia
 }
 
 ContactParams make_contact_params(const ContactSpec& spec, const std::vector<RodShape>& shapes) {
-  if (spec.model != "linear_spring_dashpot")
-    throw InputError("contact.model: unknown model '" + spec.model +
-                     "' (valid: linear_spring_dashpot)");
-  TangentialLever lever;
-  if (spec.tangential_lever == "radius")
-    lever = TangentialLever::radius;
-  else if (spec.tangential_lever == "half_length")
-    lever = TangentialLever::half_length;
-  else
-    throw InputError("contact.tangential_lever: unknown value '" + spec.tangential_lever +
-                     "' (valid: radius, half_length)");
-  const bool split = spec.flat_wall_damping == "split";
-  if (!split && spec.flat_wall_damping != "per_end")
-    throw InputError("contact.flat_wall_damping: unknown value '" + spec.flat_wall_damping +
-                     "' (valid: split, per_end)");
+  // One contact law so far: the lookup only refuses a name the registry does not hold.
+  (void)find_model(contact_models(), spec.model, "contact.model");
+  const TangentialLever lever =
+      find_model(tangential_levers(), spec.tangential_lever, "contact.tangential_lever");
+  const bool split = find_model(flat_wall_dampings(), spec.flat_wall_damping,
+                                "contact.flat_wall_damping") == FlatWallDamping::split;
 
   ContactParams cp;
   cp.n_shapes = shapes.size();

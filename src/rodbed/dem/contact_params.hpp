@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rodbed/case/case.hpp"
+#include "rodbed/case/contact_models.hpp"
 #include "rodbed/dem/particles.hpp"
 
 namespace rodbed {
@@ -34,8 +35,6 @@ struct ContactParams {
     return pair[si * n_shapes + sj];
   }
 };
-
-enum class TangentialLever { radius, half_length };
 
 // Lever arm l of the Pournin tangential effective mass for one rod.
 double tangential_lever(const RodShape& s, TangentialLever lever);
