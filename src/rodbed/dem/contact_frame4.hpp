@@ -23,11 +23,13 @@ struct ContactFrame4 {
   V4 lever_i, lever_j, velocity_ij, omega_ij;
 };
 
-// rod_rod_frame() lane by lane. Returns false, having built nothing, when a pair's shafts
-// intersect (no line of centres): such a group goes through the scalar frame.
-[[gnu::always_inline]] inline bool rod_rod_frame4(const FourGeometry& I, const FourGeometry& J,
-                                                  D4 ti, D4 tj, const FourMotion& MI,
-                                                  const FourMotion& MJ, ContactFrame4& f) {
+// rod_rod_frame() lane by lane, in two steps: the geometry, then the motion at the contact point,
+// so that the kernel loads the motion records only once the levers are known (fewer registers
+// live at once). Returns false, having built nothing, when a pair's shafts intersect (no line of
+// centres): such a group goes through the scalar frame.
+[[gnu::always_inline]] inline bool rod_rod_frame4_geometry(const FourGeometry& I,
+                                                           const FourGeometry& J, D4 ti, D4 tj,
+                                                           ContactFrame4& f) {
   const V4 d = (J.r - I.r + tj * J.p) - ti * I.p;  // s_j - s_i
   const D4 dist = sqrt(dot(d, d));
   const D4 rsum = I.radius + J.radius;
@@ -37,9 +39,13 @@ struct ContactFrame4 {
   const V4 rc = I.r + ti * I.p + (I.radius - splat(0.5) * f.overlap) * f.normal;
   f.lever_i = rc - I.r;
   f.lever_j = rc - J.r;
+  return true;
+}
+
+[[gnu::always_inline]] inline void rod_rod_frame4_motion(const FourMotion& MI, const FourMotion& MJ,
+                                                         ContactFrame4& f) {
   f.velocity_ij = MJ.v + cross(MJ.w, f.lever_j) - MI.v - cross(MI.w, f.lever_i);
   f.omega_ij = MI.w - MJ.w;
-  return true;
 }
 
 }  // namespace rodbed::simd4

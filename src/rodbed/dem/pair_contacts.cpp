@@ -126,10 +126,11 @@ bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
   const std::uint32_t k0 = in.first_pair;
   const D4 ti = lanes(in.t_i[k[0] - k0], in.t_i[k[1] - k0], in.t_i[k[2] - k0], in.t_i[k[3] - k0]);
   const D4 tj = lanes(in.t_j[k[0] - k0], in.t_j[k[1] - k0], in.t_j[k[2] - k0], in.t_j[k[3] - k0]);
+  ContactFrame4 frame;
+  if (!rod_rod_frame4_geometry(I, J, ti, tj, frame)) return false;
   const FourMotion MI = load_motion(in, oi);
   const FourMotion MJ = load_motion(in, oj);
-  ContactFrame4 frame;
-  if (!rod_rod_frame4(I, J, ti, tj, MI, MJ, frame)) return false;
+  rod_rod_frame4_motion(MI, MJ, frame);
   const Vec3 &h0 = in.history[k[0]], &h1 = in.history[k[1]], &h2 = in.history[k[2]],
              &h3 = in.history[k[3]];
   const V4 hist{lanes(h0.x(), h1.x(), h2.x(), h3.x()), lanes(h0.y(), h1.y(), h2.y(), h3.y()),

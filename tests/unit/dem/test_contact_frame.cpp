@@ -221,8 +221,9 @@ TEST(ContactFrame, FourLanesAgreeWithTheScalarFrame) {
     const FourMotion MJ{vec([&](int l) { return mj[l].velocity; }),
                         vec([&](int l) { return mj[l].omega; }), splat(1.0), splat(1.0)};
     ContactFrame4 f4;
-    ASSERT_TRUE(rod_rod_frame4(I, J, lanes(ti[0], ti[1], ti[2], ti[3]),
-                               lanes(tj[0], tj[1], tj[2], tj[3]), MI, MJ, f4));
+    ASSERT_TRUE(rod_rod_frame4_geometry(I, J, lanes(ti[0], ti[1], ti[2], ti[3]),
+                                        lanes(tj[0], tj[1], tj[2], tj[3]), f4));
+    rod_rod_frame4_motion(MI, MJ, f4);
     double out[5][3][4], overlap[4];
     const V4* parts[5] = {&f4.normal, &f4.lever_i, &f4.lever_j, &f4.velocity_ij, &f4.omega_ij};
     for (int p = 0; p < 5; ++p) {
