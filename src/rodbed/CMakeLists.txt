@@ -1,4 +1,5 @@
 # One library per subsystem folder; dependencies point one way:
+#   core <- parallel (processes, decomposition, halo exchanges and global reductions);
 #   core <- case, core <- shape <- dem, core <- cfd, dem + cfd -> coupling;
 #   dem + cfd -> io; dem + io -> setup, analysis; everything -> sim (the drivers the program calls)
 function(rodbed_subsystem name)
@@ -18,11 +19,12 @@ endfunction()
 
 rodbed_subsystem(core DEPS Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
 target_compile_definitions(rodbed_core PUBLIC RODBED_VERSION="${PROJECT_VERSION}")
+rodbed_subsystem(parallel DEPS rodbed_core)
 rodbed_subsystem(shape DEPS rodbed_core)
 rodbed_subsystem(case DEPS rodbed_shape yaml-cpp)
 
-rodbed_subsystem(dem DEPS rodbed_shape rodbed_case)
-rodbed_subsystem(cfd DEPS rodbed_core rodbed_case hypre::hypre)
+rodbed_subsystem(dem DEPS rodbed_shape rodbed_case rodbed_parallel)
+rodbed_subsystem(cfd DEPS rodbed_core rodbed_case rodbed_parallel hypre::hypre)
 rodbed_subsystem(coupling DEPS rodbed_dem rodbed_cfd)
 rodbed_subsystem(io DEPS rodbed_dem rodbed_cfd HDF5::HDF5 nlohmann_json::nlohmann_json)
 rodbed_subsystem(analysis DEPS rodbed_dem rodbed_io)

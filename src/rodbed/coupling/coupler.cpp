@@ -13,11 +13,20 @@
 
 namespace rodbed {
 
+namespace {
+
+// The whole grid in one process (the only decomposition so far; parallel/decomposition.hpp).
+Halo single_process_halo(const Grid& g) {
+  return {Decomposition::whole(Vec3::Zero(), g.length, g.n, 0.0), Communicator::single()};
+}
+
+}  // namespace
+
 Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas, CouplerStart start)
     : dem_(dem),
       gas_(gas),
       model_(RodFluidModel::from_case(c.coupling, c.gas)),
-      voidage_(dem.particles().shapes),
+      voidage_(dem.particles().shapes, single_process_halo(gas.fields().grid)),
       coupled_(c.coupling.enabled && c.gas.enabled),
       gas_on_(c.gas.enabled),
       pressure_force_(c.coupling.pressure_gradient_force),
@@ -71,9 +80,12 @@ void Coupler::exchange() {
   Stopwatch clock;
   voidage_.deposit(ps, f);
   report_.solids_volume_grid = voidage_.total_solids_volume();
+  const Communicator& comm = voidage_.halo().communicator();
+  double rod_volume = 0;
   for (std::size_t i = 0; i < n; ++i)
-    report_.solids_volume_rods += ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
-  report_.min_voidage = *std::min_element(f.voidage.begin(), f.voidage.end());
+    rod_volume += ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
+  report_.solids_volume_rods = comm.sum(rod_volume);
+  report_.min_voidage = comm.min(*std::min_element(f.voidage.begin(), f.voidage.end()));
   report_.deposition_seconds = clock.lap();
 
   const Grid& g = f.grid;
@@ -105,7 +117,7 @@ void Coupler::exchange() {
       f.explicit_source[c] =
           -(cell_drag_[c] + cell_lift_[c]) / vc + k * (u_before[c] - f.solids_velocity[c]);
     }
-    report_.capped_cells = capped;
+    report_.capped_cells = comm.sum(capped);
   } else {
     std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), 0.0);
     std::fill(f.explicit_source.begin(), f.explicit_source.end(), Vec3::Zero());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include <omp.h>
 
@@ -9,7 +10,8 @@
 
 namespace rodbed {
 
-VoidFraction::VoidFraction(const std::vector<RodShape>& shapes) {
+VoidFraction::VoidFraction(const std::vector<RodShape>& shapes, Halo halo)
+    : halo_(std::move(halo)) {
   patterns_.reserve(shapes.size());
   for (const RodShape& s : shapes)
     patterns_.push_back(SatellitePattern::of_rod(s.radius, s.shaft_length));
@@ -63,14 +65,23 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       }
       solids_[c] = solids;
       momentum_[c] = momentum;
-      fields.voidage[c] = 1.0 - solids / vc;
-      fields.solids_velocity[c] = solids > 0 ? Vec3(momentum / solids) : Vec3::Zero();
     }
+  }
+  // Satellites in another process's cells: their volume and momentum to the owners.
+  halo_.reverse_sum_cells(solids_);
+  halo_.reverse_sum_cells(momentum_);
+  const auto n_cells = static_cast<long long>(cells);
+#pragma omp parallel for schedule(static)
+  for (long long cc = 0; cc < n_cells; ++cc) {
+    const auto c = static_cast<std::size_t>(cc);
+    const double solids = solids_[c];
+    fields.voidage[c] = 1.0 - solids / vc;
+    fields.solids_velocity[c] = solids > 0 ? Vec3(momentum_[c] / solids) : Vec3::Zero();
   }
 }
 
 double VoidFraction::total_solids_volume() const {
-  return std::accumulate(solids_.begin(), solids_.end(), 0.0);
+  return halo_.communicator().sum(std::accumulate(solids_.begin(), solids_.end(), 0.0));
 }
 
 }  // namespace rodbed

@@ -2,7 +2,9 @@
 // 2018, section 5.3; docs/model.md section 6). Every satellite adds V_p / 16 to the cell
 // that contains it; a satellite outside the grid box is counted in the nearest cell, so the
 // solids volume on the grid always equals the total rod volume. The per-satellite cells are
-// kept, because the drag reaction goes back to the gas with the same weights.
+// kept, because the drag reaction goes back to the gas with the same weights. Deposits that fall
+// into another process's cells go through the halo's reverse sum into their owners
+// (parallel/halo.hpp), so the field does not depend on the decomposition.
 #pragma once
 
 #include <cstdint>
@@ -10,13 +12,14 @@
 
 #include "rodbed/cfd/gas_fields.hpp"
 #include "rodbed/dem/particles.hpp"
+#include "rodbed/parallel/halo.hpp"
 #include "rodbed/shape/satellite_points.hpp"
 
 namespace rodbed {
 
 class VoidFraction {
  public:
-  explicit VoidFraction(const std::vector<RodShape>& shapes);
+  explicit VoidFraction(const std::vector<RodShape>& shapes, Halo halo = Halo::one_process());
 
   // Fills fields.voidage = 1 - solids / V_cell and fields.solids_velocity (volume-weighted
   // velocity of the satellites in the cell, v + omega x r of their rod; zero in empty cells)
@@ -30,13 +33,15 @@ class VoidFraction {
   [[nodiscard]] const Vec3& position(std::size_t i, int k) const { return pos_[slot(i, k)]; }
   [[nodiscard]] std::uint32_t cell(std::size_t i, int k) const { return cell_[slot(i, k)]; }
   [[nodiscard]] const std::vector<double>& solids_volume() const { return solids_; }  // per cell
-  [[nodiscard]] double total_solids_volume() const;  // sum over cells (m^3)
+  [[nodiscard]] double total_solids_volume() const;  // sum over all cells (m^3)
+  [[nodiscard]] const Halo& halo() const { return halo_; }
 
  private:
   static std::size_t slot(std::size_t i, int k) {
     return i * kSatellites + static_cast<std::size_t>(k);
   }
   std::vector<SatellitePattern> patterns_;
+  Halo halo_;
   std::vector<Vec3> pos_;
   std::vector<std::uint32_t> cell_;
   std::vector<double> solids_;

@@ -378,17 +378,24 @@ void DemSystem::step(double dt) {
   ++step_count_;
 }
 
+// Sums and maxima over all processes (parallel/communicator.hpp) of this process's owned rods.
 DemStats DemSystem::stats() const {
   DemStats s = last_;
-  s.kinetic_translational = 0;
-  s.kinetic_rotational = 0;
+  double kt = 0, kr = 0;
   const std::size_t n_owned = std::min(ps_.n_owned, ps_.size());
   for (std::size_t i = 0; i < n_owned; ++i) {
     const RodShape& sh = ps_.shapes[ps_.shape[i]];
-    s.kinetic_translational += 0.5 * sh.mass * ps_.velocity[i].squaredNorm();
+    kt += 0.5 * sh.mass * ps_.velocity[i].squaredNorm();
     const Vec3 wb = ps_.orientation[i].conjugate() * ps_.omega[i];
-    s.kinetic_rotational += 0.5 * wb.dot(principal_moments(sh).cwiseProduct(wb));
+    kr += 0.5 * wb.dot(principal_moments(sh).cwiseProduct(wb));
   }
+  s.kinetic_translational = comm_.sum(kt);
+  s.kinetic_rotational = comm_.sum(kr);
+  s.contacts_particle = comm_.sum(last_.contacts_particle);
+  s.contacts_wall = comm_.sum(last_.contacts_wall);
+  s.max_overlap = comm_.max(last_.max_overlap);
+  s.max_overlap_fraction = comm_.max(last_.max_overlap_fraction);
+  s.wall_force = comm_.sum(last_.wall_force);
   return s;
 }
 

@@ -34,6 +34,7 @@
 #include "rodbed/dem/particles.hpp"
 #include "rodbed/dem/wall_contacts.hpp"
 #include "rodbed/dem/walls.hpp"
+#include "rodbed/parallel/communicator.hpp"
 
 namespace rodbed {
 
@@ -119,6 +120,7 @@ class DemSystem {
   void update_shape_constants();
 
   ParticleStore ps_;
+  Communicator comm_ = Communicator::single();  // the processes the bed is spread over
   std::vector<Wall> walls_;
   ContactParams params_;
   NeighbourList list_;

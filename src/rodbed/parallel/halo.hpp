@@ -1,0 +1,46 @@
+// The exchanges between a block and its neighbours (decomposition.hpp): ghost copies of the
+// neighbours' rods and gas cells within the ghost width, and the reverse sums that return what
+// was accumulated on ghosts to their owners, so that no field or force depends on where the cuts
+// lie (satellite volume deposited into a ghost cell is added into the owner's cell, never lumped
+// into the rod's own cell; a contact force on a ghost rod is added to its owner's, keeping
+// Newton's third law exact across a cut). Ghost-ghost pairs are never listed, and forces reach
+// ghosts only to be reverse-summed. With one process there are no ghosts: every exchange leaves
+// its data as it is.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "rodbed/core/types.hpp"
+#include "rodbed/parallel/communicator.hpp"
+#include "rodbed/parallel/decomposition.hpp"
+
+namespace rodbed {
+
+class Halo {
+ public:
+  Halo(const Decomposition& decomposition, const Communicator& comm)
+      : decomposition_(decomposition), comm_(comm) {}
+  // One process that owns everything, for a part used on its own (a test, a tool).
+  static Halo one_process() { return {Decomposition(), Communicator::single()}; }
+
+  [[nodiscard]] const Decomposition& decomposition() const { return decomposition_; }
+  [[nodiscard]] const Communicator& communicator() const { return comm_; }
+
+  // Per-rod values of the owned rods [0, n_owned) followed by the ghosts: the ghosts' values
+  // added into their owners' (on the owning process) and the ghosts' reset to zero.
+  void reverse_sum_rods(std::span<Vec3> values, std::size_t n_owned) const;
+  // A cell field over the owned cells and a ghost layer: ghost-cell contributions added into
+  // the owners' cells (deposits), then the owners' values copied back into the ghosts.
+  void reverse_sum_cells(std::span<double> field) const;
+  void reverse_sum_cells(std::span<Vec3> field) const;
+  // Owners' values into the ghost layer (for stencils and interpolation at rods near a cut).
+  void exchange_ghost_cells(std::span<double> field) const;
+  void exchange_ghost_cells(std::span<Vec3> field) const;
+
+ private:
+  Decomposition decomposition_;
+  Communicator comm_;
+};
+
+}  // namespace rodbed
