@@ -162,6 +162,9 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
     std::vector<std::uint32_t> mine;
     for (std::size_t a = ch.begin; a < ch.end; ++a) {
       const std::size_t i = order[a];
+      // Ghosts (rods past n_owned, owned by another process) meet owned rods only: a pair of
+      // two ghosts is its owners' to compute, and so are a ghost's walls (parallel/halo.hpp).
+      const bool ghost = i >= ps.n_owned;
       const RodShape& si = ps.shapes[ps.shape[i]];
       const Vec3& ri = ps.position[i];
       const int cx = grid.coord(ri[0], grid.origin[0], grid.nx);
@@ -175,7 +178,7 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
             for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
               const std::uint32_t j = grid.items[k];
               const std::uint32_t b = slot[j];
-              if (b <= a) continue;
+              if (b <= a || (ghost && j >= ps.n_owned)) continue;
               const RodShape& sj = ps.shapes[ps.shape[j]];
               const Vec3 rij = ps.position[j] - ri;
               const double reach = si.radius + sj.radius + skin;
@@ -192,7 +195,7 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
       begin[a + 1] = static_cast<std::uint32_t>(mine.size());
       out.insert(out.end(), mine.begin(), mine.end());
       std::uint32_t nw = 0;
-      for (std::size_t w = 0; w < walls.size(); ++w) {
+      for (std::size_t w = 0; w < (ghost ? 0 : walls.size()); ++w) {
         const double gap_m = (cap_minus_[i] - walls[w].point).dot(walls[w].normal);
         const double gap_p = (cap_plus_[i] - walls[w].point).dot(walls[w].normal);
         if (std::min(gap_m, gap_p) < si.radius + skin) {

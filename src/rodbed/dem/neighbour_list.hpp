@@ -23,7 +23,8 @@ class NeighbourList {
  public:
   // Rebuilds the lists for the rods in `ps`: pairs whose shaft distance is below R_i + R_j +
   // skin, walls within R + skin of a cap centre. History is taken from `carry` (records keyed by
-  // global IDs); records without a pair in the new list are dropped.
+  // global IDs); records without a pair in the new list are dropped. Rods past ps.n_owned are
+  // ghosts: a pair of two ghosts is never listed, nor are a ghost's walls.
   void build(const ParticleStore& ps, const std::vector<Wall>& walls, double skin, int threads,
              const std::vector<ContactRecord>& carry);
   // The current history as records (only springs that are non-zero or in contact).

@@ -56,6 +56,45 @@ TEST(NeighbourList, ANonFinitePositionIsARunErrorNotAnEndlessGrid) {
   EXPECT_THROW(dem.rebuild_neighbours(), RunError);
 }
 
+// Rods past n_owned are ghosts (another process's rods near a cut): the list holds every
+// owned-owned and owned-ghost pair of the full list, no ghost-ghost pair, and no ghost's walls.
+TEST(NeighbourList, GhostsMeetOwnedRodsOnly) {
+  const Case c = test::dense_box(300, 1);
+  DemSystem dem(c);
+  insert_on_lattice(dem, c, 7);
+  ParticleStore& ps = dem.particles();
+  NeighbourList all, split;
+  all.build(ps, dem.walls(), 2e-3, 1, {});
+  const std::size_t owned = 200;
+  ps.n_owned = owned;
+  split.build(ps, dem.walls(), 2e-3, 1, {});
+  const auto pairs = [&](const NeighbourList& l) {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> out;
+    for (std::size_t k = 0; k < l.partner.size(); ++k) {
+      const std::uint32_t i = l.order[l.owner[k]], j = l.order[l.partner[k]];
+      out.insert({std::min(i, j), std::max(i, j)});
+    }
+    return out;
+  };
+  std::size_t expected = 0, ghost_pairs = 0;
+  const auto listed = pairs(split);
+  for (const auto& [i, j] : pairs(all)) {
+    const bool both_ghosts = i >= owned && j >= owned;
+    EXPECT_EQ(listed.count({i, j}), both_ghosts ? 0U : 1U) << i << " " << j;
+    expected += both_ghosts ? 0 : 1;
+    ghost_pairs += both_ghosts ? 1 : 0;
+  }
+  EXPECT_EQ(listed.size(), expected);
+  EXPECT_GT(ghost_pairs, 0U);  // the sample has pairs of ghosts to leave out
+  std::size_t ghost_walls = 0, owned_walls = 0;
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    const std::size_t n_walls = split.wall_begin[a + 1] - split.wall_begin[a];
+    (split.order[a] >= owned ? ghost_walls : owned_walls) += n_walls;
+  }
+  EXPECT_EQ(ghost_walls, 0U);
+  EXPECT_GT(owned_walls, 0U);
+}
+
 TEST(NeighbourList, NeverMissesAContactInAnAgitatedDenseBox) {
   const Case c = test::dense_box(2000, 1);
   DemSystem dem(c);
