@@ -87,7 +87,8 @@ GasSolver::GasSolver(const GasSettings& s)
     : settings_(s),
       fields_(Grid(s.cells, s.domain)),
       h_(fields_.grid.spacing()),
-      pressure_solver_(s.cells, s.solver_tolerance, s.solver_max_iterations, s.pressure_method),
+      pressure_solver_(Decomposition::whole(Vec3::Zero(), s.domain, s.cells, 0.0),
+                       s.solver_tolerance, s.solver_max_iterations, s.pressure_method),
       momentum_(std::make_unique<detail::MomentumSystem>()) {
   if (s.pressure_corrections < 1) throw InputError("gas.pressure_corrections must be at least 1");
   const Index3 n = fields_.grid.n;

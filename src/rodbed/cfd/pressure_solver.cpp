@@ -50,9 +50,22 @@ std::size_t PressureSolver::direct_band(std::array<int, 3> cells) {
 
 PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations,
                                PressureMethod method)
-    : cells_(cells), tolerance_(tolerance), max_iterations_(max_iterations) {
+    : PressureSolver(
+          Decomposition::whole(Vec3::Zero(), Vec3(cells[0], cells[1], cells[2]), cells, 0.0),
+          tolerance, max_iterations, method) {}
+
+PressureSolver::PressureSolver(const Decomposition& decomposition, double tolerance,
+                               int max_iterations, PressureMethod method)
+    : cells_(decomposition.grid_cells()), tolerance_(tolerance), max_iterations_(max_iterations) {
+  const std::array<int, 3> cells = cells_;
+  const CellBlock& owned = decomposition.owned_cells();
+  if (decomposition.ranks() > 1 && method == PressureMethod::direct)
+    throw InputError("", "gas.pressure_solver",
+                     "'direct' factors the whole grid in one process; use 'multigrid' (or "
+                     "'auto') when the run is spread over processes");
   direct_ = method == PressureMethod::direct ||
-            (method == PressureMethod::automatic && direct_band(cells) <= kDirectBandLimit &&
+            (method == PressureMethod::automatic && decomposition.ranks() == 1 &&
+             direct_band(cells) <= kDirectBandLimit &&
              8.0 * static_cast<double>(direct_band(cells) + 1) * cells[0] * cells[1] * cells[2] <=
                  kDirectBytesLimit);
   if (direct_) {
@@ -77,11 +90,13 @@ PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int m
     return;
   }
   hypre_ = std::make_unique<Hypre>();
-  // Each rank solves the whole (small) gas grid on its own.
+  // One process: its own communicator (a run spread over processes gives hypre theirs).
   const MPI_Comm comm = MPI_COMM_SELF;
   auto& h = *hypre_;
-  for (int d = 0; d < 3; ++d)
-    h.upper[static_cast<std::size_t>(d)] = cells[static_cast<std::size_t>(d)] - 1;
+  for (std::size_t d = 0; d < 3; ++d) {
+    h.lower[d] = owned.lo[d];
+    h.upper[d] = owned.hi[d] - 1;
+  }
   HYPRE_StructGridCreate(comm, 3, &h.grid);
   HYPRE_StructGridSetExtents(h.grid, h.lower.data(), h.upper.data());
   HYPRE_StructGridAssemble(h.grid);

@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "rodbed/parallel/decomposition.hpp"
+
 #include "rodbed/case/gas_models.hpp"
 #include "rodbed/cfd/banded_cholesky.hpp"
 
@@ -28,6 +30,12 @@ class PressureSolver {
     std::vector<double> rhs;
   };
 
+  // The system over the cells this process owns (decomposition.owned_cells()); hypre's Struct
+  // interface takes that block as its box on the processes' communicator. The direct method
+  // needs the whole grid in one process.
+  PressureSolver(const Decomposition& decomposition, double tolerance, int max_iterations,
+                 PressureMethod method = PressureMethod::automatic);
+  // The whole grid of `cells` in one process.
   PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations,
                  PressureMethod method = PressureMethod::automatic);
   ~PressureSolver();
