@@ -5,29 +5,27 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
-#include "rodbed/analysis/csv_table.hpp"
-#include "rodbed/analysis/rod_view.hpp"
-#include "rodbed/analysis/solids_profile.hpp"
-#include "rodbed/analysis/window_stats.hpp"
 #include "rodbed/case/case_loader.hpp"
 #include "rodbed/case/derived.hpp"
 #include "rodbed/cfd/gas_solver.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/stopwatch.hpp"
-#include "rodbed/core/version.hpp"
 #include "rodbed/coupling/coupler.hpp"
 #include "rodbed/dem/performance.hpp"
 #include "rodbed/io/atomic_file.hpp"
 #include "rodbed/io/json_output.hpp"
 #include "rodbed/io/progress.hpp"
 #include "rodbed/io/snapshot_writer.hpp"
-#include "rodbed/io/timeseries_writer.hpp"
 #include "rodbed/setup/packing.hpp"
 #include "rodbed/sim/guards.hpp"
+#include "rodbed/sim/last_good_state.hpp"
+#include "rodbed/sim/run_summary.hpp"
 #include "rodbed/sim/state_io.hpp"
+#include "rodbed/sim/timeseries_recorder.hpp"
 #include "rodbed/sim/timing_breakdown.hpp"
 
 namespace rodbed {
@@ -36,53 +34,52 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kColumns = {"time_s",
-                                           "pressure_drop_pa",
-                                           "bed_height_m",
-                                           "kinetic_energy_translational_j",
-                                           "kinetic_energy_rotational_j",
-                                           "contacts_particle",
-                                           "contacts_wall",
-                                           "max_overlap_fraction",
-                                           "coordination_mean",
-                                           "gas_pressure_iterations",
-                                           "gas_pressure_residual",
-                                           "gas_continuity_error",
-                                           "gas_max_cfl",
-                                           "fluid_force_on_rods_z_n"};
-
 // Whole number of macro steps (one gas step each) in an interval; at least one.
 long long steps_per(double interval, double macro_step) {
   return std::max(1LL, std::llround(interval / macro_step));
 }
 
-// The last good state, kept in memory so that a failed guard can still save it.
-struct GoodState {
-  ParticleStore particles;
-  std::vector<ContactRecord> contacts;
-  NeighbourReference neighbours;
-  std::optional<GasFields> gas;
-  CheckpointMeta meta;
+// A case without an initial state packs its bed first (OUT/packed.h5); the run starts from it.
+void pack_before_run(const Case& c, DemSystem& dem, const fs::path& out, bool quiet,
+                     const StopRequested& stop_requested) {
+  Progress progress("pack", c.packing.max_time, quiet);
+  const PackResult packed = pack_bed(c, dem, [&](double t, long long steps, double) {
+    if (stop_requested && stop_requested())
+      throw Interrupted(fmt::format(
+          "stopped while packing the bed (t = {:.4f} s of pouring); a packing cannot be "
+          "continued: run the same command again to pack afresh",
+          t));
+    progress.update(t, steps);
+  });
+  progress.finish();
+  save_state((out / "packed.h5").string(), kStatePacked, c, dem, nullptr, 0);
+  dem.set_time(0);
+  dem.set_step_count(0);
+  if (!quiet)
+    std::cout << fmt::format("packed {} rods, bed height {:.4f} m\n", packed.rods,
+                             packed.bed_height);
+}
+
+struct Start {
+  bool continuing = false;  // from a run's checkpoint, with its time and step counts
+  long long gas_steps = 0;
 };
 
-// Rows of an existing time series up to time t (a continued run rewrites what came after).
-// A series with other columns (another rodbed version) is an error: it would be overwritten.
-std::vector<std::vector<double>> read_rows_until(const std::string& path, double t,
-                                                 const std::vector<std::string>& columns) {
-  std::vector<std::vector<double>> rows;
-  if (!fs::exists(path)) return rows;
-  const analysis::CsvTable table = analysis::read_csv(path);
-  if (table.names != columns)
-    throw InputError(
-        fmt::format("{}: its columns are not the {} this version writes; continue "
-                    "into a new --out folder",
-                    path, columns.size()));
-  for (std::size_t r = 0; r < table.rows() && table.columns[0][r] <= t + 1e-12; ++r) {
-    std::vector<double> row(columns.size());
-    for (std::size_t c = 0; c < columns.size(); ++c) row[c] = table.columns[c][r];
-    rows.push_back(std::move(row));
+// The initial state: a packed bed (start at t = 0), a run's checkpoint (continue), or pack now.
+Start load_start(const Case& c, const RunConfig& config, DemSystem& dem, GasFields* fields,
+                 const StopRequested& stop_requested) {
+  const std::string from = config.from.empty() ? c.initial_state : config.from;
+  if (from.empty()) {
+    pack_before_run(c, dem, config.out_dir, config.quiet, stop_requested);
+    return {};
   }
-  return rows;
+  const SavedState st = load_state(from, c, dem, fields);
+  if (st.kind == kStatePacked) {
+    dem.set_time(0);
+    dem.set_step_count(0);
+    return {};
+  }
+  return {.continuing = true, .gas_steps = st.meta.gas_steps};
 }
 
 }  // namespace
@@ -99,37 +96,9 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   if (c.gas.enabled) gas = std::make_unique<GasSolver>(GasSettings::from_case(c));
   GasFields* fields = gas ? &gas->fields() : nullptr;
 
-  // Initial state: a packed bed (start at t = 0), a run's checkpoint (continue), or pack now.
-  const std::string from = config.from.empty() ? c.initial_state : config.from;
-  bool continuing = false;
-  long long gas_steps = 0;
-  if (from.empty()) {
-    Progress progress("pack", c.packing.max_time, config.quiet);
-    const PackResult packed = pack_bed(c, dem, [&](double t, long long steps, double) {
-      if (stop_requested && stop_requested())
-        throw Interrupted(fmt::format(
-            "stopped while packing the bed (t = {:.4f} s of pouring); a packing cannot be "
-            "continued: run the same command again to pack afresh",
-            t));
-      progress.update(t, steps);
-    });
-    progress.finish();
-    save_state((out / "packed.h5").string(), kStatePacked, c, dem, nullptr, 0);
-    dem.set_time(0);
-    dem.set_step_count(0);
-    if (!config.quiet)
-      std::cout << fmt::format("packed {} rods, bed height {:.4f} m\n", packed.rods,
-                               packed.bed_height);
-  } else {
-    const SavedState st = load_state(from, c, dem, fields);
-    if (st.kind == kStatePacked) {
-      dem.set_time(0);
-      dem.set_step_count(0);
-    } else {
-      continuing = true;
-      gas_steps = st.meta.gas_steps;
-    }
-  }
+  const Start start = load_start(c, config, dem, fields, stop_requested);
+  const bool continuing = start.continuing;
+  long long gas_steps = start.gas_steps;
   // A continued run keeps the gas state exactly as saved (voidage_old included); a new one
   // starts from the hydrostatic gas over the rods' void fraction.
   std::unique_ptr<Coupler> coupler;
@@ -150,89 +119,24 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
       std::max(1LL, static_cast<long long>(c.guards.check_interval) / sub_steps);
   long long macro_done = std::llround(dem.time() / macro);
 
-  const std::string ts_path = (out / "timeseries.csv").string();
-  std::vector<std::vector<double>> history;
-  if (continuing) {
-    // The rows up to the checkpoint replace the file in one atomic step (a full disk leaves
-    // it as it was), then the run appends.
-    history = read_rows_until(ts_path, dem.time(), kColumns);
-    std::string rows;
-    for (const auto& row : history)
-      rows += TimeSeriesWriter::format_row(row, std::vector<bool>(row.size(), true));
-    write_file_atomically(ts_path, TimeSeriesWriter::header_of(kColumns) + "\n" + rows);
-  }
-  TimeSeriesWriter series(
-      ts_path, kColumns,
-      continuing ? TimeSeriesWriter::Mode::append : TimeSeriesWriter::Mode::truncate);
+  TimeSeriesRecorder series(c, (out / "timeseries.csv").string(),
+                            continuing ? std::optional<double>(dem.time()) : std::nullopt);
   std::unique_ptr<SnapshotWriter> snapshots;
   if (c.output.snapshots) {
     snapshots = std::make_unique<SnapshotWriter>(out.string());
     if (continuing) snapshots->discard_after(dem.time());
   }
+  RunSummary summary(c, out.string(), dem.particles().n_owned);
 
-  auto record = [&]() {
-    const DemStats st = dem.stats();
-    const auto coordination = dem.coordination_numbers();
-    double cn = 0;
-    for (int k : coordination) cn += k;
-    cn /= static_cast<double>(std::max<std::size_t>(1, coordination.size()));
-    const auto view = analysis::view_of(dem.particles());
-    const double height = analysis::bed_height(
-        analysis::solids_fraction_profile(view, c.domain, c.output.profile_bin));
-    Vec3 fluid = Vec3::Zero();
-    for (std::size_t i = 0; i < dem.particles().n_owned; ++i)
-      fluid += dem.particles().fluid_force[i];
-    const GasStepReport rep = gas ? gas->last_report() : GasStepReport{};
-    std::vector<double> row = {dem.time(),
-                               gas ? gas->pressure_drop() : std::nan(""),
-                               height,
-                               st.kinetic_translational,
-                               st.kinetic_rotational,
-                               static_cast<double>(st.contacts_particle),
-                               static_cast<double>(st.contacts_wall),
-                               st.max_overlap_fraction,
-                               cn,
-                               static_cast<double>(rep.pressure_iterations),
-                               rep.pressure_residual,
-                               rep.continuity_error,
-                               rep.max_cfl,
-                               fluid[2]};
-    // The analysis sees the rows as written: a continued run reads the earlier ones back.
-    for (double& v : row) v = TimeSeriesWriter::as_written(v);
-    series.write_row(row);
-    history.push_back(std::move(row));
-  };
+  auto record = [&]() { series.record(dem, gas.get()); };
   auto snapshot = [&]() {
     if (snapshots)
       snapshots->write(dem.time(), dem.particles(), dem.coordination_numbers(), fields);
   };
-  auto checkpoint = [&](const std::string& name) {
-    save_state((out / name).string(), kStateRun, c, dem, fields, gas_steps);
-  };
-
-  GoodState good;
-  auto keep_good = [&]() {
-    good.particles = dem.particles();
-    good.contacts = dem.export_contacts();
-    good.neighbours = dem.neighbour_reference();
-    if (fields) good.gas = *fields;
-    good.meta.time = dem.time();
-    good.meta.dem_steps = dem.step_count();
-    good.meta.gas_steps = gas_steps;
-    good.meta.case_yaml = case_to_yaml(c);
-    good.meta.extra_text["state_kind"] = kStateRun;
-  };
-
-  nlohmann::json summary;
-  summary["case"] = c.name;
-  summary["rodbed_version"] = kVersion;
-  summary["rods"] = dem.particles().n_owned;
-  summary["inlet_velocity_m_per_s"] = c.gas.inlet_velocity;
-  summary["preset"] = c.coupling.preset;
-  summary["drag"] = c.coupling.drag;
-  summary["voidage"] = c.coupling.voidage;
-  summary["lift"] = c.coupling.lift;
-  summary["torque"] = c.coupling.torque;
+  const std::string checkpoint_path = (out / "checkpoint.h5").string();
+  auto checkpoint = [&]() { save_state(checkpoint_path, kStateRun, c, dem, fields, gas_steps); };
+  LastGoodState good;
+  auto keep_good = [&]() { good.keep(c, dem, fields, gas_steps); };
 
   if (!continuing) {
     record();
@@ -245,16 +149,11 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   const auto loop_start = std::chrono::steady_clock::now();
   // A state that is not physical any more: the last good one is saved and the run stops.
   auto fail = [&](const std::string& problem) {
-    write_checkpoint((out / "last_good.h5").string(), good.particles, good.contacts,
-                     good.gas ? &*good.gas : nullptr, good.meta, good.neighbours);
-    summary["status"] = "failed";
-    summary["failure"] = problem;
-    summary["failure_time_s"] = dem.time();
-    summary["last_good_checkpoint"] = (out / "last_good.h5").string();
-    write_summary(out.string(), summary);
+    const std::string last_good = (out / "last_good.h5").string();
+    good.save(last_good);
+    summary.write_failed(problem, dem.time(), last_good);
     throw RunError(fmt::format("at t = {:.6f} s: {}. The last good state (t = {:.6f} s) is in {}",
-                               dem.time(), problem, good.meta.time,
-                               (out / "last_good.h5").string()));
+                               dem.time(), problem, good.time(), last_good));
   };
   Stopwatch clock;
   while (macro_done < total_macro) {
@@ -293,94 +192,48 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
     if (macro_done % every_snapshot == 0) snapshot();
     if (gas && gas->last_report().cfl_exceeded) {
       // docs/case-file.md, gas.max_cfl: the run stops with a checkpoint of this (finite) state.
-      checkpoint("checkpoint.h5");
+      checkpoint();
       const double cfl = gas->last_report().max_cfl;
-      summary["status"] = "failed";
-      summary["failure"] =
-          fmt::format("gas Courant number {:.3g} exceeds gas.max_cfl = {:.3g}", cfl, c.gas.max_cfl);
-      summary["failure_time_s"] = dem.time();
-      summary["checkpoint"] = (out / "checkpoint.h5").string();
-      write_summary(out.string(), summary);
+      summary.write_cfl_exceeded(
+          fmt::format("gas Courant number {:.3g} exceeds gas.max_cfl = {:.3g}", cfl, c.gas.max_cfl),
+          dem.time(), checkpoint_path);
       throw RunError(fmt::format(
           "at t = {:.6f} s: the gas Courant number {:.3g} exceeds gas.max_cfl = {:.3g}; reduce "
           "time.gas_step (or raise gas.max_cfl). The state at that time is in {}",
-          dem.time(), cfl, c.gas.max_cfl, (out / "checkpoint.h5").string()));
+          dem.time(), cfl, c.gas.max_cfl, checkpoint_path));
     }
     if (stopping && macro_done != total_macro) {
-      checkpoint("checkpoint.h5");
+      checkpoint();
       progress.finish();
-      summary["status"] = "interrupted";
-      summary["time_s"] = dem.time();
-      summary["checkpoint"] = (out / "checkpoint.h5").string();
-      write_summary(out.string(), summary);
-      return summary;
+      return summary.write_interrupted(dem.time(), checkpoint_path);
     }
-    if (macro_done % every_checkpoint == 0 && macro_done != total_macro)
-      checkpoint("checkpoint.h5");
+    if (macro_done % every_checkpoint == 0 && macro_done != total_macro) checkpoint();
     progress.update(dem.time(), dem.step_count());
     timing.add(TimingBreakdown::Phase::output, clock.lap());
   }
   progress.finish();
-  checkpoint("checkpoint.h5");
+  checkpoint();
   timing.add(TimingBreakdown::Phase::output, clock.lap());
   const double loop_wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  // Means and fluctuations over the measuring window.
-  double t0 = c.time.average_start, t1 = c.time.end;
-  if (t0 >= t1) t0 = 0.5 * t1;  // a short run: the second half
-  std::vector<double> t, dp, h;
-  for (const auto& row : history) {
-    t.push_back(row[0]);
-    dp.push_back(row[1]);
-    h.push_back(row[2]);
-  }
-  const auto dps = analysis::window_stats(t, dp, t0, t1);
-  const auto hs = analysis::window_stats(t, h, t0, t1);
-  const CaseInfo info = compute_case_info(c);
-  // Standard error of each mean from batch means (docs/model.md section 16); NaN -> null.
-  auto put_error = [&summary](const std::string& name, const std::string& unit,
-                              const analysis::WindowStats& s) {
-    summary[name + "_se_" + unit] = s.mean_error.standard_error;
-    summary[name + "_autocorrelation_time_s"] = s.autocorrelation_time_s();
-    summary[name + "_se_reliable"] = s.mean_error.reliable;
-    if (!s.mean_error.reliable) summary[name + "_se_note"] = s.mean_error.reason;
-  };
-  summary["averaging_window_s"] = {t0, t1};
-  summary["samples"] = dps.samples;
-  if (gas) {
-    summary["pressure_drop_mean_pa"] = dps.mean;
-    summary["pressure_drop_std_pa"] = dps.std_dev;
-    put_error("pressure_drop", "pa", dps);
-    summary["regime"] = analysis::regime_name(
-        analysis::classify_regime(dps.mean, dps.std_dev, info.pressure_drop_buoyant));
-  }
-  summary["bed_weight_pa"] = info.pressure_drop_buoyant;
-  summary["bed_height_mean_m"] = hs.mean;
-  summary["bed_height_std_m"] = hs.std_dev;
-  put_error("bed_height", "m", hs);
-  const long long dem_steps_run = (macro_done - first_macro) * sub_steps;
-  const double n = static_cast<double>(dem.particles().n_owned);
-  summary["performance"] = {
-      {"wall_s", wall},
-      {"loop_wall_s", loop_wall},
-      {"dem_steps", dem_steps_run},
-      {"gas_steps", macro_done - first_macro},
-      {"threads", dem.threads()},
-      {"steps_per_s", loop_wall > 0 ? static_cast<double>(dem_steps_run) / loop_wall : 0.0},
-      {"particle_steps_per_s",
-       loop_wall > 0 ? n * static_cast<double>(dem_steps_run) / loop_wall : 0.0}};
-  summary["performance"].update(timing.json(loop_wall));
-  summary["time_s"] = dem.time();
-  summary["status"] = "completed";
-  write_summary(out.string(), summary);
+  RunPerformance performance;
+  performance.wall_s = wall;
+  performance.loop_wall_s = loop_wall;
+  performance.gas_steps = macro_done - first_macro;
+  performance.dem_steps = performance.gas_steps * sub_steps;
+  performance.threads = dem.threads();
+  performance.rods = dem.particles().n_owned;
+  nlohmann::json completed =
+      summary.write_completed(dem.time(), series.rows(), performance, timing);
   if (!config.quiet) {
-    std::cout << performance_line(loop_wall, dem_steps_run, dem.particles().n_owned) << "\n";
+    std::cout << performance_line(loop_wall, performance.dem_steps, dem.particles().n_owned)
+              << "\n";
     std::cout << timing.table(loop_wall, dem.threads());
   }
-  return summary;
+  return completed;
 }
 
 }  // namespace rodbed

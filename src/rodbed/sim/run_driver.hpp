@@ -1,5 +1,6 @@
-// The driver of `rodbed run`: the coupled time loop with its outputs (time series, snapshots,
-// checkpoints, progress), guards, and the summary of the measuring window.
+// The driver of `rodbed run`: the coupled time loop, which calls the outputs at their cadence
+// (time series and summary: timeseries_recorder.hpp, run_summary.hpp; snapshots, checkpoints,
+// progress) and the guards.
 #pragma once
 
 #include <functional>

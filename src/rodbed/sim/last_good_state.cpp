@@ -1,0 +1,25 @@
+#include "rodbed/sim/last_good_state.hpp"
+
+#include "rodbed/case/case_loader.hpp"
+#include "rodbed/sim/state_io.hpp"
+
+namespace rodbed {
+
+void LastGoodState::keep(const Case& c, const DemSystem& dem, const GasFields* gas,
+                         long long gas_steps) {
+  particles_ = dem.particles();
+  contacts_ = dem.export_contacts();
+  neighbours_ = dem.neighbour_reference();
+  if (gas) gas_ = *gas;
+  meta_.time = dem.time();
+  meta_.dem_steps = dem.step_count();
+  meta_.gas_steps = gas_steps;
+  meta_.case_yaml = case_to_yaml(c);
+  meta_.extra_text["state_kind"] = kStateRun;
+}
+
+void LastGoodState::save(const std::string& path) const {
+  write_checkpoint(path, particles_, contacts_, gas_ ? &*gas_ : nullptr, meta_, neighbours_);
+}
+
+}  // namespace rodbed
