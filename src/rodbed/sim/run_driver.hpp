@@ -3,12 +3,12 @@
 // progress) and the guards.
 #pragma once
 
-#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "rodbed/case/case.hpp"
+#include "rodbed/sim/stop_requested.hpp"
 
 namespace rodbed {
 
@@ -18,15 +18,13 @@ struct RunConfig {
   bool quiet = false;
 };
 
-// Polled after every gas step: true asks the run to stop there (e.g. after SIGINT/SIGTERM).
-using StopRequested = std::function<bool()>;
-
 // Runs the case to time.end. Writes OUT/case.yaml, timeseries.csv, snapshots/, checkpoint.h5
 // and summary.json (status "completed"), and returns the summary. On a failed guard it writes
 // OUT/last_good.h5 and a summary with status "failed", then throws RunError; when the gas
 // Courant number exceeds gas.max_cfl it writes OUT/checkpoint.h5 and does the same. When
-// STOP_REQUESTED says so it writes OUT/checkpoint.h5 and returns a summary with status
-// "interrupted" (time_s, checkpoint); stopped while packing, it throws Interrupted.
+// STOP_REQUESTED (polled after every gas step) says so it writes OUT/checkpoint.h5 and returns
+// a summary with status "interrupted" (time_s, checkpoint); stopped while packing, it throws
+// Interrupted.
 nlohmann::json run_simulation(const Case& c, const RunConfig& config,
                               const StopRequested& stop_requested = {});
 
