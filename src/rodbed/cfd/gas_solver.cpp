@@ -158,6 +158,7 @@ void GasSolver::initialise_hydrostatic() {
     fields_.pressure[staggered::linear(n, c)] =
         settings_.outlet_pressure + settings_.density * gz * (z - settings_.domain[2]);
   });
+  fields_.voidage_old = fields_.voidage;
 }
 
 void GasSolver::update_fluxes() {
@@ -514,6 +515,7 @@ void GasSolver::step(double dt) {
   update_report(dt);
   account_exchange();
   report_.checks_seconds = clock.lap();
+  fields_.voidage_old = fields_.voidage;  // the next step's d eps/dt starts from here
 }
 
 double GasSolver::pressure_height(int k) const {

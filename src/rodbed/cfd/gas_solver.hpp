@@ -61,10 +61,12 @@ class GasSolver {
   [[nodiscard]] const GasFields& fields() const { return fields_; }
   [[nodiscard]] const GasSettings& settings() const { return settings_; }
 
-  // Uniform vertical velocity U0/eps on every z face and the hydrostatic pressure of the gas.
+  // Starts the gas over the present void fraction: uniform vertical velocity U0/eps on every
+  // z face, the hydrostatic pressure, and voidage_old = voidage (no d eps/dt at the first step).
   void initialise_hydrostatic();
-  // One gas step of length dt with the current voidage, voidage_old and exchange terms.
-  // Afterwards the caller copies voidage to voidage_old.
+  // One gas step of length dt with the current voidage, voidage_old and exchange terms. It ends
+  // with voidage_old = voidage: the caller sets the next void fraction in voidage, and the next
+  // step's d eps/dt runs from this one's.
   void step(double dt);
   [[nodiscard]] const GasStepReport& last_report() const { return report_; }
 

@@ -33,15 +33,9 @@ Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas, CouplerStart sta
     resistance_.push_back(RotationalResistance::of_rod(s.radius, s.shaft_length, c.gas.viscosity));
   }
   if (start == CouplerStart::fresh) {
-    update_void_fraction();
+    voidage_.deposit(dem_.particles(), gas_.fields());
     gas_.initialise_hydrostatic();  // over the void fraction just deposited
   }
-}
-
-void Coupler::update_void_fraction() {
-  GasFields& f = gas_.fields();
-  voidage_.deposit(dem_.particles(), f);
-  f.voidage_old = f.voidage;
 }
 
 void Coupler::step() {
@@ -116,7 +110,6 @@ void Coupler::exchange() {
   gas_.step(gas_dt_);
   report_.gas = gas_.last_report();
   clock.lap();
-  f.voidage_old = f.voidage;
 
   if (coupled_) {
     apply_after_gas_step(u_before);

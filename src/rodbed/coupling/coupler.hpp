@@ -81,8 +81,6 @@ class Coupler {
   [[nodiscard]] Vec3 sampled_gas_velocity(std::size_t i) const;
 
  private:
-  // Deposits the current rods and sets voidage_old = voidage (a fresh start does this).
-  void update_void_fraction();
   void compute_rod_forces(const std::vector<Vec3>& cell_velocity);
   void apply_after_gas_step(const std::vector<Vec3>& cell_velocity_before);
   void reset_report();

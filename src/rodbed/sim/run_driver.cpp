@@ -164,7 +164,6 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
       } else {
         if (gas) {
           gas->step(macro);
-          gas->fields().voidage_old = gas->fields().voidage;
           timing.add_gas_step(gas->last_report());
         }
         clock.lap();

@@ -42,7 +42,6 @@ TEST(GasBalance, RestingGasOverAnUnevenVoidFractionStaysAtRest) {
     f.voidage[c] = 0.4 + 0.5 * std::abs(std::sin(1.7 * static_cast<double>(c)));
     f.exchange_coefficient[c] = 2000.0 * (1 - f.voidage[c]);
   }
-  f.voidage_old = f.voidage;
   solver.initialise_hydrostatic();
   for (int n = 0; n < 50; ++n) solver.step(1e-4);
   EXPECT_LT(max_speed(f), 1e-8);
@@ -66,7 +65,6 @@ TEST(GasBalance, DragActsOnTheSlipVelocity) {
     GasSolver solver(s);
     GasFields& f = solver.fields();
     std::fill(f.voidage.begin(), f.voidage.end(), eps);
-    f.voidage_old = f.voidage;
     std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), k_drag);
     std::fill(f.solids_velocity.begin(), f.solids_velocity.end(),
               Vec3(0.0, 0.0, ratio * s.inlet_velocity / eps));
@@ -87,7 +85,6 @@ TEST(GasBalance, ExplicitForceEntersTheMomentumBalance) {
   GasFields& f = solver.fields();
   const double eps = 0.6, k_drag = 3000.0, force = 1500.0;  // N/m^3
   std::fill(f.voidage.begin(), f.voidage.end(), eps);
-  f.voidage_old = f.voidage;
   std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), k_drag);
   std::fill(f.explicit_source.begin(), f.explicit_source.end(), Vec3(0, 0, force));
   solver.initialise_hydrostatic();

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "rodbed/cfd/gas_solver.hpp"
 
@@ -39,19 +40,18 @@ TEST(GasMassConservation, BoundaryFluxBalancesStorageEveryStep) {
         }
   };
   set_voidage(0.0);
-  f.voidage_old = f.voidage;
   solver.initialise_hydrostatic();
   const double dt = 1e-3;
   double worst = 0;
   double max_storage = 0;
   for (int n = 1; n <= 200; ++n) {
-    f.voidage_old = f.voidage;
+    const std::vector<double> before = f.voidage;  // the step's previous void fraction
     set_voidage(n * dt);
     solver.step(dt);
     double storage = 0;
     double cell_scale = 0;
     for (std::size_t c = 0; c < g.cells(); ++c) {
-      const double rate = vol * (f.voidage[c] - f.voidage_old[c]) / dt;
+      const double rate = vol * (f.voidage[c] - before[c]) / dt;
       storage += rate;
       cell_scale = std::max(cell_scale, std::abs(rate));
     }

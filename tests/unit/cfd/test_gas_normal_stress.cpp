@@ -48,7 +48,6 @@ StressResult creeping_flow(int nz) {
   };
   for (int k = 0; k < s.cells[2]; ++k)
     f.voidage[f.grid.index(0, 0, k)] = eps(f.grid.cell_centre(0, 0, k)[2]);
-  f.voidage_old = f.voidage;
   solver.initialise_hydrostatic();
   for (int n = 0; n < 20; ++n) solver.step(1e-3);
 

@@ -32,7 +32,6 @@ TEST(GasPorous, WholeColumnPressureDropMatchesDarcyModelA) {
     const double k_drag = 4000.0;  // kg/m^3/s, an Ergun-sized coefficient
     auto& f = solver.fields();
     std::fill(f.voidage.begin(), f.voidage.end(), eps);
-    f.voidage_old = f.voidage;
     std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), k_drag);
     solver.initialise_hydrostatic();
     for (int n = 0; n < 20; ++n) solver.step(1e-4);
@@ -59,7 +58,6 @@ TEST(GasPorous, GradientInsideAPorousRegionMatchesModelA) {
         f.voidage[f.grid.index(i, j, k)] = eps;
         f.exchange_coefficient[f.grid.index(i, j, k)] = k_drag;
       }
-  f.voidage_old = f.voidage;
   solver.initialise_hydrostatic();
   for (int n = 0; n < 200; ++n) solver.step(1e-4);
   const double dz = s.domain[2] / s.cells[2];

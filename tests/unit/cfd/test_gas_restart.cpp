@@ -19,7 +19,6 @@ TEST(GasRestart, CopyingTheFieldsContinuesBitIdentically) {
     f.voidage[c] = c < f.voidage.size() / 3 ? 0.45 + 0.1 * static_cast<double>(c % 7) / 7 : 1.0;
     f.exchange_coefficient[c] = f.voidage[c] < 1 ? 3000.0 : 0.0;
   }
-  f.voidage_old = f.voidage;
   first.initialise_hydrostatic();
   for (int n = 0; n < 30; ++n) first.step(1e-4);
   GasSolver second(s);

@@ -44,7 +44,6 @@ TEST(GasStability, PaperGridAndStepStayBoundedWithAPackedBed) {
           f.exchange_coefficient[c] = ergun_coefficient(0.9, d_eff, s.viscosity, s.density, 3.2);
         }
       }
-  f.voidage_old = f.voidage;
   solver.initialise_hydrostatic();
   const char* long_run = std::getenv("RODBED_LONG_TESTS");
   const int steps = long_run != nullptr && std::string(long_run) == "1" ? 10000 : 2000;

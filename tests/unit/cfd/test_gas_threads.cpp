@@ -41,12 +41,10 @@ GasState steps_on(int threads) {
         }
   };
   set_voidage(0.0);
-  f.voidage_old = f.voidage;
   solver.initialise_hydrostatic();
   const double dt = 5e-4;
   GasState state;
   for (int n = 1; n <= 20; ++n) {
-    f.voidage_old = f.voidage;
     set_voidage(n * dt);
     solver.step(dt);
     state.sweeps = std::max(state.sweeps, solver.last_report().momentum_sweeps);
