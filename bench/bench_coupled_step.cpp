@@ -39,7 +39,8 @@ void BM_CoupledStep(benchmark::State& state) {
   rodbed::insert_on_lattice(dem, c, 1);
   for (int k = 0; k < 4000; ++k) dem.step(1e-5);  // fall into a bed first (not timed)
   rodbed::GasSolver gas(rodbed::GasSettings::from_case(c));
-  rodbed::Coupler coupler(c, dem, gas, rodbed::CouplerStart::fresh);
+  rodbed::Coupler coupler(rodbed::CouplerSettings::from_case(c), dem, gas,
+                          rodbed::CouplerStart::fresh);
   for (int k = 0; k < 20; ++k) coupler.step();  // past the first gas transient
   for (auto _ : state) coupler.step();
   state.counters["particle_steps_per_s"] = benchmark::Counter(

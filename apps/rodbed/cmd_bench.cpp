@@ -47,7 +47,8 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
                                  saved_gas->grid.n[0], saved_gas->grid.n[1], saved_gas->grid.n[2],
                                  c.gas.cells[0], c.gas.cells[1], c.gas.cells[2]));
   if (saved_gas) gas.fields() = *saved_gas;  // as a continued run does (voidage_old included)
-  Coupler coupler(c, dem, gas, saved_gas ? CouplerStart::continued : CouplerStart::fresh);
+  Coupler coupler(CouplerSettings::from_case(c), dem, gas,
+                  saved_gas ? CouplerStart::continued : CouplerStart::fresh);
   std::cout << (saved_gas ? "gas                the checkpoint's state\n"
                           : "gas                hydrostatic start\n");
   const int sub = coupler.dem_substeps();

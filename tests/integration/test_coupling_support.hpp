@@ -46,7 +46,8 @@ struct Rig {
   // (CouplerStart::fresh).
   void start() {
     dem->rebuild_neighbours();
-    coupler = std::make_unique<Coupler>(c, *dem, *gas, CouplerStart::fresh);
+    coupler =
+        std::make_unique<Coupler>(CouplerSettings::from_case(c), *dem, *gas, CouplerStart::fresh);
   }
 };
 

@@ -5,7 +5,6 @@
 
 #include <omp.h>
 
-#include "rodbed/case/derived.hpp"
 #include "rodbed/cfd/gas_rotation.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/parallel_chunks.hpp"
@@ -13,24 +12,25 @@
 
 namespace rodbed {
 
-Coupler::Coupler(const Case& c, DemSystem& dem, GasSolver& gas, CouplerStart start)
+Coupler::Coupler(const CouplerSettings& s, DemSystem& dem, GasSolver& gas, CouplerStart start)
     : dem_(dem),
       gas_(gas),
-      model_(RodFluidModel::from_case(c.coupling, c.gas)),
+      model_(s.model),
       voidage_(dem.particles().shapes),
-      coupled_(c.coupling.enabled && c.gas.enabled),
-      gas_on_(c.gas.enabled),
-      pressure_force_(c.coupling.pressure_gradient_force),
-      gas_gravity_(c.gas.gravity),
-      max_k_(c.coupling.max_exchange_coefficient),
-      gas_dt_(c.time.gas_step),
-      dem_dt_(c.time.dem_step),
-      gravity_(c.gravity),
-      gas_density_(c.gas.density) {
-  substeps_ = dem_steps_per_gas_step(c);
-  for (const RodShape& s : dem.particles().shapes) {
-    shapes_.push_back(DragShape::of_rod(s.radius, s.shaft_length));
-    resistance_.push_back(RotationalResistance::of_rod(s.radius, s.shaft_length, c.gas.viscosity));
+      coupled_(s.exchange),
+      gas_on_(s.gas),
+      pressure_force_(s.pressure_gradient_force),
+      gas_gravity_(s.gas_gravity),
+      max_k_(s.max_exchange_coefficient),
+      gas_dt_(s.gas_step),
+      dem_dt_(s.dem_step),
+      substeps_(s.dem_steps_per_gas_step),
+      gravity_(s.gravity),
+      gas_density_(s.gas_density) {
+  for (const RodShape& rod : dem.particles().shapes) {
+    shapes_.push_back(DragShape::of_rod(rod.radius, rod.shaft_length));
+    resistance_.push_back(
+        RotationalResistance::of_rod(rod.radius, rod.shaft_length, s.gas_viscosity));
   }
   if (start == CouplerStart::fresh) {
     voidage_.deposit(dem_.particles(), gas_.fields());

@@ -14,8 +14,8 @@
 
 #include <vector>
 
-#include "rodbed/case/case.hpp"
 #include "rodbed/cfd/gas_solver.hpp"
+#include "rodbed/coupling/coupler_settings.hpp"
 #include "rodbed/coupling/drag_shape.hpp"
 #include "rodbed/coupling/rod_fluid_force.hpp"
 #include "rodbed/coupling/rotational_torque.hpp"
@@ -54,7 +54,7 @@ enum class CouplerStart { fresh, continued };
 class Coupler {
  public:
   // Make it after the rods are placed (and, for a continued run, the gas fields restored).
-  Coupler(const Case& c, DemSystem& dem, GasSolver& gas, CouplerStart start);
+  Coupler(const CouplerSettings& s, DemSystem& dem, GasSolver& gas, CouplerStart start);
 
   // One gas step, then gas_step / dem_step DEM sub-steps with the fluid forces held fixed.
   void step();

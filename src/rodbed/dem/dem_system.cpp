@@ -25,12 +25,10 @@ Vec3 principal_moments(const RodShape& s) {
 
 }  // namespace
 
-DemSystem::DemSystem(const Case& c)
-    : walls_(make_walls(c)), gravity_(c.gravity), skin_(c.neighbour.skin) {
-  for (const auto& p : c.particles)
-    ps_.shapes.push_back(RodShape::make(p.name, p.diameter, p.length, p.density));
-  params_ = make_contact_params(c.contact, ps_.shapes);
-  set_threads(c.threads);
+DemSystem::DemSystem(const DemSettings& s) : walls_(s.walls), gravity_(s.gravity), skin_(s.skin) {
+  ps_.shapes = s.shapes;
+  params_ = make_contact_params(s.contact, ps_.shapes);
+  set_threads(s.threads);
 }
 
 void DemSystem::set_contact(const ContactSpec& spec) {

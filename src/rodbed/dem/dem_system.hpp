@@ -28,6 +28,7 @@
 #include "rodbed/dem/body_records.hpp"
 #include "rodbed/dem/contact_params.hpp"
 #include "rodbed/dem/contact_record.hpp"
+#include "rodbed/dem/dem_settings.hpp"
 #include "rodbed/dem/neighbour_list.hpp"
 #include "rodbed/dem/neighbour_reference.hpp"
 #include "rodbed/dem/particles.hpp"
@@ -45,8 +46,10 @@ struct DemStats {
 
 class DemSystem {
  public:
-  // Shapes from c.particles (RodShape::make), walls, contact parameters, gravity, skin, threads.
-  explicit DemSystem(const Case& c);
+  // No rods yet; shapes, walls, contact parameters, gravity, skin and threads from S.
+  explicit DemSystem(const DemSettings& s);
+  // The settings of case C (DemSettings::from_case).
+  explicit DemSystem(const Case& c) : DemSystem(DemSettings::from_case(c)) {}
 
   ParticleStore& particles() { return ps_; }
   [[nodiscard]] const ParticleStore& particles() const { return ps_; }

@@ -103,7 +103,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   // starts from the hydrostatic gas over the rods' void fraction.
   std::unique_ptr<Coupler> coupler;
   if (gas && c.coupling.enabled) {
-    coupler = std::make_unique<Coupler>(c, dem, *gas,
+    coupler = std::make_unique<Coupler>(CouplerSettings::from_case(c), dem, *gas,
                                         continuing ? CouplerStart::continued : CouplerStart::fresh);
   } else if (gas && !continuing) {
     gas->initialise_hydrostatic();
