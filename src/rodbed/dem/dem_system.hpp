@@ -57,6 +57,8 @@ class DemSystem {
   ParticleStore& particles() { return ps_; }
   [[nodiscard]] const ParticleStore& particles() const { return ps_; }
   [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
+  // The processes the bed is spread over (global reductions; parallel/communicator.hpp).
+  [[nodiscard]] const Communicator& communicator() const { return comm_; }
   [[nodiscard]] const ContactParams& contact_params() const { return params_; }
   // New contact parameters from here on (the packing pours with its own friction); contact
   // history is kept.

@@ -28,4 +28,9 @@ bool Communicator::all(bool local) const {
   return local;
 }
 
+std::optional<std::string> Communicator::first_message(
+    const std::optional<std::string>& local) const {
+  return local;
+}
+
 }  // namespace rodbed

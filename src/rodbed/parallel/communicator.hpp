@@ -8,7 +8,9 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
+#include <string>
 
 #include "rodbed/core/types.hpp"
 
@@ -41,6 +43,10 @@ class Communicator {
   [[nodiscard]] double min(double local) const;
   [[nodiscard]] bool any(bool local) const;  // true if true on any process (a tripped guard)
   [[nodiscard]] bool all(bool local) const;
+  // The message of the lowest rank that has one, on every rank (a guard that trips anywhere
+  // stops every process with one message).
+  [[nodiscard]] std::optional<std::string> first_message(
+      const std::optional<std::string>& local) const;
 
  private:
   Communicator() = default;

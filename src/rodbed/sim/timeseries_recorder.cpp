@@ -76,16 +76,21 @@ TimeSeriesRecorder::TimeSeriesRecorder(const Case& c, const std::string& path,
               continued_from ? TimeSeriesWriter::Mode::append : TimeSeriesWriter::Mode::truncate) {}
 
 void TimeSeriesRecorder::record(const DemSystem& dem, const GasSolver* gas) {
+  // Every quantity of the whole bed: this process's rods, summed over all processes.
+  const Communicator& comm = dem.communicator();
   const DemStats st = dem.stats();
   const auto coordination = dem.coordination_numbers();
   double cn = 0;
   for (int k : coordination) cn += k;
-  cn /= static_cast<double>(std::max<std::size_t>(1, coordination.size()));
+  cn = comm.sum(cn) / static_cast<double>(std::max<std::size_t>(1, comm.sum(coordination.size())));
   const auto view = analysis::view_of(dem.particles());
-  const double height =
-      analysis::bed_height(analysis::solids_fraction_profile(view, domain_, profile_bin_));
+  analysis::BedProfile profile = analysis::solids_fraction_profile(view, domain_, profile_bin_);
+  comm.sum_in_place(profile.solids_fraction);
+  profile.longest_rod = comm.max(profile.longest_rod);
+  const double height = analysis::bed_height(profile);
   Vec3 fluid = Vec3::Zero();
   for (std::size_t i = 0; i < dem.particles().n_owned; ++i) fluid += dem.particles().fluid_force[i];
+  fluid = comm.sum(fluid);
   const GasStepReport rep = gas ? gas->last_report() : GasStepReport{};
   std::vector<double> row = {dem.time(),
                              gas ? gas->pressure_drop() : std::nan(""),

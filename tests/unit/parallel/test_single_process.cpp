@@ -8,7 +8,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "rodbed/core/error.hpp"
@@ -93,6 +95,8 @@ TEST(SingleProcess, ReductionsOfOneProcessReturnTheirArgument) {
   std::vector<double> profile{0.1, 0.2, 0.3};
   c.sum_in_place(profile);
   EXPECT_EQ(profile, (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(c.first_message(std::string("rod 7 left the domain")), "rod 7 left the domain");
+  EXPECT_FALSE(c.first_message(std::nullopt).has_value());
   EXPECT_TRUE(c.any(true));
   EXPECT_FALSE(c.any(false));
   EXPECT_TRUE(c.all(true));
