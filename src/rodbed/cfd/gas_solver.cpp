@@ -85,10 +85,11 @@ CvShare domain_share(int d, int m, int n) {
 
 GasSolver::GasSolver(const GasSettings& s)
     : settings_(s),
-      fields_(Grid(s.cells, s.domain)),
+      decomposition_(Decomposition::whole(Vec3::Zero(), s.domain, s.cells, 0.0)),
+      fields_(Grid(decomposition_, s.domain)),
       h_(fields_.grid.spacing()),
-      pressure_solver_(Decomposition::whole(Vec3::Zero(), s.domain, s.cells, 0.0),
-                       s.solver_tolerance, s.solver_max_iterations, s.pressure_method),
+      pressure_solver_(decomposition_, s.solver_tolerance, s.solver_max_iterations,
+                       s.pressure_method),
       momentum_(std::make_unique<detail::MomentumSystem>()) {
   if (s.pressure_corrections < 1) throw InputError("gas.pressure_corrections must be at least 1");
   const Index3 n = fields_.grid.n;

@@ -59,6 +59,7 @@ class GasSolver {
 
   GasFields& fields() { return fields_; }
   [[nodiscard]] const GasFields& fields() const { return fields_; }
+  [[nodiscard]] const Decomposition& decomposition() const { return decomposition_; }
   [[nodiscard]] const GasSettings& settings() const { return settings_; }
 
   // Starts the gas over the present void fraction: uniform vertical velocity U0/eps on every
@@ -103,6 +104,7 @@ class GasSolver {
   void update_fluxes();
 
   GasSettings settings_;
+  Decomposition decomposition_;  // the cells this process owns (parallel/decomposition.hpp)
   GasFields fields_;
   Vec3 h_;
   PressureSolver pressure_solver_;

@@ -1,11 +1,13 @@
 // A uniform Cartesian grid over the bed's box [0, Lx] x [0, Ly] x [0, Lz], with nx x ny x nz
-// cells. Cell (i, j, k) has linear index i + nx (j + ny k).
+// cells. Cell (i, j, k) has linear index i + nx (j + ny k). `owned` is the block of cells this
+// process owns (parallel/decomposition.hpp): all of them in one process.
 #pragma once
 
 #include <array>
 #include <cstddef>
 
 #include "rodbed/core/types.hpp"
+#include "rodbed/parallel/decomposition.hpp"
 
 namespace rodbed {
 
@@ -18,9 +20,14 @@ namespace rodbed {
 struct Grid {
   std::array<int, 3> n{1, 1, 1};
   Vec3 length = Vec3::Ones();
+  CellBlock owned{{0, 0, 0}, {1, 1, 1}};
 
   Grid() = default;
-  Grid(std::array<int, 3> cells, const Vec3& size) : n(cells), length(size) {}
+  Grid(std::array<int, 3> cells, const Vec3& size)
+      : n(cells), length(size), owned{{0, 0, 0}, cells} {}
+  // The decomposition's grid, with the block of cells this process owns.
+  explicit Grid(const Decomposition& d, const Vec3& size)
+      : n(d.grid_cells()), length(size), owned(d.owned_cells()) {}
   [[nodiscard]] Vec3 spacing() const {
     return {length[0] / n[0], length[1] / n[1], length[2] / n[2]};
   }

@@ -12,20 +12,11 @@
 
 namespace rodbed {
 
-namespace {
-
-// The whole grid in one process (the only decomposition so far; parallel/decomposition.hpp).
-Halo single_process_halo(const Grid& g) {
-  return {Decomposition::whole(Vec3::Zero(), g.length, g.n, 0.0), Communicator::single()};
-}
-
-}  // namespace
-
 Coupler::Coupler(const CouplerSettings& s, DemSystem& dem, GasSolver& gas, CouplerStart start)
     : dem_(dem),
       gas_(gas),
       model_(s.model),
-      voidage_(dem.particles().shapes, single_process_halo(gas.fields().grid)),
+      voidage_(dem.particles().shapes, Halo(gas.decomposition(), dem.communicator())),
       coupled_(s.exchange),
       gas_on_(s.gas),
       pressure_force_(s.pressure_gradient_force),
