@@ -13,28 +13,22 @@ namespace rodbed {
 template <class T>
 struct FieldValue;
 
-template <class Int>
-struct IntegerFieldValue {
-  using Scalar = Int;
+// A value that is its own single scalar.
+template <class T>
+struct ScalarFieldValue {
+  using Scalar = T;
   static constexpr std::size_t kScalars = 1;
-  static Int zero() { return 0; }
-  static void to_scalars(Int v, Scalar* out) { out[0] = v; }
-  static Int from_scalars(const Scalar* in) { return in[0]; }
+  static T zero() { return T{0}; }
+  static void to_scalars(T v, Scalar* out) { out[0] = v; }
+  static T from_scalars(const Scalar* in) { return in[0]; }
 };
 
 template <>
-struct FieldValue<std::int64_t> : IntegerFieldValue<std::int64_t> {};
+struct FieldValue<std::int64_t> : ScalarFieldValue<std::int64_t> {};
 template <>
-struct FieldValue<std::int32_t> : IntegerFieldValue<std::int32_t> {};
-
+struct FieldValue<std::int32_t> : ScalarFieldValue<std::int32_t> {};
 template <>
-struct FieldValue<double> {
-  using Scalar = double;
-  static constexpr std::size_t kScalars = 1;
-  static double zero() { return 0.0; }
-  static void to_scalars(double v, Scalar* out) { out[0] = v; }
-  static double from_scalars(const Scalar* in) { return in[0]; }
-};
+struct FieldValue<double> : ScalarFieldValue<double> {};
 
 template <>
 struct FieldValue<Vec3> {
