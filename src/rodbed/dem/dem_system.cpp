@@ -295,6 +295,9 @@ void DemSystem::compute_forces(double dt, double near) {
     const Chunk rc = thread_chunk(n, t, threads_);
     sum_thread_forces(rc.begin, rc.end);
   }
+  // Contact forces on ghosts belong to their owners (Newton's third law across a cut).
+  halo_.reverse_sum_rods(ps_.force, std::min(ps_.n_owned, n));
+  halo_.reverse_sum_rods(ps_.torque, std::min(ps_.n_owned, n));
   if constexpr (UpdateHistory) {
     ThreadStats all;
     for (const auto& st : thread_stats_) {

@@ -36,6 +36,7 @@
 #include "rodbed/dem/wall_contacts.hpp"
 #include "rodbed/dem/walls.hpp"
 #include "rodbed/parallel/communicator.hpp"
+#include "rodbed/parallel/halo.hpp"
 
 namespace rodbed {
 
@@ -59,6 +60,7 @@ class DemSystem {
   [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
   // The processes the bed is spread over (global reductions; parallel/communicator.hpp).
   [[nodiscard]] const Communicator& communicator() const { return comm_; }
+  [[nodiscard]] const Halo& halo() const { return halo_; }
   [[nodiscard]] const ContactParams& contact_params() const { return params_; }
   // New contact parameters from here on (the packing pours with its own friction); contact
   // history is kept.
@@ -126,6 +128,7 @@ class DemSystem {
 
   ParticleStore ps_;
   Communicator comm_ = Communicator::single();  // the processes the bed is spread over
+  Halo halo_ = Halo::one_process();             // ghosts' forces back to their owners
   std::vector<Wall> walls_;
   ContactParams params_;
   NeighbourList list_;
