@@ -35,6 +35,19 @@ struct ContactFrame {
   return mj.velocity + mj.omega.cross(lever_j) - mi.velocity - mi.omega.cross(lever_i);
 }
 
+// The frame of two rods that touch (or would first touch) at rc.
+[[gnu::always_inline]] inline ContactFrame rod_pair_frame_at(
+    const BodyGeometry& gi, const BodyMotion& mi, const BodyGeometry& gj, const BodyMotion& mj,
+    const Vec3& normal, double overlap, const Vec3& rc) {
+  const Vec3 lever_i = rc - gi.position, lever_j = rc - gj.position;
+  return {normal,
+          overlap,
+          lever_i,
+          lever_j,
+          relative_velocity(mi, mj, lever_i, lever_j),
+          mi.omega - mj.omega};
+}
+
 // Two rods whose shafts' closest points are at t_i, t_j. The contact point lies on the line of
 // centres of the two end spheres, halfway into the overlap. Intersecting shafts have no line of
 // centres: any normal to both axes serves (docs/model.md 3.1).
@@ -56,13 +69,7 @@ struct ContactFrame {
     normal.normalize();
   }
   const Vec3 rc = gi.position + t_i * gi.axis + (gi.radius - 0.5 * overlap) * normal;
-  const Vec3 lever_i = rc - gi.position, lever_j = rc - gj.position;
-  return {normal,
-          overlap,
-          lever_i,
-          lever_j,
-          relative_velocity(mi, mj, lever_i, lever_j),
-          mi.omega - mj.omega};
+  return rod_pair_frame_at(gi, mi, gj, mj, normal, overlap, rc);
 }
 
 // Two rods with a gap (overlap <= 0, so the closest points are apart and the normal defined):
@@ -76,13 +83,7 @@ struct ContactFrame {
   const double dist = std::sqrt(d.squaredNorm()), rsum = gi.radius + gj.radius;
   const Vec3 normal = d * (1.0 / dist);
   const Vec3 rc = gi.position + t_i * gi.axis + gi.radius * normal;
-  const Vec3 lever_i = rc - gi.position, lever_j = rc - gj.position;
-  return {normal,
-          rsum - dist,
-          lever_i,
-          lever_j,
-          relative_velocity(mi, mj, lever_i, lever_j),
-          mi.omega - mj.omega};
+  return rod_pair_frame_at(gi, mi, gj, mj, normal, rsum - dist, rc);
 }
 
 // Overlap of the end sphere (centre `cap`, radius) with a plane wall; negative for a gap.

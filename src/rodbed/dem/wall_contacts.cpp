@@ -9,7 +9,8 @@ namespace rodbed {
 
 template <bool UpdateHistory>
 void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end, Vec3* force,
-                         Vec3* torque, WallTally& tally) {
+                         Vec3* torque, WallTally& sums) {
+  WallTally tally;              // local: no store through `sums` per contact
   const ContactBody wall_body;  // static, infinitely heavy
   for (std::size_t a = first; a < end; ++a) {
     const BodyGeometry& g = in.geom[a];
@@ -62,6 +63,10 @@ void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end
     torque[a] += ta;
     tally.force += fa;
   }
+  sums.contacts += tally.contacts;
+  sums.max_overlap = std::max(sums.max_overlap, tally.max_overlap);
+  sums.max_overlap_fraction = std::max(sums.max_overlap_fraction, tally.max_overlap_fraction);
+  sums.force += tally.force;
 }
 
 template void wall_contact_forces<true>(const WallBatch&, std::size_t, std::size_t, Vec3*, Vec3*,

@@ -36,9 +36,10 @@ struct WallTally {
 };
 
 // Slots [first, end): the walls' forces and torques added to force[a], torque[a] (each rod's
-// sum formed locally and added once). UpdateHistory: write the springs and touching flags back.
+// sum formed locally and added once), what the pass saw added to sums. UpdateHistory: write the
+// springs and touching flags back.
 template <bool UpdateHistory>
 void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end, Vec3* force,
-                         Vec3* torque, WallTally& tally);
+                         Vec3* torque, WallTally& sums);
 
 }  // namespace rodbed
