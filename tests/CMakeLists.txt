@@ -100,3 +100,18 @@ if(RODBED_SANITIZE)  # the command-line tests run the sanitized rodbed
                        cli.signals cli.sweep_resume cli.run_checks PROPERTIES
                        ENVIRONMENT "${RODBED_SANITIZER_ENVIRONMENT}")
 endif()
+
+# Runs over several processes: tests/mpi/ on 1 to 4 ranks of mpiexec (oversubscribed: the tests
+# compare with one process, not time). Every rank runs every test; a test fails on any rank.
+file(GLOB mpi_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
+add_executable(test_mpi ${mpi_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/gtest_main_mpi.cpp)
+target_include_directories(test_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_mpi PRIVATE rodbed_sim GTest::gtest hypre::hypre rodbed_options)
+target_compile_definitions(test_mpi PRIVATE RODBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(np 1 2 3 4)
+  add_test(NAME mpi.ranks${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}
+                   $<TARGET_FILE:test_mpi>)
+  set_tests_properties(mpi.ranks${np} PROPERTIES LABELS mpi TIMEOUT 900 ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+endforeach()

@@ -19,7 +19,9 @@ endfunction()
 
 rodbed_subsystem(core DEPS Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
 target_compile_definitions(rodbed_core PUBLIC RODBED_VERSION="${PROJECT_VERSION}")
-rodbed_subsystem(parallel DEPS rodbed_core)
+rodbed_subsystem(parallel DEPS rodbed_core MPI::MPI_C)
+# Only the C API of MPI is used.
+target_compile_definitions(rodbed_parallel PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 rodbed_subsystem(shape DEPS rodbed_core)
 rodbed_subsystem(case DEPS rodbed_shape yaml-cpp)
 

@@ -12,6 +12,8 @@
 #include "rodbed/dem/pair_contacts.hpp"
 #include "rodbed/dem/permute.hpp"
 #include "rodbed/dem/rigid_body.hpp"
+#include "rodbed/dem/rod_distribution.hpp"
+#include "rodbed/dem/rod_pack.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
 #include "rodbed/dem/wall_contacts.hpp"
 #include "rodbed/shape/closest_points.hpp"
@@ -47,12 +49,21 @@ void DemSystem::set_threads(int n) {
 
 void DemSystem::rebuild_neighbours() {
   const auto carry = list_.records();
+  if (distributed_) {
+    rebuild_distributed(carry, nullptr);
+    return;
+  }
   list_.build(ps_, walls_, skin_, threads_, carry);
 }
 
 // Rods added or removed since the build (a rebuild after moving rods is the caller's call, see
 // rebuild_neighbours(); within step() the displacement test below takes care of it).
 void DemSystem::ensure_list() {
+  if (distributed_) {
+    if (needs_distributed_build_ || !list_.built_for(ps_))
+      rebuild_distributed(list_.records(), nullptr);
+    return;
+  }
   if (list_.built_for(ps_)) return;
   rebuild_neighbours();
   store_rods_in_slot_order();
@@ -75,6 +86,192 @@ void DemSystem::store_rods_in_slot_order() {
   ++reorders_;
 }
 
+double DemSystem::ghost_width() const {
+  double longest = 0;
+  for (const auto& sh : ps_.shapes) longest = std::max(longest, sh.total_length());
+  return longest + skin_;
+}
+
+// Every process holds the same rods (a loaded state) or none: each keeps those of its block,
+// placed by their positions at the last build when the list has one, so that the cut, the
+// ghosts and the list are those the reference describes.
+void DemSystem::distribute(const Decomposition& d, const Communicator& comm) {
+  if (comm.size() == 1) return;
+  const bool listed = list_.built_for(ps_);
+  std::vector<ContactRecord> records = list_.records();
+  NeighbourReference ref = neighbour_reference();
+  const bool have_ref = listed && ref.position.size() == ps_.size();
+  comm_ = comm;
+  halo_ = Halo(d, comm);
+  distributed_ = true;
+  ps_.truncate(ps_.n_owned);
+  std::vector<std::uint32_t> mine;
+  std::vector<std::int64_t> kept_ids;
+  for (std::size_t i = 0; i < ps_.size(); ++i)
+    if (d.owner_of(have_ref ? ref.position[i] : ps_.position[i]) == comm.rank()) {
+      mine.push_back(static_cast<std::uint32_t>(i));
+      kept_ids.push_back(ps_.id[i]);
+    }
+  ps_.permute(mine);  // gathers the kept rods to the front
+  ps_.truncate(mine.size());
+  ps_.n_owned = mine.size();
+  if (have_ref) {
+    permute_by_gather(ref.position, mine);
+    permute_by_gather(ref.axis, mine);
+    ref.position.resize(mine.size());
+    ref.axis.resize(mine.size());
+  }
+  std::sort(kept_ids.begin(), kept_ids.end());
+  std::erase_if(records, [&](const ContactRecord& r) {
+    return !std::binary_search(kept_ids.begin(), kept_ids.end(), r.id_i);
+  });
+  v_half_.clear();
+  l_half_.clear();
+  rebuild_distributed(records, have_ref ? &ref : nullptr);
+  // The saved run's thread split, when it had this many processes and threads.
+  const auto per_rank = static_cast<std::size_t>(threads_) + 1;
+  if (restored_ranks_ == comm.size() &&
+      restored_chunks_.size() == per_rank * static_cast<std::size_t>(comm.size())) {
+    const auto first =
+        restored_chunks_.begin() +
+        static_cast<std::ptrdiff_t>(per_rank * static_cast<std::size_t>(comm.rank()));
+    force_chunks_.assign(first, first + static_cast<std::ptrdiff_t>(per_rank));
+    force_chunks_build_ = list_.builds();
+  }
+}
+
+void DemSystem::rebuild_distributed(const std::vector<ContactRecord>& records,
+                                    const NeighbourReference* ref) {
+  const Decomposition& d = halo_.decomposition();
+  std::vector<ContactRecord> carry = records;
+  ps_.truncate(ps_.n_owned);
+  v_half_.resize(ps_.n_owned);
+  l_half_.resize(ps_.n_owned);
+  std::vector<Vec3> now_position, now_axis;
+  if (ref != nullptr) {
+    // Placed by the reference already (distribute); listed from it, then moved to now.
+    now_position = ps_.position;
+    now_axis = ps_.axis;
+    ps_.position = ref->position;
+    ps_.axis = ref->axis;
+  } else {
+    migrate_rods(ps_, {&v_half_, &l_half_}, carry, d, comm_);
+  }
+  RodGhostPlan plan = exchange_ghosts(ps_, d, comm_);
+  list_.build(ps_, walls_, skin_, threads_, carry);
+  halo_.set_rod_plan(std::move(plan));
+  if (ref != nullptr) {
+    std::copy(now_position.begin(), now_position.end(), ps_.position.begin());
+    std::copy(now_axis.begin(), now_axis.end(), ps_.axis.begin());
+    refresh_ghosts(ps_, halo_.rod_plan(), comm_);
+  }
+  store_owned_rods_in_slot_order();
+  needs_distributed_build_ = false;
+}
+
+// The owned rods in the order of their slots (ghosts stay behind them, as they came), for the
+// cache as in one process (store_rods_in_slot_order); the order follows from the positions at
+// the build and the IDs only, so a restart puts the rods where the saved run had them.
+void DemSystem::store_owned_rods_in_slot_order() {
+  if (!spatial_order_) return;
+  const std::size_t n = ps_.size(), no = ps_.n_owned;
+  std::vector<std::uint32_t> gather;
+  gather.reserve(n);
+  for (std::size_t a = 0; a < n; ++a)
+    if (list_.order[a] < no) gather.push_back(list_.order[a]);
+  for (std::size_t i = no; i < n; ++i) gather.push_back(static_cast<std::uint32_t>(i));
+  if (is_identity(gather)) return;
+  ps_.permute(gather);
+  const std::vector<std::uint32_t> owned(gather.begin(),
+                                         gather.begin() + static_cast<std::ptrdiff_t>(no));
+  if (v_half_.size() == no) permute_by_gather(v_half_, owned);
+  if (l_half_.size() == no) permute_by_gather(l_half_, owned);
+  list_.renumber_rods(gather);
+  std::vector<std::uint32_t> new_index(n);
+  for (std::size_t k = 0; k < n; ++k) new_index[gather[k]] = static_cast<std::uint32_t>(k);
+  RodGhostPlan plan = halo_.rod_plan();
+  for (auto& sent : plan.sent)
+    for (auto& i : sent) i = new_index[i];
+  halo_.set_rod_plan(std::move(plan));
+  ++reorders_;
+}
+
+void DemSystem::gather(ParticleStore& rods, NeighbourReference& ref,
+                       std::vector<ContactRecord>& records) const {
+  if (!distributed_) {
+    rods = ps_;
+    ref = neighbour_reference();
+    records = export_contacts();
+    return;
+  }
+  const NeighbourReference mine = neighbour_reference();
+  const bool have_ref = mine.position.size() == ps_.size();
+  ByteBuffer out;
+  out.put(static_cast<std::uint64_t>(ps_.n_owned));
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    pack_rod(ps_, i, out, kCheckpointed);
+    const Vec3 p = have_ref ? mine.position[i] : ps_.position[i];
+    const Vec3 e = have_ref ? mine.axis[i] : ps_.axis[i];
+    for (int a = 0; a < 3; ++a) out.put(p[a]);
+    for (int a = 0; a < 3; ++a) out.put(e[a]);
+  }
+  const std::vector<ContactRecord> local = export_contacts();
+  out.put(static_cast<std::uint64_t>(local.size()));
+  for (const auto& r : local) pack_contact(r, out);
+  out.put(static_cast<std::uint64_t>(mine.force_chunks.size()));
+  for (const auto c : mine.force_chunks) out.put(c);
+  std::vector<ByteBuffer> all = comm_.gather(out);
+  rods = ParticleStore();
+  rods.shapes = ps_.shapes;
+  ref = NeighbourReference();
+  records.clear();
+  if (!comm_.is_root()) return;
+  std::vector<Vec3> position, axis;
+  bool chunks_complete = true;
+  std::vector<std::int64_t> chunks;
+  for (auto& in : all) {
+    const auto n = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < n; ++k) {
+      (void)unpack_rod(in, rods, kCheckpointed);
+      Vec3 p, e;
+      for (int a = 0; a < 3; ++a) p[a] = in.get<double>();
+      for (int a = 0; a < 3; ++a) e[a] = in.get<double>();
+      position.push_back(p);
+      axis.push_back(e);
+    }
+    const auto nr = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < nr; ++k) records.push_back(unpack_contact(in));
+    const auto nc = in.get<std::uint64_t>();
+    chunks_complete = chunks_complete && nc == static_cast<std::uint64_t>(threads_) + 1;
+    for (std::uint64_t k = 0; k < nc; ++k) chunks.push_back(in.get<std::int64_t>());
+  }
+  rods.n_owned = rods.size();
+  // Rods by global ID, so the file does not depend on how the bed was cut.
+  std::vector<std::uint32_t> by_id(rods.size());
+  for (std::size_t k = 0; k < by_id.size(); ++k) by_id[k] = static_cast<std::uint32_t>(k);
+  std::sort(by_id.begin(), by_id.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return rods.id[a] < rods.id[b]; });
+  rods.permute(by_id);
+  permute_by_gather(position, by_id);
+  permute_by_gather(axis, by_id);
+  std::sort(records.begin(), records.end(), [](const ContactRecord& a, const ContactRecord& b) {
+    if (a.id_i != b.id_i) return a.id_i < b.id_i;
+    if (a.id_j != b.id_j) return a.id_j < b.id_j;
+    if (a.wall != b.wall) return a.wall < b.wall;
+    return a.end < b.end;
+  });
+  if (have_ref) {
+    ref.position = std::move(position);
+    ref.axis = std::move(axis);
+  }
+  if (chunks_complete) ref.force_chunks = std::move(chunks);
+  ref.ranks = comm_.size();
+  for (const CellBlock& b : halo_.decomposition().cell_blocks()) {
+    for (const int v : b.lo) ref.cell_blocks.push_back(v);
+    for (const int v : b.hi) ref.cell_blocks.push_back(v);
+  }
+}
+
 void DemSystem::import_contacts(const std::vector<ContactRecord>& records) {
   list_.build(ps_, walls_, skin_, threads_, records);
 }
@@ -95,6 +292,8 @@ NeighbourReference DemSystem::neighbour_reference() const {
 
 void DemSystem::restore_neighbours(const std::vector<ContactRecord>& records,
                                    const NeighbourReference& ref) {
+  restored_chunks_ = ref.force_chunks;
+  restored_ranks_ = ref.ranks;
   if (ref.position.size() != ps_.size() || ref.axis.size() != ps_.size()) {
     list_.build(ps_, walls_, skin_, threads_, records);
     return;
@@ -105,7 +304,7 @@ void DemSystem::restore_neighbours(const std::vector<ContactRecord>& records,
   list_.build(at_build, walls_, skin_, threads_, records);
   // The thread split was chosen from the contacts at that build, not today's: keep it (it
   // decides how the force sums are grouped). For another thread count it is chosen afresh.
-  if (ref.force_chunks.size() == static_cast<std::size_t>(threads_) + 1) {
+  if (ref.ranks == 1 && ref.force_chunks.size() == static_cast<std::size_t>(threads_) + 1) {
     force_chunks_.assign(ref.force_chunks.begin(), ref.force_chunks.end());
     force_chunks_build_ = list_.builds();
   }
@@ -232,11 +431,13 @@ WallBatch DemSystem::wall_batch(double dt, double near) {
 // index, so the rods' arrays stream through the cache (by slot they would be read in the cell
 // order's permutation, which the prefetcher cannot follow).
 void DemSystem::sum_thread_forces(std::size_t first, std::size_t end) {
+  const std::size_t n_owned = ps_.n_owned;
   for (std::size_t i = first; i < end; ++i) {
     const std::size_t slot = list_.slot[i];
     const RodShape& s = ps_.shapes[ps_.shape[i]];
-    Vec3 f = s.mass * gravity_ + ps_.fluid_force[i];
-    Vec3 tq = ps_.fluid_torque[i];
+    // A ghost carries only its contacts here, which go to its owner (compute_forces).
+    Vec3 f = i < n_owned ? Vec3(s.mass * gravity_ + ps_.fluid_force[i]) : Vec3::Zero();
+    Vec3 tq = i < n_owned ? ps_.fluid_torque[i] : Vec3::Zero();
     for (std::size_t b = 0; b < thread_written_.size(); ++b) {
       const auto [first_written, end_written] = thread_written_[b];
       if (slot < first_written || slot >= end_written) continue;
@@ -316,13 +517,13 @@ void DemSystem::compute_forces(double dt, double near) {
 }
 
 void DemSystem::step(double dt) {
-  const std::size_t n = ps_.size();
-  const std::size_t n_owned = std::min(ps_.n_owned, n);
   ensure_list();
+  std::size_t n = ps_.size();
+  std::size_t n_owned = std::min(ps_.n_owned, n);
   update_shape_constants();
   // The first step of a run evaluates the initial forces (later steps reuse those of the
   // previous step, stored in particles().force/torque).
-  if (step_count_ == 0) compute_forces<false>(dt, fill_scratch(0, dt));
+  if (step_count_ == 0) compute_forces<false>(dt, comm_.max(fill_scratch(0, dt)));
 
   v_half_.resize(n);
   l_half_.resize(n);
@@ -360,11 +561,37 @@ void DemSystem::step(double dt) {
     moved = r.moved ? 1 : 0;
   }
   double near = dt * (std::sqrt(v2) + std::sqrt(w2));
-  if (n_owned < n) near = std::max(near, fill_scratch(n_owned, dt));  // ghosts
-  if (moved != 0) {
-    rebuild_neighbours();
-    store_rods_in_slot_order();
-    fill_scratch(0, dt);  // the copies move to the new slots (same maxima, so `near` stands)
+  if (distributed_) {
+    // One decision for all processes: a rod beyond half the skin anywhere rebuilds everywhere.
+    if (comm_.any(moved != 0)) {
+      rebuild_distributed(list_.records(), nullptr);
+      n = ps_.size();
+      n_owned = ps_.n_owned;
+      near = std::max(near, fill_scratch(0, dt));  // the rods that arrived and the new ghosts
+      kd.position = ps_.position.data();
+      kd.orientation = ps_.orientation.data();
+      kd.axis = ps_.axis.data();
+      kd.velocity = ps_.velocity.data();
+      kd.omega = ps_.omega.data();
+      kd.force = ps_.force.data();
+      kd.torque = ps_.torque.data();
+      kd.shape = ps_.shape.data();
+      kd.v_half = v_half_.data();
+      kd.l_half = l_half_.data();
+    } else {
+      refresh_ghosts(ps_, halo_.rod_plan(), comm_);
+      near = std::max(near, fill_scratch(n_owned, dt));  // the ghosts' copies
+    }
+    // The bound of the whole bed, as in one process: the wall law's choice of a rod lying flat
+    // (both caps within `near` of a wall) depends on it.
+    near = comm_.max(near);
+  } else {
+    if (n_owned < n) near = std::max(near, fill_scratch(n_owned, dt));  // ghosts
+    if (moved != 0) {
+      rebuild_neighbours();
+      store_rods_in_slot_order();
+      fill_scratch(0, dt);  // the copies move to the new slots (same maxima, so `near` stands)
+    }
   }
   compute_forces<true>(dt, near);
   // the walls' force acts for half a step on either side of this force evaluation

@@ -61,6 +61,19 @@ class DemSystem {
   // The processes the bed is spread over (global reductions; parallel/communicator.hpp).
   [[nodiscard]] const Communicator& communicator() const { return comm_; }
   [[nodiscard]] const Halo& halo() const { return halo_; }
+  // Spreads the bed over the processes of COMM, one block of D each (collective; D is this
+  // process's view of the cuts). From here on the store holds this process's rods followed by
+  // ghosts, and the rods present are sent to their owners at the next build. With one process
+  // nothing changes. The ghost width D needs: ghost_width() below.
+  void distribute(const Decomposition& d, const Communicator& comm);
+  [[nodiscard]] bool distributed() const { return distributed_; }
+  // The reach of a contact beyond a block: the longest rod (tip to tip) plus the skin.
+  [[nodiscard]] double ghost_width() const;
+  // Whole-bed views for saving on the root (collective): every process's owned rods, in ID
+  // order, with the reference of their last build; and every process's contact records.
+  // One process: the store and reference as they are.
+  void gather(ParticleStore& rods, NeighbourReference& ref,
+              std::vector<ContactRecord>& records) const;
   [[nodiscard]] const ContactParams& contact_params() const { return params_; }
   // New contact parameters from here on (the packing pours with its own friction); contact
   // history is kept.
@@ -124,11 +137,21 @@ class DemSystem {
   double fill_scratch(std::size_t first, double dt);
   void ensure_list();
   void store_rods_in_slot_order();
+  // The build of a distributed bed: migration, ghosts, list, owned rods into slot order. With
+  // REF (a restart) the rods are placed, cut and listed by their positions at the saved build.
+  void rebuild_distributed(const std::vector<ContactRecord>& records,
+                           const NeighbourReference* ref);
+  void store_owned_rods_in_slot_order();
   void update_shape_constants();
 
   ParticleStore ps_;
   Communicator comm_ = Communicator::single();  // the processes the bed is spread over
   Halo halo_ = Halo::one_process();             // ghosts' forces back to their owners
+  bool distributed_ = false;                    // more than one process
+  bool needs_distributed_build_ = false;        // rods placed since the last build
+  // The thread split and process count of the last restored reference (for distribute()).
+  std::vector<std::int64_t> restored_chunks_;
+  std::int64_t restored_ranks_ = 1;
   std::vector<Wall> walls_;
   ContactParams params_;
   NeighbourList list_;

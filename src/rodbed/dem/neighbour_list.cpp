@@ -178,7 +178,11 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
             for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
               const std::uint32_t j = grid.items[k];
               const std::uint32_t b = slot[j];
-              if (b <= a || (ghost && j >= ps.n_owned)) continue;
+              // Across a cut the pair is listed once, by the owner of its smaller-ID rod (whose
+              // records carry its spring, dem/rod_distribution.hpp); never for two ghosts.
+              if (b <= a) continue;
+              if ((ghost || j >= ps.n_owned) && (ps.id[i] < ps.id[j] ? ghost : j >= ps.n_owned))
+                continue;
               const RodShape& sj = ps.shapes[ps.shape[j]];
               const Vec3 rij = ps.position[j] - ri;
               const double reach = si.radius + sj.radius + skin;
@@ -253,6 +257,16 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
           }
         }
   }
+}
+
+void NeighbourList::renumber_rods(const std::vector<std::uint32_t>& gather) {
+  permute_by_gather(built_ids_, gather);
+  permute_by_gather(cap_minus_, gather);
+  permute_by_gather(cap_plus_, gather);
+  permute_by_gather(built_position_, gather);
+  permute_by_gather(built_axis_, gather);
+  permute_by_gather(slot, gather);
+  for (std::size_t k = 0; k < slot.size(); ++k) order[slot[k]] = static_cast<std::uint32_t>(k);
 }
 
 void NeighbourList::renumber_rods_to_slots() {

@@ -48,6 +48,8 @@ class NeighbourList {
   // After the rods were stored in slot order (ParticleStore::permute(order)): rod index = slot
   // from here on; the lists, history and touching flags (by slot) are unchanged.
   void renumber_rods_to_slots();
+  // After ParticleStore::permute(gather) (rod k is the old rod gather[k]): the same lists.
+  void renumber_rods(const std::vector<std::uint32_t>& gather);
 
   // The lists run over slots, not rod indices: slot a holds rod order[a], rod i sits in slot
   // slot[i]. Slots follow the cell grid of the build (within a cell, rods by global ID), so

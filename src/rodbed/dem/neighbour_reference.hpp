@@ -17,7 +17,11 @@ struct NeighbourReference {
   std::vector<Vec3> axis;
   // Slot bounds of the contact loop's threads ([t], [t + 1]), threads + 1 entries; empty when
   // not yet chosen for this build.
+  // For a bed spread over processes (DemSystem::gather): every process's split, one after the
+  // other in rank order, and the cut the processes had, six cell indices (lo, hi) per rank.
   std::vector<std::int64_t> force_chunks;
+  std::int64_t ranks = 1;
+  std::vector<std::int64_t> cell_blocks;
   [[nodiscard]] bool empty() const { return position.empty(); }
 };
 

@@ -135,6 +135,17 @@ NeighbourReference read_neighbours(const h5::File& f, std::size_t rods) {
   ref.position = h5::read_field<Vec3>(f, "/neighbours/position");
   ref.axis = h5::read_field<Vec3>(f, "/neighbours/axis");
   ref.force_chunks = h5::read_int64(f, "/neighbours/force_chunks");
+  // Written by a run over several processes (one process writes neither).
+  if (h5::exists(f, "/neighbours/ranks")) {
+    const auto ranks = h5::read_int64(f, "/neighbours/ranks");
+    ref.cell_blocks = h5::read_int64(f, "/neighbours/cell_blocks");
+    if (ranks.size() != 1 || ranks[0] < 2 ||
+        ref.cell_blocks.size() != 6 * static_cast<std::size_t>(ranks[0]))
+      throw InputError(f.name, "/neighbours/ranks",
+                       "must be one process count >= 2 with six cell indices per process in "
+                       "/neighbours/cell_blocks");
+    ref.ranks = ranks[0];
+  }
   require_rows(f.name, ref.position.size(), rods, "/neighbours/position");
   require_rows(f.name, ref.axis.size(), rods, "/neighbours/axis");
   return ref;

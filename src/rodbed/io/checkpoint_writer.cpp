@@ -92,6 +92,10 @@ void write_neighbours(const h5::File& f, const NeighbourReference& ref, std::siz
   h5::write_field(f, "/neighbours/position", ref.position);
   h5::write_field(f, "/neighbours/axis", ref.axis);
   h5::write(f, "/neighbours/force_chunks", ref.force_chunks);
+  if (ref.ranks > 1) {
+    h5::write(f, "/neighbours/ranks", std::vector<std::int64_t>{ref.ranks});
+    h5::write(f, "/neighbours/cell_blocks", ref.cell_blocks);
+  }
 }
 
 void write_gas(const h5::File& f, const GasFields& g) {

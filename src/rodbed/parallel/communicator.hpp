@@ -1,9 +1,12 @@
 // The processes of a run and the global reductions among them: every sum, maximum or minimum
 // that a quantity of the whole bed needs (kinetic energy, contact counts, fluid-force sums, bed
-// profiles, the guards' verdicts) goes through here, so that spreading a run over processes
-// changes this class, not its callers. The implementation is one process: rank 0 of 1, and each
-// reduction returns its argument. Results are the same for any order in which a reduction's
-// contributions could arrive only where the reduction says so (integer sums, min, max).
+// profiles, the guards' verdicts) goes through here, and so do the messages between processes
+// (ghost rods, migrating rods, gathered checkpoints), so that spreading a run over processes
+// changes this class, not its callers. `single()` is one process: rank 0 of 1, each reduction
+// returns its argument and no message is sent. `world()` is every process that mpirun started
+// (MPI_COMM_WORLD). Floating-point sums are gathered and added in rank order, so a run at a
+// given process count is bit-for-bit reproducible; integer sums, min and max do not depend on
+// any order.
 #pragma once
 
 #include <array>
@@ -11,6 +14,10 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
+
+#include "rodbed/core/byte_buffer.hpp"
+#include "rodbed/core/error.hpp"
 
 #include "rodbed/core/types.hpp"
 
@@ -20,6 +27,8 @@ class Communicator {
  public:
   // The only process of a run without MPI.
   static Communicator single() { return Communicator(); }
+  // Every process of the run (one, without mpirun or before MPI is initialised).
+  static Communicator world();
 
   [[nodiscard]] int rank() const { return rank_; }
   [[nodiscard]] int size() const { return size_; }
@@ -47,11 +56,57 @@ class Communicator {
   // stops every process with one message).
   [[nodiscard]] std::optional<std::string> first_message(
       const std::optional<std::string>& local) const;
+  [[nodiscard]] long long sum(long long local) const;
+  [[nodiscard]] long long max(long long local) const;
+
+  // Messages. exchange: send[k] goes to peers[k] and the result's [k] is what peers[k] sent
+  // here (the relation must be symmetric: each peer lists this rank too). all_to_all: send[r]
+  // goes to rank r (size() buffers); the result's [r] came from rank r. gather: every rank's
+  // buffer on the root, in rank order (empty elsewhere). broadcast: the root's buffer everywhere.
+  [[nodiscard]] std::vector<ByteBuffer> exchange(std::span<const int> peers,
+                                                 std::span<const ByteBuffer> send) const;
+  [[nodiscard]] std::vector<ByteBuffer> all_to_all(std::span<const ByteBuffer> send) const;
+  [[nodiscard]] std::vector<ByteBuffer> gather(const ByteBuffer& local) const;
+  void broadcast(ByteBuffer& buffer) const;
+  // Runs FN on the root only; an exception there is rethrown on every rank with its message
+  // (as InputError or RunError, by kind), so that bad input read by the root stops all ranks.
+  template <class Fn>
+  void on_root(Fn&& fn) const {
+    std::optional<std::string> failure;
+    int kind = 0;
+    if (is_root()) run_guarded(fn, failure, kind);
+    rethrow_everywhere(failure, kind);
+  }
+  void barrier() const;
 
  private:
   Communicator() = default;
+  template <class Fn>
+  static void run_guarded(Fn& fn, std::optional<std::string>& failure, int& kind);
+  void rethrow_everywhere(const std::optional<std::string>& failure, int kind) const;
+  // All ranks' values of one double, in rank order, on every rank.
+  [[nodiscard]] std::vector<double> all_gather(std::span<const double> local) const;
   int rank_ = 0;
   int size_ = 1;
+  bool mpi_ = false;  // MPI_COMM_WORLD
 };
+
+// Exception kinds carried by on_root: 1 input error (the file's, key's and message's text), 2 a
+// run error, 3 anything else.
+template <class Fn>
+void Communicator::run_guarded(Fn& fn, std::optional<std::string>& failure, int& kind) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    failure = e.what();
+    kind = 1;
+  } catch (const RunError& e) {
+    failure = e.what();
+    kind = 2;
+  } catch (const std::exception& e) {
+    failure = e.what();
+    kind = 3;
+  }
+}
 
 }  // namespace rodbed

@@ -39,6 +39,15 @@ class Decomposition {
   static Decomposition whole(const Vec3& domain_lo, const Vec3& domain_hi,
                              const std::array<int, 3>& cells, double ghost_width);
 
+  // The blocks of a saved decomposition (a checkpoint), one CellBlock per rank, rank order.
+  static Decomposition from_cell_blocks(const Vec3& domain_lo, const Vec3& domain_hi,
+                                        const std::array<int, 3>& cells, double ghost_width,
+                                        std::vector<CellBlock> blocks, int rank);
+  [[nodiscard]] const std::vector<CellBlock>& cell_blocks() const { return cell_blocks_; }
+  [[nodiscard]] SpatialBlock block_of(int r) const;
+  // Whether x lies within the ghost width of rank r's block.
+  [[nodiscard]] bool within_ghost_width_of(int r, const Vec3& x) const;
+
   [[nodiscard]] int rank() const { return rank_; }
   [[nodiscard]] int ranks() const { return ranks_; }
   [[nodiscard]] const SpatialBlock& owned_block() const { return block_; }
@@ -60,6 +69,8 @@ class Decomposition {
   CellBlock cells_;
   std::array<int, 3> grid_cells_{0, 0, 0};
   std::vector<int> neighbours_;
+  std::vector<CellBlock> cell_blocks_;
+  Vec3 domain_lo_ = Vec3::Zero(), domain_hi_ = Vec3::Zero();
   double ghost_width_ = 0;
 };
 

@@ -9,13 +9,29 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
+#include <utility>
+#include <vector>
 
 #include "rodbed/core/types.hpp"
 #include "rodbed/parallel/communicator.hpp"
 #include "rodbed/parallel/decomposition.hpp"
 
 namespace rodbed {
+
+// Which rods a process copies to each neighbour as ghosts and where the neighbours' copies sit
+// here, chosen at each neighbour-list build (dem/rod_distribution.hpp).
+struct RodGhostPlan {
+  std::vector<int> peers;                        // neighbour ranks, ascending
+  std::vector<std::vector<std::uint32_t>> sent;  // per peer: indices of owned rods sent to it
+  std::vector<std::pair<std::size_t, std::size_t>> received;  // per peer: ghosts [first, end)
+  [[nodiscard]] std::size_t ghosts() const {
+    std::size_t n = 0;
+    for (const auto& [first, end] : received) n += end - first;
+    return n;
+  }
+};
 
 class Halo {
  public:
@@ -26,9 +42,13 @@ class Halo {
 
   [[nodiscard]] const Decomposition& decomposition() const { return decomposition_; }
   [[nodiscard]] const Communicator& communicator() const { return comm_; }
+  [[nodiscard]] const RodGhostPlan& rod_plan() const { return rod_plan_; }
+  void set_rod_plan(RodGhostPlan plan) { rod_plan_ = std::move(plan); }
 
   // Per-rod values of the owned rods [0, n_owned) followed by the ghosts: the ghosts' values
-  // added into their owners' (on the owning process) and the ghosts' reset to zero.
+  // added into their owners' (on the owning process) and the ghosts' reset to zero. A rod's
+  // owner adds the copies' values in ascending order of the ranks that hold them, so the sum
+  // is the same in every run at this process count.
   void reverse_sum_rods(std::span<Vec3> values, std::size_t n_owned) const;
   // A cell field over the owned cells and a ghost layer: ghost-cell contributions added into
   // the owners' cells (deposits), then the owners' values copied back into the ghosts.
@@ -41,6 +61,7 @@ class Halo {
  private:
   Decomposition decomposition_;
   Communicator comm_;
+  RodGhostPlan rod_plan_;
 };
 
 }  // namespace rodbed

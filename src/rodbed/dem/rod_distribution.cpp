@@ -1,0 +1,123 @@
+#include "rodbed/dem/rod_distribution.hpp"
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "rodbed/core/error.hpp"
+#include "rodbed/dem/rod_pack.hpp"
+
+namespace rodbed {
+
+namespace {
+
+void put_vec3(ByteBuffer& out, const Vec3& v) {
+  for (int a = 0; a < 3; ++a) out.put(v[a]);
+}
+Vec3 get_vec3(ByteBuffer& in) {
+  Vec3 v;
+  for (int a = 0; a < 3; ++a) v[a] = in.get<double>();
+  return v;
+}
+
+}  // namespace
+
+void migrate_rods(ParticleStore& ps, std::vector<std::vector<Vec3>*> carried,
+                  std::vector<ContactRecord>& records, const Decomposition& d,
+                  const Communicator& comm, const std::vector<Vec3>* place) {
+  if (ps.n_owned != ps.size()) throw RunError("migrate_rods: drop the ghosts first");
+  const std::size_t n = ps.size();
+  const auto p = static_cast<std::size_t>(comm.size());
+  for (const auto* c : carried)
+    if (c->size() != n) throw RunError("migrate_rods: a carried array has the wrong length");
+  std::vector<int> dest(n);
+  std::unordered_map<std::int64_t, int> leaving;  // ID -> destination
+  for (std::size_t i = 0; i < n; ++i) {
+    dest[i] = d.owner_of(place ? (*place)[i] : ps.position[i]);
+    if (dest[i] != comm.rank()) leaving.emplace(ps.id[i], dest[i]);
+  }
+  // Rods and their records per destination; the rods that stay keep their order.
+  std::vector<ByteBuffer> rods_to(p), records_to(p);
+  std::vector<std::uint32_t> stay;
+  stay.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dest[i] == comm.rank()) {
+      stay.push_back(static_cast<std::uint32_t>(i));
+      continue;
+    }
+    ByteBuffer& out = rods_to[static_cast<std::size_t>(dest[i])];
+    pack_rod(ps, i, out, kTravels);
+    for (const auto* c : carried) put_vec3(out, (*c)[i]);
+  }
+  std::vector<ContactRecord> kept;
+  kept.reserve(records.size());
+  for (const ContactRecord& r : records) {
+    const auto it = leaving.find(r.id_i);
+    if (it == leaving.end()) {
+      kept.push_back(r);
+      continue;
+    }
+    pack_contact(r, records_to[static_cast<std::size_t>(it->second)]);
+  }
+  // Compact the staying rods in place (stay is increasing, so each move goes down or nowhere).
+  for (std::size_t k = 0; k < stay.size(); ++k) {
+    if (stay[k] == k) continue;
+    ps.swap_rods(k, stay[k]);
+    for (auto* c : carried) std::swap((*c)[k], (*c)[stay[k]]);
+  }
+  ps.truncate(stay.size());
+  for (auto* c : carried) c->resize(stay.size());
+  std::vector<ByteBuffer> rods_in = comm.all_to_all(rods_to);
+  std::vector<ByteBuffer> records_in = comm.all_to_all(records_to);
+  for (std::size_t r = 0; r < p; ++r) {
+    while (!rods_in[r].fully_read()) {
+      (void)unpack_rod(rods_in[r], ps, kTravels);
+      for (auto* c : carried) c->push_back(get_vec3(rods_in[r]));
+    }
+    while (!records_in[r].fully_read()) kept.push_back(unpack_contact(records_in[r]));
+  }
+  ps.n_owned = ps.size();
+  records = std::move(kept);
+}
+
+RodGhostPlan exchange_ghosts(ParticleStore& ps, const Decomposition& d, const Communicator& comm) {
+  ps.truncate(ps.n_owned);
+  RodGhostPlan plan;
+  plan.peers = d.neighbours();
+  const std::size_t np = plan.peers.size();
+  plan.sent.resize(np);
+  plan.received.resize(np);
+  std::vector<ByteBuffer> send(np);
+  for (std::size_t k = 0; k < np; ++k)
+    for (std::size_t i = 0; i < ps.n_owned; ++i)
+      if (d.within_ghost_width_of(plan.peers[k], ps.position[i])) {
+        plan.sent[k].push_back(static_cast<std::uint32_t>(i));
+        pack_rod(ps, i, send[k], kGhost);
+      }
+  std::vector<ByteBuffer> in = comm.exchange(plan.peers, send);
+  for (std::size_t k = 0; k < np; ++k) {
+    plan.received[k].first = ps.size();
+    while (!in[k].fully_read()) (void)unpack_rod(in[k], ps, kGhost);
+    plan.received[k].second = ps.size();
+  }
+  return plan;
+}
+
+void refresh_ghosts(ParticleStore& ps, const RodGhostPlan& plan, const Communicator& comm) {
+  const std::size_t np = plan.peers.size();
+  if (np == 0) return;
+  std::vector<ByteBuffer> send(np);
+  for (std::size_t k = 0; k < np; ++k)
+    for (const std::uint32_t i : plan.sent[k]) pack_rod(ps, i, send[k], kGhost);
+  std::vector<ByteBuffer> in = comm.exchange(plan.peers, send);
+  for (std::size_t k = 0; k < np; ++k) {
+    for (std::size_t g = plan.received[k].first; g < plan.received[k].second; ++g)
+      ps.visit_fields([&](const char*, auto& field, unsigned uses) {
+        using T = typename std::decay_t<decltype(field)>::value_type;
+        if ((uses & kGhost) != 0) field[g] = detail::get_value<T>(in[k]);
+      });
+    if (!in[k].fully_read())
+      throw RunError("ghost refresh: a neighbour sent more rods than planned");
+  }
+}
+
+}  // namespace rodbed
