@@ -132,5 +132,96 @@ TEST(DistributedDem, FirstStepForcesEqualOneProcess) {
   EXPECT_EQ(ss.contacts_wall, sa.contacts_wall);
 }
 
+struct BedTotals {
+  Vec3 momentum = Vec3::Zero();
+  double kinetic = 0;
+};
+
+BedTotals totals(const DemSystem& dem) {
+  const ParticleStore& ps = dem.particles();
+  BedTotals t;
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    t.momentum += ps.shapes[ps.shape[i]].mass * ps.velocity[i];
+  t.momentum = dem.communicator().sum(t.momentum);
+  const DemStats st = dem.stats();
+  t.kinetic = st.kinetic_translational + st.kinetic_rotational;
+  return t;
+}
+
+// Largest distance between a rod's centre here and in REF, over all processes.
+double max_displacement(const Communicator& comm, const ParticleStore& mine,
+                        const ParticleStore& ref) {
+  const auto at = index_by_id(ref);
+  double worst = 0;
+  for (std::size_t i = 0; i < mine.n_owned; ++i)
+    worst = std::max(worst, (mine.position[i] - ref.position[at.at(mine.id[i])]).norm());
+  return comm.max(worst);
+}
+
+// Every rod's state bit for bit equal to REF's, on every process.
+bool identical(const Communicator& comm, const ParticleStore& a, const ParticleStore& b) {
+  bool same = a.n_owned == b.n_owned;
+  for (std::size_t i = 0; same && i < a.n_owned; ++i)
+    same = a.id[i] == b.id[i] && a.position[i] == b.position[i] && a.velocity[i] == b.velocity[i] &&
+           a.omega[i] == b.omega[i] && a.orientation[i].coeffs() == b.orientation[i].coeffs() &&
+           a.force[i] == b.force[i];
+  return comm.all(same);
+}
+
+TEST(DistributedDem, SettledBedFollowsOneProcessWithinRoundOffGrowth) {
+  const Communicator comm = Communicator::world();
+  const Case c = small_bed();
+  const long long steps = 2000;
+  auto alone = packed_bed(c);
+  auto spread = packed_bed(c);
+  auto again = packed_bed(c);
+  spread->distribute(cut(c, comm, spread->ghost_width(), 6), comm);
+  again->distribute(cut(c, comm, again->ghost_width(), 6), comm);
+  const BedTotals before = totals(*alone);
+  // The round-off growth of this bed, measured: one process again, on two threads, which sums
+  // the contact forces in another order at every step, as the processes do.
+  auto nudged = packed_bed(c);
+  nudged->set_threads(2);
+  for (long long k = 0; k < steps; ++k) {
+    alone->step(c.time.dem_step);
+    spread->step(c.time.dem_step);
+    again->step(c.time.dem_step);
+    nudged->step(c.time.dem_step);
+  }
+  // At a given process count the run is reproducible bit for bit.
+  EXPECT_TRUE(identical(comm, spread->particles(), again->particles()));
+  EXPECT_EQ(comm.sum(spread->particles().n_owned), alone->particles().size());
+  EXPECT_GT(spread->neighbour_builds(), 1u);  // the lists were rebuilt, rods migrated
+  // Against one process. A dense bed is chaotic: a difference of round-off grows contact after
+  // contact, here to about 1e-6 m in 1000 steps, where it saturates with the slow creep of the
+  // pile. The processes sum forces in another order than one process at every step (above), as
+  // one process does on two threads: the run may drift from one process on one thread as far
+  // as that does, not farther; the tolerance is three times the drift measured here.
+  const Communicator one = Communicator::single();
+  const double drift = max_displacement(one, nudged->particles(), alone->particles());
+  const double moved = max_displacement(comm, spread->particles(), alone->particles());
+  if (comm.is_root())
+    std::printf("after %lld steps: position difference %.3g m, two-thread drift %.3g m\n", steps,
+                moved, drift);
+  EXPECT_LE(moved, 3 * drift + 1e-15);
+  EXPECT_LT(drift, 1e-2 * c.particles[0].diameter);  // the bed stayed at rest
+  // Momentum and kinetic energy: as close to one process's as the two-thread run's are.
+  const BedTotals a = totals(*alone), s = totals(*spread);
+  BedTotals n;
+  for (std::size_t i = 0; i < nudged->particles().size(); ++i)
+    n.momentum += nudged->particles().shapes[0].mass * nudged->particles().velocity[i];
+  n.kinetic = nudged->stats().kinetic_translational + nudged->stats().kinetic_rotational;
+  if (comm.is_root())
+    std::printf(
+        "momentum difference %.3g (two threads %.3g), kinetic energy %.3g (two threads %.3g)\n",
+        (s.momentum - a.momentum).norm(), (n.momentum - a.momentum).norm(),
+        std::abs(s.kinetic - a.kinetic), std::abs(n.kinetic - a.kinetic));
+  // One sample of a chaotic difference each: at 2-4 processes they came out 0.5-3.7 times the
+  // two-thread run's, so ten times bounds them, while one contact force of the size of a rod's
+  // weight (1e-4 N) lost for the 0.01 s of the run (an impulse of 1e-6 kg m/s) would not fit.
+  EXPECT_LE((s.momentum - a.momentum).norm(), 10 * (n.momentum - a.momentum).norm() + 1e-18);
+  EXPECT_LE(std::abs(s.kinetic - a.kinetic), 10 * std::abs(n.kinetic - a.kinetic) + 1e-18);
+}
+
 }  // namespace
 }  // namespace rodbed
