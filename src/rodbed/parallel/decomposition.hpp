@@ -1,66 +1,92 @@
-// Which part of the bed this process owns: a block of the particle domain whose faces lie on
+// Which part of the bed each process owns: a block of the particle domain whose faces lie on
 // gas-cell faces, so that the gas cells of the block are exactly the cells it owns; its
 // neighbours; and the ghost width (the longest rod plus the neighbour-list skin), within which
-// rods and cells of a neighbour are copied here as ghosts. The implementation is one block, the
-// whole box and grid, with no neighbours.
+// rods and cells of a neighbour are copied here as ghosts. The blocks come from recursive
+// coordinate bisection of the gas grid by cost (bisection.hpp, docs/parallel.md), from equal
+// slabs along z (for comparison), or from a saved decomposition; every rank holds all blocks and
+// the tree of cuts, so that it can name the owner of any point.
 #pragma once
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "rodbed/core/types.hpp"
+#include "rodbed/parallel/block.hpp"
+#include "rodbed/parallel/cell_grid.hpp"
+#include "rodbed/parallel/cut_tree.hpp"
 
 namespace rodbed {
 
-// Cells [lo, hi) along each axis of the gas grid.
-struct CellBlock {
-  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
-  [[nodiscard]] long long count() const {
-    return static_cast<long long>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
-  }
-  [[nodiscard]] bool contains(int i, int j, int k) const {
-    return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2];
-  }
-};
-
-// The box [lo, hi) of the particle domain a block covers; the domain's upper faces belong to
-// the blocks that touch them, so that every point of the closed domain has one owner.
-struct SpatialBlock {
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-  std::array<bool, 3> at_upper_face{true, true, true};
-  [[nodiscard]] bool contains(const Vec3& x) const;
+// Cost weights of a cell's content for balancing (cost units per DEM step).
+struct CostWeights {
+  double rod = 1, contact = 1, cell = 0;
 };
 
 class Decomposition {
  public:
   // One process owning everything, the domain unstated (empty blocks).
-  Decomposition() = default;
+  Decomposition();
   // One block: the whole domain [domain_lo, domain_hi] and all `cells` of the gas grid.
   static Decomposition whole(const Vec3& domain_lo, const Vec3& domain_hi,
                              const std::array<int, 3>& cells, double ghost_width);
+  // Recursive coordinate bisection by `cell_cost`, one value per gas cell, cell (i, j, k) at
+  // (k * ny + j) * nx + i (nx = cells[0], ny = cells[1]); this process is `rank` of `ranks`.
+  // Throws InputError (key ranks) when the grid has no room for `ranks` blocks at least the
+  // ghost width thick, and for costs of the wrong count, negative or not finite.
+  static Decomposition bisection(const Vec3& domain_lo, const Vec3& domain_hi,
+                                 const std::array<int, 3>& cells, double ghost_width, int ranks,
+                                 int rank, std::span<const double> cell_cost);
+  // Equal slabs along z (the naive cut), each at least the ghost width thick.
+  static Decomposition slabs(const Vec3& domain_lo, const Vec3& domain_hi,
+                             const std::array<int, 3>& cells, double ghost_width, int ranks,
+                             int rank);
+  // The blocks of a saved decomposition (a checkpoint), one CellBlock per rank, rank order. They
+  // must tile the grid as cuts across whole boxes do (bisection and slabs make such tilings).
+  static Decomposition from_cell_blocks(const Vec3& domain_lo, const Vec3& domain_hi,
+                                        const std::array<int, 3>& cells, double ghost_width,
+                                        std::vector<CellBlock> blocks, int rank);
 
   [[nodiscard]] int rank() const { return rank_; }
-  [[nodiscard]] int ranks() const { return ranks_; }
+  [[nodiscard]] int ranks() const { return static_cast<int>(tree_.blocks.size()); }
   [[nodiscard]] const SpatialBlock& owned_block() const { return block_; }
   [[nodiscard]] const CellBlock& owned_cells() const { return cells_; }
-  [[nodiscard]] const std::array<int, 3>& grid_cells() const { return grid_cells_; }
-  // Ranks of the blocks that share a face, an edge or a corner with this one.
+  [[nodiscard]] const std::array<int, 3>& grid_cells() const { return grid_.cells; }
+  [[nodiscard]] const Vec3& domain_lo() const { return grid_.lo; }
+  [[nodiscard]] const Vec3& domain_hi() const { return grid_.hi; }
+  // Ranks other than this one whose block lies within the ghost width of this block (box to box
+  // distance, so face, edge and corner neighbours), ascending.
   [[nodiscard]] const std::vector<int>& neighbours() const { return neighbours_; }
   [[nodiscard]] double ghost_width() const { return ghost_width_; }
+  // Every rank's block of cells, rank order.
+  [[nodiscard]] const std::vector<CellBlock>& cell_blocks() const { return tree_.blocks; }
+  // Rank r's box.
+  [[nodiscard]] SpatialBlock block_of(int r) const;
 
   // Whether a rod centred at x belongs to this process (a rod outside the domain belongs to the
-  // block nearest to it, so that none is lost).
-  [[nodiscard]] bool owns(const Vec3& x) const;
-  // The rank owning a rod centred at x.
-  [[nodiscard]] int owner_of(const Vec3& x) const;
+  // block of the point clamped into the domain, so that none is lost).
+  [[nodiscard]] bool owns(const Vec3& x) const { return owner_of(x) == rank_; }
+  // The rank owning a rod centred at x: a walk down the tree of cuts (log2 ranks comparisons).
+  [[nodiscard]] int owner_of(const Vec3& x) const { return tree_.rank_at(x); }
+  // Whether x lies within the ghost width of rank r's block (distance from x to its box <=
+  // width).
+  [[nodiscard]] bool within_ghost_width_of(int r, const Vec3& x) const;
+
+  // max / mean of per-rank costs (1 = perfect balance; 1 when every cost is 0).
+  [[nodiscard]] static double imbalance(std::span<const double> cost_per_rank);
+  // Cost of each rank's block from a cell cost array (indexed as for bisection).
+  [[nodiscard]] std::vector<double> block_costs(std::span<const double> cell_cost) const;
 
  private:
-  int rank_ = 0, ranks_ = 1;
+  static Decomposition assemble(const CellGrid& grid, double ghost_width, CutTree tree, int rank);
+
+  int rank_ = 0;
+  CellGrid grid_;
+  double ghost_width_ = 0;
+  CutTree tree_;
   SpatialBlock block_;
   CellBlock cells_;
-  std::array<int, 3> grid_cells_{0, 0, 0};
   std::vector<int> neighbours_;
-  double ghost_width_ = 0;
 };
 
 }  // namespace rodbed
