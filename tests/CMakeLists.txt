@@ -76,7 +76,11 @@ add_test(NAME cli.bad_cases
 add_test(NAME cli.help_version_info
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py
                  $<TARGET_FILE:rodbed> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.bad_cases cli.help_version_info PROPERTIES LABELS cli)
+# `rodbed decompose` on the packed small bed (docs/parallel.md).
+add_test(NAME cli.decompose
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_decompose.py
+                 $<TARGET_FILE:rodbed> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bad_cases cli.help_version_info cli.decompose PROPERTIES LABELS cli)
 
 # Faults a user can cause from the command line, one script per kind (tests/cli/check_*.py),
 # each on a small case that runs in seconds.
@@ -97,6 +101,6 @@ add_test(NAME tools.batch_means
 set_tests_properties(tools.plots tools.batch_means PROPERTIES LABELS tools)
 if(RODBED_SANITIZE)  # the command-line tests run the sanitized rodbed
   set_tests_properties(cli.bad_cases cli.help_version_info cli.threads_range cli.output_lock
-                       cli.signals cli.sweep_resume cli.run_checks PROPERTIES
+                       cli.signals cli.sweep_resume cli.run_checks cli.decompose PROPERTIES
                        ENVIRONMENT "${RODBED_SANITIZER_ENVIRONMENT}")
 endif()

@@ -39,6 +39,11 @@ struct SweepOptions {
 struct AnalyseOptions {
   std::string run_dir;
 };
+struct DecomposeOptions {
+  std::string from;        // the saved bed whose rods and contacts give the cost
+  std::vector<int> ranks;  // rank counts to cut it for
+  bool json = false;
+};
 
 int cmd_info(const CommonOptions& common, const InfoOptions& opts);
 int cmd_pack(const CommonOptions& common);
@@ -46,5 +51,6 @@ int cmd_run(const CommonOptions& common, const RunOptions& opts);
 int cmd_bench(const CommonOptions& common, const BenchOptions& opts);
 int cmd_sweep(const CommonOptions& common, const SweepOptions& opts);
 int cmd_analyse(const CommonOptions& common, const AnalyseOptions& opts);
+int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts);
 
 }  // namespace rodbed::app

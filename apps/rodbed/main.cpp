@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   BenchOptions bench;
   SweepOptions sweep;
   AnalyseOptions analyse;
+  DecomposeOptions decompose;
 
   auto* s_info = app.add_subcommand("info",
                                     "Print rod properties, contact times, DEM step, "
@@ -84,6 +85,23 @@ int main(int argc, char** argv) {
   s_sweep->add_option("--velocities", sweep.velocities, "first:last:step in m/s, or a,b,c");
   s_sweep->add_option("--jobs", sweep.jobs, "Velocities run at the same time (processes)");
 
+  auto* s_decompose = app.add_subcommand(
+      "decompose",
+      "Cut a saved bed into one block per rank (equal z slabs and bisection by cost) and print "
+      "the balance and halo traffic of each; steps nothing");
+  add_common(s_decompose, common);
+  s_decompose
+      ->add_option("--from", decompose.from,
+                   "Saved state (packed bed or checkpoint) whose rods and contacts give the cost")
+      ->required();
+  s_decompose->add_option("--ranks", decompose.ranks, "Rank counts, e.g. 2,4,8,64,512")
+      ->delimiter(',')
+      ->required();
+  s_decompose->add_flag("--json", decompose.json, "Last line: a JSON object with the same numbers");
+  s_decompose->footer(
+      "Example: rodbed decompose cases/small_bed.yaml --from cases/packed/small_bed_seed1.h5 "
+      "--ranks 2,4,8\nThe cost model, the cuts and the columns: docs/parallel.md");
+
   auto* s_analyse = app.add_subcommand("analyse", "Analyse a run folder (CSV + PNG)");
   s_analyse->add_option("run_dir", analyse.run_dir, "Output folder of a run")->required();
   s_analyse->add_flag("--quiet", common.quiet, "No progress display");
@@ -105,6 +123,7 @@ int main(int argc, char** argv) {
     if (*s_bench) return cmd_bench(common, bench);
     if (*s_sweep) return cmd_sweep(common, sweep);
     if (*s_analyse) return cmd_analyse(common, analyse);
+    if (*s_decompose) return cmd_decompose(common, decompose);
   } catch (const rodbed::InputError& e) {
     std::cerr << "rodbed: error: " << e.what() << "\n";
     return rodbed::kExitBadInput;

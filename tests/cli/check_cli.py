@@ -21,7 +21,7 @@ def check(cond, what):
 
 h = run("--help")
 check(h.returncode == 0, "--help exits 0")
-for sub in ["info", "pack", "run", "bench", "sweep", "analyse"]:
+for sub in ["info", "pack", "run", "bench", "sweep", "analyse", "decompose"]:
     check(sub in h.stdout, f"--help lists {sub}")
 v = run("--version")
 check(v.returncode == 0 and v.stdout.startswith("rodbed "), "--version prints the version")

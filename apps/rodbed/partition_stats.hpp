@@ -1,0 +1,35 @@
+// What a decomposition would cost a run per DEM step: the balance of the work, and the halo
+// traffic each rank would have (ghost rods, neighbours, bytes and messages).
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "rodbed/core/types.hpp"
+#include "rodbed/parallel/decomposition.hpp"
+
+namespace rodbed::app {
+
+// A ghost's forward update: position 3, orientation 4, axis 3, velocity 3 and omega 3 doubles
+// (its id stays with the ghost); the reverse sum returns force and torque, 6 doubles.
+inline constexpr std::size_t kGhostUpdateBytes = 16 * sizeof(double);
+inline constexpr std::size_t kGhostReturnBytes = 6 * sizeof(double);
+// A neighbour gets one message of ghost updates and sends one of force sums back per step.
+inline constexpr int kMessagesPerNeighbour = 2;
+
+struct PartitionStats {
+  double imbalance = 1;  // max / mean of the blocks' costs
+  long long rods_min = 0, rods_max = 0, rods_total = 0;
+  double ghosts_mean = 0;  // rods owned elsewhere whose centre is within the ghost width
+  long long ghosts_max = 0;
+  double neighbours_mean = 0;
+  long long neighbours_max = 0;
+  double bytes_mean = 0, bytes_max = 0;  // per DEM step, per rank
+  double messages_mean = 0, messages_max = 0;
+};
+
+// D may be any rank's decomposition (each holds every block); CENTRES are the rods' centres.
+[[nodiscard]] PartitionStats partition_stats(const Decomposition& d, std::span<const Vec3> centres,
+                                             std::span<const double> cell_cost);
+
+}  // namespace rodbed::app
