@@ -119,3 +119,9 @@ foreach(np 1 2 3 4)
   set_tests_properties(mpi.ranks${np} PROPERTIES LABELS mpi TIMEOUT 900 ENVIRONMENT
     "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 endforeach()
+# `mpirun rodbed run`: restarts at other process counts, one set of files, errors on all ranks.
+add_test(NAME mpi.cli_runs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mpi_runs.py
+                 $<TARGET_FILE:rodbed> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:test_mpi>)
+set_tests_properties(mpi.cli_runs PROPERTIES LABELS "mpi;cli" TIMEOUT 900)

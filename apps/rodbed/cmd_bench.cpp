@@ -20,6 +20,8 @@
 #include "rodbed/dem/performance.hpp"
 #include "rodbed/dem/pour.hpp"
 #include "rodbed/io/checkpoint.hpp"
+#include "rodbed/parallel/communicator.hpp"
+#include "rodbed/sim/state_io.hpp"
 #include "rodbed/sim/timing_breakdown.hpp"
 #include "run_setup.hpp"
 
@@ -117,7 +119,7 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   const Case c = load_for_command(common);
   DemSystem dem(c);
   const auto say = [&](const std::string& s) {
-    if (!common.quiet) std::cerr << s << "\n";
+    if (!common.quiet && Communicator::world().is_root()) std::cerr << s << "\n";
   };
 
   std::optional<GasFields> saved_gas;  // a run's checkpoint carries the gas state
@@ -167,30 +169,47 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   }
   dem.rebuild_neighbours();
   dem.set_spatial_order(!opts.no_reorder);
+  const Communicator comm = Communicator::world();
+  if (opts.coupled && comm.size() > 1)
+    throw InputError("(command line)", "--coupled",
+                     "the gas runs in one process only for now: bench the coupled step without "
+                     "mpirun");
   if (opts.coupled) return bench_coupled(c, dem, saved_gas, opts);
+  if (comm.size() > 1) {
+    spread_bed(c, dem, comm);
+    say(fmt::format("bench: {} processes, {} to {} rods each, {} ghosts on the busiest",
+                    comm.size(), static_cast<std::size_t>(comm.min(double(ps.n_owned))),
+                    static_cast<std::size_t>(comm.max(double(ps.n_owned))),
+                    static_cast<std::size_t>(comm.max(double(ps.size() - ps.n_owned)))));
+  }
   const std::size_t builds0 = dem.neighbour_builds();
   const std::size_t reorders0 = dem.reorders();
   const double dt = c.time.dem_step;
   const double cpu0 = process_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (long long s = 0; s < opts.steps; ++s) dem.step(dt);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu = process_cpu_seconds() - cpu0;
+  // The slowest process's time, every process's CPU time and rods.
+  const double wall =
+      comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const double cpu = comm.sum(process_cpu_seconds() - cpu0);
   const DemStats st = dem.stats();
+  const std::size_t rods = comm.sum(ps.n_owned);
+  const std::size_t pairs = comm.sum(dem.pair_list_size());
   const double sps = double(opts.steps) / wall;
-  const double psps = sps * double(ps.n_owned);
+  const double psps = sps * double(rods);
   std::cout << fmt::format("wall time          {:.3f} s (CPU {:.3f} s, all threads)\n", wall, cpu);
   std::cout << fmt::format("steps/s            {:.1f}\n", sps);
   std::cout << fmt::format("particle-steps/s   {:.4g}\n", psps);
   std::cout << fmt::format(
-      "rods {}, threads {}, dt {:.3g} s, neighbour builds {} ({} reordering the rods), pairs {}, "
-      "contacts {} + {} wall, max overlap {:.3f} % of d\n",
-      ps.n_owned, dem.threads(), dt, dem.neighbour_builds() - builds0, dem.reorders() - reorders0,
-      dem.pair_list_size(), st.contacts_particle, st.contacts_wall,
+      "rods {}, processes {}, threads {}, dt {:.3g} s, neighbour builds {} ({} reordering the "
+      "rods), pairs {}, contacts {} + {} wall, max overlap {:.3f} % of d\n",
+      rods, comm.size(), dem.threads(), dt, dem.neighbour_builds() - builds0,
+      dem.reorders() - reorders0, pairs, st.contacts_particle, st.contacts_wall,
       100.0 * st.max_overlap_fraction);
-  std::cout << performance_line(wall, opts.steps, ps.n_owned) << "\n";
+  std::cout << performance_line(wall, opts.steps, rods) << "\n";
   if (opts.json) {
-    nlohmann::json j{{"rods", ps.n_owned},
+    nlohmann::json j{{"rods", rods},
+                     {"processes", comm.size()},
                      {"threads", dem.threads()},
                      {"steps", opts.steps},
                      {"dem_step_s", dt},
@@ -200,7 +219,7 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
                      {"particle_steps_per_s", psps},
                      {"neighbour_builds", dem.neighbour_builds() - builds0},
                      {"reorders", dem.reorders() - reorders0},
-                     {"pairs", dem.pair_list_size()},
+                     {"pairs", pairs},
                      {"contacts_particle", st.contacts_particle},
                      {"contacts_wall", st.contacts_wall},
                      {"max_overlap_fraction", st.max_overlap_fraction}};

@@ -9,12 +9,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "bed_cost.hpp"
 #include "commands.hpp"
 #include "partition_stats.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/io/checkpoint.hpp"
 #include "rodbed/parallel/decomposition.hpp"
+#include "rodbed/sim/bed_cost.hpp"
 #include "run_setup.hpp"
 
 namespace rodbed::app {

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/io/output_lock.hpp"
+#include "rodbed/parallel/communicator.hpp"
 #include "rodbed/sim/pack_driver.hpp"
 #include "run_setup.hpp"
 #include "shell_command.hpp"
@@ -22,6 +23,10 @@ std::vector<std::string> pack_command(const CommonOptions& common) {
 
 int cmd_pack(const CommonOptions& common) {
   const Case c = load_for_command(common);
+  if (Communicator::world().size() > 1)
+    throw InputError("(command line)", "mpirun",
+                     "rodbed pack pours in one process: run it without mpirun, then run from "
+                     "its packed.h5 over several processes (docs/parallel.md)");
   PackConfig config;
   config.out_dir = output_dir(common, c, "_packed");
   const OutputFolderLock lock(config.out_dir);

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -7,6 +8,7 @@
 
 #include "commands.hpp"
 #include "rodbed/io/output_lock.hpp"
+#include "rodbed/parallel/communicator.hpp"
 #include "rodbed/sim/run_driver.hpp"
 #include "run_setup.hpp"
 #include "shell_command.hpp"
@@ -36,7 +38,9 @@ int cmd_run(const CommonOptions& common, const RunOptions& opts) {
   const Case c = load_for_command(common);
   RunConfig config;
   config.out_dir = output_dir(common, c);
-  const OutputFolderLock lock(config.out_dir);
+  // The first process holds the folder for all (a refusal stops every process).
+  std::optional<OutputFolderLock> lock;
+  Communicator::world().on_root([&] { lock.emplace(config.out_dir); });
   config.from = opts.from;
   config.quiet = common.quiet;
   const auto summary = run_simulation(c, config, [] { return stop_signal() != 0; });

@@ -8,6 +8,7 @@
 #include "rodbed/case/case_loader.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/version.hpp"
+#include "rodbed/parallel/communicator.hpp"
 #include "stop_signal.hpp"
 
 namespace {
@@ -34,9 +35,26 @@ struct MpiSession {
 
 }  // namespace
 
+// Under mpirun every process runs the command; only the first speaks (progress, tables,
+// errors), the others' standard output is silenced. Input errors and run failures are found
+// alike on every process (the same input, or a verdict shared by the guards), so the first
+// process reports them; anything else may have struck one process alone, which reports it and
+// stops them all.
+int report_failure(const char* what, const std::string& message, int code, bool shared) {
+  const rodbed::Communicator world = rodbed::Communicator::world();
+  if (world.size() == 1 || world.is_root()) {
+    std::cerr << "rodbed: " << what << message << "\n";
+  } else if (!shared) {
+    std::cerr << "rodbed (process " << world.rank() << "): " << what << message << "\n";
+  }
+  if (!shared && world.size() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  return code;
+}
+
 int main(int argc, char** argv) {
   using namespace rodbed::app;
   MpiSession mpi(argc, argv);
+  if (!rodbed::Communicator::world().is_root()) std::cout.rdbuf(nullptr);
   CLI::App app{
       "rodbed: CFD-DEM simulation of rod-like (spherocylinder) particles in "
       "gas-fluidised beds"};
@@ -125,17 +143,14 @@ int main(int argc, char** argv) {
     if (*s_analyse) return cmd_analyse(common, analyse);
     if (*s_decompose) return cmd_decompose(common, decompose);
   } catch (const rodbed::InputError& e) {
-    std::cerr << "rodbed: error: " << e.what() << "\n";
-    return rodbed::kExitBadInput;
+    return report_failure("error: ", e.what(), rodbed::kExitBadInput, true);
   } catch (const rodbed::Interrupted& e) {
-    std::cerr << "rodbed: " << signal_name(stop_signal()) << " received: " << e.what() << "\n";
-    return exit_code_for_signal(stop_signal());
+    return report_failure((std::string(signal_name(stop_signal())) + " received: ").c_str(),
+                          e.what(), exit_code_for_signal(stop_signal()), true);
   } catch (const rodbed::RunError& e) {
-    std::cerr << "rodbed: run failed: " << e.what() << "\n";
-    return rodbed::kExitRunFailure;
+    return report_failure("run failed: ", e.what(), rodbed::kExitRunFailure, true);
   } catch (const std::exception& e) {
-    std::cerr << "rodbed: failed: " << e.what() << "\n";
-    return rodbed::kExitRunFailure;
+    return report_failure("failed: ", e.what(), rodbed::kExitRunFailure, false);
   }
   return rodbed::kExitOk;
 }

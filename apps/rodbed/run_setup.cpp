@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "rodbed/case/case_loader.hpp"
+#include "rodbed/parallel/communicator.hpp"
 
 namespace rodbed::app {
 
@@ -18,6 +19,7 @@ Case load_for_command(const CommonOptions& common) {
 }
 
 void print_case_warnings(const Case& c) {
+  if (!Communicator::world().is_root()) return;  // said once, not by every process
   // what the loader allowed on request (Case::warnings), then settings that are probably not meant
   for (const auto& w : c.warnings) std::cerr << "warning: " << c.source_file << ": " << w << "\n";
   for (const auto& w : case_warnings(c)) std::cerr << "warning: " << w << "\n";  // names the file

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
@@ -177,7 +178,6 @@ TEST(DistributedDem, SettledBedFollowsOneProcessWithinRoundOffGrowth) {
   auto again = packed_bed(c);
   spread->distribute(cut(c, comm, spread->ghost_width(), 6), comm);
   again->distribute(cut(c, comm, again->ghost_width(), 6), comm);
-  const BedTotals before = totals(*alone);
   // The round-off growth of this bed, measured: one process again, on two threads, which sums
   // the contact forces in another order at every step, as the processes do.
   auto nudged = packed_bed(c);
@@ -221,6 +221,28 @@ TEST(DistributedDem, SettledBedFollowsOneProcessWithinRoundOffGrowth) {
   // weight (1e-4 N) lost for the 0.01 s of the run (an impulse of 1e-6 kg m/s) would not fit.
   EXPECT_LE((s.momentum - a.momentum).norm(), 10 * (n.momentum - a.momentum).norm() + 1e-18);
   EXPECT_LE(std::abs(s.kinetic - a.kinetic), 10 * std::abs(n.kinetic - a.kinetic) + 1e-18);
+}
+
+}  // namespace
+}  // namespace rodbed
+
+namespace rodbed {
+namespace {
+
+// Driven by tests/cli/check_mpi_runs.py: loads RODBED_RESAVE_FROM (a checkpoint written at any
+// process count), spreads it over this run's processes and saves it at once, unstepped, to
+// RODBED_RESAVE_TO, which must then hold the same state.
+TEST(DistributedDem, ResavesAStateUnchanged) {
+  const char* from = std::getenv("RODBED_RESAVE_FROM");
+  const char* to = std::getenv("RODBED_RESAVE_TO");
+  if (from == nullptr || to == nullptr) GTEST_SKIP() << "run by check_mpi_runs.py";
+  const Communicator comm = Communicator::world();
+  Case c = small_bed();
+  c.gas.enabled = false;
+  DemSystem dem(c);
+  const SavedState st = load_state(from, c, dem, nullptr);
+  spread_bed(c, dem, comm, &st.cut);
+  save_state(to, st.kind, c, dem, nullptr, st.meta.gas_steps, st.meta);
 }
 
 }  // namespace

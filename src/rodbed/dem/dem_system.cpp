@@ -197,79 +197,18 @@ void DemSystem::store_owned_rods_in_slot_order() {
 }
 
 void DemSystem::gather(ParticleStore& rods, NeighbourReference& ref,
-                       std::vector<ContactRecord>& records) const {
+                       std::vector<ContactRecord>& records, std::vector<int>* per_rod) const {
   if (!distributed_) {
     rods = ps_;
     ref = neighbour_reference();
     records = export_contacts();
     return;
   }
-  const NeighbourReference mine = neighbour_reference();
-  const bool have_ref = mine.position.size() == ps_.size();
-  ByteBuffer out;
-  out.put(static_cast<std::uint64_t>(ps_.n_owned));
-  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    pack_rod(ps_, i, out, kCheckpointed);
-    const Vec3 p = have_ref ? mine.position[i] : ps_.position[i];
-    const Vec3 e = have_ref ? mine.axis[i] : ps_.axis[i];
-    for (int a = 0; a < 3; ++a) out.put(p[a]);
-    for (int a = 0; a < 3; ++a) out.put(e[a]);
-  }
-  const std::vector<ContactRecord> local = export_contacts();
-  out.put(static_cast<std::uint64_t>(local.size()));
-  for (const auto& r : local) pack_contact(r, out);
-  out.put(static_cast<std::uint64_t>(mine.force_chunks.size()));
-  for (const auto c : mine.force_chunks) out.put(c);
-  std::vector<ByteBuffer> all = comm_.gather(out);
-  rods = ParticleStore();
-  rods.shapes = ps_.shapes;
-  ref = NeighbourReference();
-  records.clear();
-  if (!comm_.is_root()) return;
-  std::vector<Vec3> position, axis;
-  bool chunks_complete = true;
-  std::vector<std::int64_t> chunks;
-  for (auto& in : all) {
-    const auto n = in.get<std::uint64_t>();
-    for (std::uint64_t k = 0; k < n; ++k) {
-      (void)unpack_rod(in, rods, kCheckpointed);
-      Vec3 p, e;
-      for (int a = 0; a < 3; ++a) p[a] = in.get<double>();
-      for (int a = 0; a < 3; ++a) e[a] = in.get<double>();
-      position.push_back(p);
-      axis.push_back(e);
-    }
-    const auto nr = in.get<std::uint64_t>();
-    for (std::uint64_t k = 0; k < nr; ++k) records.push_back(unpack_contact(in));
-    const auto nc = in.get<std::uint64_t>();
-    chunks_complete = chunks_complete && nc == static_cast<std::uint64_t>(threads_) + 1;
-    for (std::uint64_t k = 0; k < nc; ++k) chunks.push_back(in.get<std::int64_t>());
-  }
-  rods.n_owned = rods.size();
-  // Rods by global ID, so the file does not depend on how the bed was cut.
-  std::vector<std::uint32_t> by_id(rods.size());
-  for (std::size_t k = 0; k < by_id.size(); ++k) by_id[k] = static_cast<std::uint32_t>(k);
-  std::sort(by_id.begin(), by_id.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return rods.id[a] < rods.id[b]; });
-  rods.permute(by_id);
-  permute_by_gather(position, by_id);
-  permute_by_gather(axis, by_id);
-  std::sort(records.begin(), records.end(), [](const ContactRecord& a, const ContactRecord& b) {
-    if (a.id_i != b.id_i) return a.id_i < b.id_i;
-    if (a.id_j != b.id_j) return a.id_j < b.id_j;
-    if (a.wall != b.wall) return a.wall < b.wall;
-    return a.end < b.end;
-  });
-  if (have_ref) {
-    ref.position = std::move(position);
-    ref.axis = std::move(axis);
-  }
-  if (chunks_complete) ref.force_chunks = std::move(chunks);
-  ref.ranks = comm_.size();
-  for (const CellBlock& b : halo_.decomposition().cell_blocks()) {
-    for (const int v : b.lo) ref.cell_blocks.push_back(v);
-    for (const int v : b.hi) ref.cell_blocks.push_back(v);
-  }
+  const LocalBed mine{ps_, neighbour_reference(), export_contacts(), threads_};
+  GatheredBed all = gather_bed(mine, comm_, halo_.decomposition(), per_rod);
+  rods = std::move(all.rods);
+  ref = std::move(all.ref);
+  records = std::move(all.records);
 }
 
 void DemSystem::import_contacts(const std::vector<ContactRecord>& records) {
@@ -631,14 +570,17 @@ std::vector<int> DemSystem::coordination_numbers() const {
   const std::size_t n_owned = std::min(ps_.n_owned, ps_.size());
   std::vector<int> cn(n_owned, 0);
   if (!list_.built_for(ps_)) return cn;
+  // Counted on ghosts too, and those counts sent to the owners: a pair across a cut is listed
+  // on one side only.
+  std::vector<Vec3> counts(ps_.size(), Vec3::Zero());
   for (std::size_t a = 0; a < ps_.size(); ++a)
     for (std::uint32_t k = list_.begin[a]; k < list_.begin[a + 1]; ++k) {
       if (!list_.touching[k]) continue;
-      const std::size_t i = list_.order[a];
-      const std::size_t j = list_.order[list_.partner[k]];
-      if (i < n_owned) ++cn[i];
-      if (j < n_owned) ++cn[j];
+      counts[list_.order[a]][0] += 1;
+      counts[list_.order[list_.partner[k]]][0] += 1;
     }
+  if (distributed_) halo_.reverse_sum_rods(counts, n_owned);
+  for (std::size_t i = 0; i < n_owned; ++i) cn[i] = static_cast<int>(counts[i][0]);
   return cn;
 }
 

@@ -72,8 +72,9 @@ class DemSystem {
   // Whole-bed views for saving on the root (collective): every process's owned rods, in ID
   // order, with the reference of their last build; and every process's contact records.
   // One process: the store and reference as they are.
-  void gather(ParticleStore& rods, NeighbourReference& ref,
-              std::vector<ContactRecord>& records) const;
+  // PER_ROD (one value per owned rod, e.g. coordination numbers) is gathered alike.
+  void gather(ParticleStore& rods, NeighbourReference& ref, std::vector<ContactRecord>& records,
+              std::vector<int>* per_rod = nullptr) const;
   [[nodiscard]] const ContactParams& contact_params() const { return params_; }
   // New contact parameters from here on (the packing pours with its own friction); contact
   // history is kept.

@@ -121,3 +121,83 @@ void refresh_ghosts(ParticleStore& ps, const RodGhostPlan& plan, const Communica
 }
 
 }  // namespace rodbed
+
+namespace rodbed {
+
+GatheredBed gather_bed(const LocalBed& local, const Communicator& comm, const Decomposition& d,
+                       std::vector<int>* per_rod) {
+  const ParticleStore& ps = local.rods;
+  const NeighbourReference& mine = local.ref;
+  const bool have_ref = mine.position.size() >= ps.n_owned && !mine.position.empty();
+  ByteBuffer out;
+  out.put(static_cast<std::uint64_t>(ps.n_owned));
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    pack_rod(ps, i, out, kCheckpointed);
+    put_vec3(out, have_ref ? mine.position[i] : ps.position[i]);
+    put_vec3(out, have_ref ? mine.axis[i] : ps.axis[i]);
+    out.put(per_rod != nullptr ? (*per_rod)[i] : 0);
+  }
+  out.put(static_cast<std::uint64_t>(local.records.size()));
+  for (const auto& r : local.records) pack_contact(r, out);
+  out.put(static_cast<std::uint64_t>(mine.force_chunks.size()));
+  for (const auto c : mine.force_chunks) out.put(c);
+  std::vector<ByteBuffer> all = comm.gather(out);
+  GatheredBed bed;
+  bed.rods.shapes = ps.shapes;
+  if (per_rod != nullptr) per_rod->clear();
+  if (!comm.is_root()) return bed;
+  ParticleStore& rods = bed.rods;
+  std::vector<Vec3> position, axis;
+  std::vector<int> values;
+  bool chunks_complete = true;
+  std::vector<std::int64_t> chunks;
+  for (auto& in : all) {
+    const auto n = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < n; ++k) {
+      (void)unpack_rod(in, rods, kCheckpointed);
+      position.push_back(get_vec3(in));
+      axis.push_back(get_vec3(in));
+      values.push_back(in.get<int>());
+    }
+    const auto nr = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < nr; ++k) bed.records.push_back(unpack_contact(in));
+    const auto nc = in.get<std::uint64_t>();
+    chunks_complete = chunks_complete && nc == static_cast<std::uint64_t>(local.threads) + 1;
+    for (std::uint64_t k = 0; k < nc; ++k) chunks.push_back(in.get<std::int64_t>());
+  }
+  rods.n_owned = rods.size();
+  // Rods by global ID, so the file does not depend on how the bed was cut.
+  std::vector<std::uint32_t> by_id(rods.size());
+  for (std::size_t k = 0; k < by_id.size(); ++k) by_id[k] = static_cast<std::uint32_t>(k);
+  std::sort(by_id.begin(), by_id.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return rods.id[a] < rods.id[b]; });
+  rods.permute(by_id);
+  const auto by = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < by_id.size(); ++k) v[k] = copy[by_id[k]];
+  };
+  by(position);
+  by(axis);
+  by(values);
+  if (per_rod != nullptr) *per_rod = std::move(values);
+  std::sort(bed.records.begin(), bed.records.end(),
+            [](const ContactRecord& a, const ContactRecord& b) {
+              if (a.id_i != b.id_i) return a.id_i < b.id_i;
+              if (a.id_j != b.id_j) return a.id_j < b.id_j;
+              if (a.wall != b.wall) return a.wall < b.wall;
+              return a.end < b.end;
+            });
+  if (have_ref) {
+    bed.ref.position = std::move(position);
+    bed.ref.axis = std::move(axis);
+  }
+  if (chunks_complete) bed.ref.force_chunks = std::move(chunks);
+  bed.ref.ranks = comm.size();
+  for (const CellBlock& b : d.cell_blocks()) {
+    for (const int v : b.lo) bed.ref.cell_blocks.push_back(v);
+    for (const int v : b.hi) bed.ref.cell_blocks.push_back(v);
+  }
+  return bed;
+}
+
+}  // namespace rodbed

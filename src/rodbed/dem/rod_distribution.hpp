@@ -13,6 +13,7 @@
 
 #include "rodbed/core/types.hpp"
 #include "rodbed/dem/contact_record.hpp"
+#include "rodbed/dem/neighbour_reference.hpp"
 #include "rodbed/dem/particles.hpp"
 #include "rodbed/parallel/communicator.hpp"
 #include "rodbed/parallel/decomposition.hpp"
@@ -35,5 +36,26 @@ void migrate_rods(ParticleStore& ps, std::vector<std::vector<Vec3>*> carried,
 
 // The owners' present kGhost fields into the ghosts of PLAN (after the rods moved).
 void refresh_ghosts(ParticleStore& ps, const RodGhostPlan& plan, const Communicator& comm);
+
+// One process's part of a bed, as a saved state needs it.
+struct LocalBed {
+  const ParticleStore& rods;  // owned rods first (ghosts past n_owned are ignored)
+  NeighbourReference ref;     // of rods' present order; empty before the first build
+  std::vector<ContactRecord> records;
+  int threads = 1;
+};
+
+struct GatheredBed {
+  ParticleStore rods;  // every process's owned rods, by global ID (on the root; empty elsewhere)
+  NeighbourReference ref;
+  std::vector<ContactRecord> records;
+};
+
+// The whole bed on the root, independent of the cut: rods by global ID with their positions
+// and axes at the last build, every process's records (sorted) and thread split, and the cut's
+// cell blocks. PER_ROD (one value per owned rod) is gathered into the same order, in place.
+// Collective.
+[[nodiscard]] GatheredBed gather_bed(const LocalBed& local, const Communicator& comm,
+                                     const Decomposition& d, std::vector<int>* per_rod = nullptr);
 
 }  // namespace rodbed

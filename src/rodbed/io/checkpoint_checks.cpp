@@ -135,6 +135,18 @@ void check_neighbours(const std::string& path, const NeighbourReference& ref, st
   check_finite(path, ref.position, "/neighbours/position");
   check_finite(path, ref.axis, "/neighbours/axis");
   const auto& ch = ref.force_chunks;
+  if (ref.ranks > 1) {
+    // One split per process, each rising from 0 over that process's rods and ghosts.
+    const auto ranks = static_cast<std::size_t>(ref.ranks);
+    bool ordered = ch.empty() || (ch.size() % ranks == 0 && ch.size() / ranks >= 2);
+    const std::size_t per = ordered && !ch.empty() ? ch.size() / ranks : 0;
+    for (std::size_t k = 0; ordered && k < ch.size(); ++k)
+      ordered = k % per == 0 ? ch[k] == 0 : ch[k - 1] <= ch[k];
+    if (!ordered)
+      throw InputError(path, "/neighbours/force_chunks",
+                       fmt::format("expected {} splits of slot bounds, each rising from 0", ranks));
+    return;
+  }
   bool ordered = ch.empty() || (ch.size() >= 2 && ch.front() == 0 &&
                                 ch.back() == static_cast<std::int64_t>(rods));
   for (std::size_t t = 1; ordered && t < ch.size(); ++t) ordered = ch[t - 1] <= ch[t];

@@ -17,7 +17,8 @@ class LastGoodState {
  public:
   // Keeps a copy of the present state (GAS null: a run without gas).
   void keep(const Case& c, const DemSystem& dem, const GasFields* gas, long long gas_steps);
-  // Writes the kept state as a run's checkpoint.
+  // Writes the kept state as a run's checkpoint (collective for a bed over processes: each
+  // keeps its part, the root writes them gathered).
   void save(const std::string& path) const;
   [[nodiscard]] double time() const { return meta_.time; }
 
@@ -27,6 +28,7 @@ class LastGoodState {
   NeighbourReference neighbours_;
   std::optional<GasFields> gas_;
   CheckpointMeta meta_;
+  const DemSystem* dem_ = nullptr;  // whose processes and cut the parts follow
 };
 
 }  // namespace rodbed

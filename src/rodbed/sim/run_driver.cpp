@@ -63,6 +63,7 @@ void pack_before_run(const Case& c, DemSystem& dem, const fs::path& out, bool qu
 struct Start {
   bool continuing = false;  // from a run's checkpoint, with its time and step counts
   long long gas_steps = 0;
+  NeighbourReference cut;  // the saved run's processes and cut
 };
 
 // The initial state: a packed bed (start at t = 0), a run's checkpoint (continue), or pack now.
@@ -77,9 +78,9 @@ Start load_start(const Case& c, const RunConfig& config, DemSystem& dem, GasFiel
   if (st.kind == kStatePacked) {
     dem.set_time(0);
     dem.set_step_count(0);
-    return {};
+    return {.cut = st.cut};
   }
-  return {.continuing = true, .gas_steps = st.meta.gas_steps};
+  return {.continuing = true, .gas_steps = st.meta.gas_steps, .cut = st.cut};
 }
 
 }  // namespace
@@ -87,8 +88,21 @@ Start load_start(const Case& c, const RunConfig& config, DemSystem& dem, GasFiel
 nlohmann::json run_simulation(const Case& c, const RunConfig& config,
                               const StopRequested& stop_requested) {
   const fs::path out = config.out_dir;
-  ensure_directory(out.string());
-  write_case_echo(out.string(), case_to_yaml(c));
+  const Communicator comm = Communicator::world();
+  // Over several processes the DEM is spread; the gas is not yet (docs/parallel.md).
+  if (comm.size() > 1 && c.gas.enabled)
+    throw InputError(c.source_file, "gas.enabled",
+                     "a run over several processes (mpirun) needs gas.enabled: false for now; "
+                     "run the coupled case in one process (without mpirun)");
+  if (comm.size() > 1 && config.from.empty() && c.initial_state.empty())
+    throw InputError(c.source_file, "initial_state",
+                     "a run over several processes starts from a packed or saved state: give "
+                     "--from FILE (pack the bed first with rodbed pack)");
+  if (comm.is_root()) {
+    ensure_directory(out.string());
+    write_case_echo(out.string(), case_to_yaml(c));
+  }
+  comm.barrier();
   const auto wall_start = std::chrono::steady_clock::now();
 
   DemSystem dem(c);
@@ -97,6 +111,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   GasFields* fields = gas ? &gas->fields() : nullptr;
 
   const Start start = load_start(c, config, dem, fields, stop_requested);
+  spread_bed(c, dem, comm, &start.cut);
   const bool continuing = start.continuing;
   long long gas_steps = start.gas_steps;
   // A continued run keeps the gas state exactly as saved (voidage_old included); a new one
@@ -121,17 +136,26 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
 
   TimeSeriesRecorder series(c, (out / "timeseries.csv").string(),
                             continuing ? std::optional<double>(dem.time()) : std::nullopt);
-  std::unique_ptr<SnapshotWriter> snapshots;
-  if (c.output.snapshots) {
+  std::unique_ptr<SnapshotWriter> snapshots;  // the first process writes the gathered rods
+  if (c.output.snapshots && comm.is_root()) {
     snapshots = std::make_unique<SnapshotWriter>(out.string());
     if (continuing) snapshots->discard_after(dem.time());
   }
-  RunSummary summary(c, out.string(), dem.particles().n_owned);
+  RunSummary summary(c, out.string(), comm.sum(dem.particles().n_owned));
 
   auto record = [&]() { series.record(dem, gas.get()); };
   auto snapshot = [&]() {
-    if (snapshots)
-      snapshots->write(dem.time(), dem.particles(), dem.coordination_numbers(), fields);
+    if (!c.output.snapshots) return;
+    std::vector<int> coordination = dem.coordination_numbers();
+    if (!dem.distributed()) {
+      snapshots->write(dem.time(), dem.particles(), coordination, fields);
+      return;
+    }
+    ParticleStore rods;
+    NeighbourReference ref;
+    std::vector<ContactRecord> records;
+    dem.gather(rods, ref, records, &coordination);
+    if (snapshots) snapshots->write(dem.time(), rods, coordination, fields);
   };
   const std::string checkpoint_path = (out / "checkpoint.h5").string();
   auto checkpoint = [&]() { save_state(checkpoint_path, kStateRun, c, dem, fields, gas_steps); };
@@ -143,7 +167,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
     snapshot();
   }
   keep_good();
-  Progress progress("run", c.time.end, config.quiet);
+  Progress progress("run", c.time.end, config.quiet || !comm.is_root());
   const long long first_macro = macro_done;
   TimingBreakdown timing;
   const auto loop_start = std::chrono::steady_clock::now();
@@ -181,7 +205,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
     dem.set_time(static_cast<double>(macro_done) * macro);
     // Every gas step: a non-finite rod must never reach the next gas solve.
     if (const auto problem = find_non_finite_rod(dem)) fail(*problem);
-    const bool stopping = stop_requested && stop_requested();
+    // A signal reaches the processes at different moments: they stop at the same step.
+    const bool stopping = comm.any(stop_requested && stop_requested());
     if (macro_done % every_guard == 0 || macro_done == total_macro || stopping) {
       if (const auto problem = find_state_problem(c, dem)) fail(*problem);
       keep_good();
@@ -224,12 +249,11 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   performance.gas_steps = macro_done - first_macro;
   performance.dem_steps = performance.gas_steps * sub_steps;
   performance.threads = dem.threads();
-  performance.rods = dem.particles().n_owned;
+  performance.rods = comm.sum(dem.particles().n_owned);
   nlohmann::json completed =
       summary.write_completed(dem.time(), series.rows(), performance, timing);
   if (!config.quiet) {
-    std::cout << performance_line(loop_wall, performance.dem_steps, dem.particles().n_owned)
-              << "\n";
+    std::cout << performance_line(loop_wall, performance.dem_steps, performance.rods) << "\n";
     std::cout << timing.table(loop_wall, dem.threads());
   }
   return completed;

@@ -28,7 +28,7 @@ void RunSummary::write_failure(const std::string& problem, double time) {
   json_["status"] = "failed";
   json_["failure"] = problem;
   json_["failure_time_s"] = time;
-  write_summary(out_dir_, json_);
+  if (writes_) write_summary(out_dir_, json_);
 }
 
 void RunSummary::write_failed(const std::string& problem, double time,
@@ -47,7 +47,7 @@ const nlohmann::json& RunSummary::write_interrupted(double time, const std::stri
   json_["status"] = "interrupted";
   json_["time_s"] = time;
   json_["checkpoint"] = checkpoint;
-  write_summary(out_dir_, json_);
+  if (writes_) write_summary(out_dir_, json_);
   return json_;
 }
 
@@ -104,7 +104,7 @@ const nlohmann::json& RunSummary::write_completed(double time,
   json_["performance"].update(timing.json(loop));
   json_["time_s"] = time;
   json_["status"] = "completed";
-  write_summary(out_dir_, json_);
+  if (writes_) write_summary(out_dir_, json_);
   return json_;
 }
 

@@ -4,6 +4,8 @@
 // when, why and which checkpoint holds its state.
 #pragma once
 
+#include "rodbed/parallel/communicator.hpp"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -42,6 +44,7 @@ class RunSummary {
                                         const TimingBreakdown& timing);
 
  private:
+  bool writes_ = Communicator::world().is_root();  // one file for all processes
   void write_failure(const std::string& problem, double time);
   void add_window_statistics(const std::vector<std::vector<double>>& rows);
 

@@ -4,6 +4,7 @@
 
 #include "rodbed/case/case_loader.hpp"
 #include "rodbed/core/error.hpp"
+#include "rodbed/sim/bed_cost.hpp"
 #include "rodbed/sim/state_checks.hpp"
 
 namespace rodbed {
@@ -17,8 +18,17 @@ void save_state(const std::string& path, const std::string& kind, const Case& c,
   meta.gas_steps = gas_steps;
   meta.case_yaml = case_to_yaml(c);
   meta.extra_text["state_kind"] = kind;
-  write_checkpoint(path, dem.particles(), dem.export_contacts(), gas, meta,
-                   dem.neighbour_reference());
+  if (!dem.distributed()) {
+    write_checkpoint(path, dem.particles(), dem.export_contacts(), gas, meta,
+                     dem.neighbour_reference());
+    return;
+  }
+  // One file whatever the process count: the rods gathered on the root by global ID.
+  ParticleStore rods;
+  NeighbourReference ref;
+  std::vector<ContactRecord> records;
+  dem.gather(rods, ref, records);
+  dem.communicator().on_root([&] { write_checkpoint(path, rods, records, gas, meta, ref); });
 }
 
 SavedState load_state(const std::string& path, const Case& c, DemSystem& dem, GasFields* gas) {
@@ -34,8 +44,16 @@ SavedState load_state(const std::string& path, const Case& c, DemSystem& dem, Ga
   if (gas && ck.gas && ck.gas->grid.n == gas->grid.n) *gas = std::move(*ck.gas);
   SavedState s;
   s.kind = state_kind_of(ck);
+  s.cut.ranks = ck.neighbours.ranks;
+  s.cut.cell_blocks = std::move(ck.neighbours.cell_blocks);
   s.meta = std::move(ck.meta);
   return s;
+}
+
+void spread_bed(const Case& c, DemSystem& dem, const Communicator& comm,
+                const NeighbourReference* saved) {
+  if (comm.size() == 1) return;
+  dem.distribute(partition_bed(c, dem, comm, saved), comm);
 }
 
 }  // namespace rodbed

@@ -19,6 +19,7 @@ inline constexpr const char* kStateRun = "run";
 struct SavedState {
   std::string kind;
   CheckpointMeta meta;
+  NeighbourReference cut;  // only the process count and cell blocks of the saved run
 };
 
 // Writes the state as it is: saving changes nothing, so how often a run saves does not change
@@ -31,5 +32,11 @@ void save_state(const std::string& path, const std::string& kind, const Case& c,
 // rods, history and the neighbour list's reference into DEM (replacing what it had) and, when
 // GAS is given and the file has gas fields, the gas fields. Returns the kind and the metadata.
 SavedState load_state(const std::string& path, const Case& c, DemSystem& dem, GasFields* gas);
+
+// Spreads DEM's bed (the whole bed, the same on every process, as load_state leaves it) over
+// the processes of COMM (partition_bed, sim/bed_cost.hpp); the saved run's cut when SAVED has
+// one for this process count. Nothing happens in one process.
+void spread_bed(const Case& c, DemSystem& dem, const Communicator& comm,
+                const NeighbourReference* saved = nullptr);
 
 }  // namespace rodbed

@@ -70,10 +70,14 @@ TimeSeriesRecorder::TimeSeriesRecorder(const Case& c, const std::string& path,
                                        std::optional<double> continued_from)
     : domain_(c.domain),
       profile_bin_(c.output.profile_bin),
-      rows_(continued_from ? keep_rows_until(path, *continued_from)
-                           : std::vector<std::vector<double>>{}),
-      writer_(path, columns(),
-              continued_from ? TimeSeriesWriter::Mode::append : TimeSeriesWriter::Mode::truncate) {}
+      rows_(continued_from && Communicator::world().is_root()
+                ? keep_rows_until(path, *continued_from)
+                : std::vector<std::vector<double>>{}) {
+  if (Communicator::world().is_root())
+    writer_.emplace(
+        path, columns(),
+        continued_from ? TimeSeriesWriter::Mode::append : TimeSeriesWriter::Mode::truncate);
+}
 
 void TimeSeriesRecorder::record(const DemSystem& dem, const GasSolver* gas) {
   // Every quantity of the whole bed: this process's rods, summed over all processes.
@@ -108,7 +112,7 @@ void TimeSeriesRecorder::record(const DemSystem& dem, const GasSolver* gas) {
                              fluid[2]};
   // The analysis sees the rows as written: a continued run reads the earlier ones back.
   for (double& v : row) v = TimeSeriesWriter::as_written(v);
-  writer_.write_row(row);
+  if (writer_) writer_->write_row(row);
   rows_.push_back(std::move(row));
 }
 

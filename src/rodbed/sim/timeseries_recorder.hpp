@@ -35,7 +35,7 @@ class TimeSeriesRecorder {
   Vec3 domain_;             // the bed height's solids-fraction profile: its box
   double profile_bin_ = 0;  // and its bin height (m)
   std::vector<std::vector<double>> rows_;
-  TimeSeriesWriter writer_;
+  std::optional<TimeSeriesWriter> writer_;  // on the first process only: one file
 };
 
 }  // namespace rodbed
