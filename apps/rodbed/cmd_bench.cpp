@@ -207,6 +207,11 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
       dem.reorders() - reorders0, pairs, st.contacts_particle, st.contacts_wall,
       100.0 * st.max_overlap_fraction);
   std::cout << performance_line(wall, opts.steps, rods) << "\n";
+  if (comm.size() > 1)
+    std::cout << fmt::format(
+        "processes          {}: imbalance {:.3f} (busiest / mean cost at the "
+        "last rebuild), {} re-cuts\n",
+        comm.size(), dem.imbalance(), dem.recuts());
   if (opts.json) {
     nlohmann::json j{{"rods", rods},
                      {"processes", comm.size()},
@@ -220,6 +225,8 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
                      {"neighbour_builds", dem.neighbour_builds() - builds0},
                      {"reorders", dem.reorders() - reorders0},
                      {"pairs", pairs},
+                     {"imbalance", dem.imbalance()},
+                     {"recuts", dem.recuts()},
                      {"contacts_particle", st.contacts_particle},
                      {"contacts_wall", st.contacts_wall},
                      {"max_overlap_fraction", st.max_overlap_fraction}};

@@ -247,3 +247,43 @@ TEST(DistributedDem, ResavesAStateUnchanged) {
 
 }  // namespace
 }  // namespace rodbed
+
+namespace rodbed {
+namespace {
+
+// A cut that leaves nearly every rod to one process is re-cut at the next rebuild: the busiest
+// process's cost then lies within neighbour.rebalance_above of the mean, and no rod is lost.
+TEST(DistributedDem, AnUnbalancedCutIsCutAfresh) {
+  const Communicator comm = Communicator::world();
+  if (comm.size() == 1) GTEST_SKIP() << "one process has nothing to balance";
+  const Case c = small_bed();
+  auto dem = packed_bed(c);
+  std::vector<CellBlock> blocks;
+  const std::array<int, 3> n = c.gas.cells;
+  for (int r = 0; r < comm.size(); ++r) {  // one cell column each, the rest to the last
+    CellBlock b;
+    b.lo = {r, 0, 0};
+    b.hi = {r + 1 == comm.size() ? n[0] : r + 1, n[1], n[2]};
+    blocks.push_back(b);
+  }
+  dem->distribute(Decomposition::from_cell_blocks(Vec3::Zero(), c.domain, n, dem->ghost_width(),
+                                                  blocks, comm.rank()),
+                  comm);
+  const std::size_t rods = dem->particles().size() > 0 ? comm.sum(dem->particles().n_owned) : 0;
+  const double start = comm.max(double(dem->particles().n_owned)) / (double(rods) / comm.size());
+  EXPECT_GT(start, 1.5);
+  for (int k = 0; k < 3000 && dem->recuts() == 0; ++k) dem->step(c.time.dem_step);
+  EXPECT_EQ(dem->recuts(), 1u);
+  const std::size_t builds = dem->neighbour_builds();
+  for (int k = 0; k < 3000 && dem->neighbour_builds() == builds; ++k) dem->step(c.time.dem_step);
+  // Measured at the next rebuild, over the new cut.
+  EXPECT_LE(dem->imbalance(), c.neighbour.rebalance_above);
+  EXPECT_EQ(dem->recuts(), 1u);
+  EXPECT_EQ(comm.sum(dem->particles().n_owned), rods);
+  if (comm.is_root())
+    std::printf("imbalance of rods: %.3f at the start, %.3f (rods + contacts) after the re-cut\n",
+                start, dem->imbalance());
+}
+
+}  // namespace
+}  // namespace rodbed

@@ -53,7 +53,8 @@ struct WallSpec {
 };
 
 struct NeighbourSpec {
-  double skin = 0.5e-3;  // m
+  double skin = 0.5e-3;          // m
+  double rebalance_above = 1.1;  // busiest process's DEM cost / the mean that re-cuts the bed
 };
 
 struct GasSpec {

@@ -178,6 +178,12 @@ std::vector<KeyDef> build_schema() {
   add(key("neighbour.skin", K::Double, "m", d.neighbour.skin, non_negative(),
           "Neighbour-list skin; the list is rebuilt when a cap centre has moved half of it.",
           RB_FIELD(double, c.neighbour.skin)));
+  add(key("neighbour.rebalance_above", K::Double, "-", d.neighbour.rebalance_above,
+          closed(1.0, 1e6),
+          "Over several processes (mpirun): at a neighbour-list rebuild the bed is cut afresh "
+          "when the busiest process's DEM cost (rods + 0.75 x contacts) exceeds the mean by "
+          "this factor (1.1: by 10 %); a large value keeps the first cut.",
+          RB_FIELD(double, c.neighbour.rebalance_above)));
 
   add(key("gas.enabled", K::Bool, "-", d.gas.enabled, any(), "Solve the gas phase.",
           RB_FIELD(bool, c.gas.enabled)));

@@ -10,6 +10,7 @@ DemSettings DemSettings::from_case(const Case& c) {
   s.contact = c.contact;
   s.gravity = c.gravity;
   s.skin = c.neighbour.skin;
+  s.rebalance_above = c.neighbour.rebalance_above;
   s.threads = c.threads;
   return s;
 }

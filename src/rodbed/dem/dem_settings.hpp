@@ -18,7 +18,9 @@ struct DemSettings {
   ContactSpec contact;
   Vec3 gravity = Vec3(0, 0, -9.81);
   double skin = 0.5e-3;  // the neighbour list's skin (m)
-  int threads = 0;       // 0: OpenMP's default
+  // Over several processes: the imbalance (busiest / mean cost) above which a rebuild re-cuts.
+  double rebalance_above = 1.1;
+  int threads = 0;  // 0: OpenMP's default
 
   static DemSettings from_case(const Case& c);
 };

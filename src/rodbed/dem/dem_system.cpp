@@ -28,7 +28,8 @@ Vec3 principal_moments(const RodShape& s) {
 
 }  // namespace
 
-DemSystem::DemSystem(const DemSettings& s) : walls_(s.walls), gravity_(s.gravity), skin_(s.skin) {
+DemSystem::DemSystem(const DemSettings& s)
+    : rebalance_above_(s.rebalance_above), walls_(s.walls), gravity_(s.gravity), skin_(s.skin) {
   ps_.shapes = s.shapes;
   params_ = make_contact_params(s.contact, ps_.shapes);
   set_threads(s.threads);
@@ -138,6 +139,45 @@ void DemSystem::distribute(const Decomposition& d, const Communicator& comm) {
     force_chunks_.assign(first, first + static_cast<std::ptrdiff_t>(per_rank));
     force_chunks_build_ = list_.builds();
   }
+}
+
+// The cost weights of sim/bed_cost.hpp (a rod 1, a contact 0.75: multiples of 1/8, so the sums
+// over processes are exact in any order); the cut is a bisection of the grid's cell costs
+// (parallel/decomposition.hpp), the same on every process.
+void DemSystem::recut_if_unbalanced() {
+  constexpr double kContactWeight = 0.75;
+  const double mine = static_cast<double>(ps_.n_owned) +
+                      kContactWeight * static_cast<double>(last_.contacts_particle);
+  const double mean = comm_.sum(mine) / comm_.size();
+  imbalance_ = mean > 0 ? comm_.max(mine) / mean : 1.0;
+  if (imbalance_ <= rebalance_above_) return;
+  const Decomposition& d = halo_.decomposition();
+  const std::array<int, 3>& n = d.grid_cells();
+  const Vec3 lo = d.domain_lo(), hi = d.domain_hi();
+  const auto cell_of = [&](const Vec3& x) {
+    std::size_t index = 0, stride = 1;
+    for (int a = 0; a < 3; ++a) {
+      const auto ua = static_cast<std::size_t>(a);
+      const double h = (hi[a] - lo[a]) / n[ua];
+      const int c = std::clamp(static_cast<int>(std::floor((x[a] - lo[a]) / h)), 0, n[ua] - 1);
+      index += stride * static_cast<std::size_t>(c);
+      stride *= static_cast<std::size_t>(n[ua]);
+    }
+    return index;
+  };
+  std::vector<double> cost(static_cast<std::size_t>(n[0]) * n[1] * n[2], 0.0);
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) cost[cell_of(ps_.position[i])] += 1.0;
+  for (std::size_t a = 0; a < ps_.size(); ++a)
+    for (std::uint32_t k = list_.begin[a]; k < list_.begin[a + 1]; ++k) {
+      if (!list_.touching[k]) continue;
+      cost[cell_of(ps_.position[list_.order[a]])] += 0.5 * kContactWeight;
+      cost[cell_of(ps_.position[list_.order[list_.partner[k]]])] += 0.5 * kContactWeight;
+    }
+  comm_.sum_in_place(cost);
+  halo_ =
+      Halo(Decomposition::bisection(lo, hi, n, d.ghost_width(), comm_.size(), comm_.rank(), cost),
+           comm_);
+  ++recuts_;
 }
 
 void DemSystem::rebuild_distributed(const std::vector<ContactRecord>& records,
@@ -503,6 +543,7 @@ void DemSystem::step(double dt) {
   if (distributed_) {
     // One decision for all processes: a rod beyond half the skin anywhere rebuilds everywhere.
     if (comm_.any(moved != 0)) {
+      recut_if_unbalanced();
       rebuild_distributed(list_.records(), nullptr);
       n = ps_.size();
       n_owned = ps_.n_owned;

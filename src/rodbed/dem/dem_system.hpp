@@ -67,6 +67,10 @@ class DemSystem {
   // nothing changes. The ghost width D needs: ghost_width() below.
   void distribute(const Decomposition& d, const Communicator& comm);
   [[nodiscard]] bool distributed() const { return distributed_; }
+  // Busiest process's DEM cost over the mean at the last rebuild (1 in one process), and how
+  // many times the bed was cut afresh because it exceeded DemSettings::rebalance_above.
+  [[nodiscard]] double imbalance() const { return imbalance_; }
+  [[nodiscard]] std::size_t recuts() const { return recuts_; }
   // The reach of a contact beyond a block: the longest rod (tip to tip) plus the skin.
   [[nodiscard]] double ghost_width() const;
   // Whole-bed views for saving on the root (collective): every process's owned rods, in ID
@@ -150,6 +154,11 @@ class DemSystem {
   Halo halo_ = Halo::one_process();             // ghosts' forces back to their owners
   bool distributed_ = false;                    // more than one process
   bool needs_distributed_build_ = false;        // rods placed since the last build
+  double rebalance_above_ = 1.1;
+  double imbalance_ = 1;
+  std::size_t recuts_ = 0;
+  // At a rebuild: measures the imbalance and, above rebalance_above_, cuts the bed afresh.
+  void recut_if_unbalanced();
   // The thread split and process count of the last restored reference (for distribute()).
   std::vector<std::int64_t> restored_chunks_;
   std::int64_t restored_ranks_ = 1;
