@@ -5,7 +5,7 @@
 //   - a settled small bed over many steps: positions within the round-off growth, momentum and
 //     energy equal; two runs at this process count bit-identical;
 //   - a granular gas crossing every cut (faces, edges, the corner) with live contacts: no rod
-//     lost or duplicated at any step, springs continued as in one process.
+//     lost or duplicated at any step, springs continued as in one process (test_migration.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
