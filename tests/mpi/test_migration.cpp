@@ -54,6 +54,7 @@ Case gas_case() {
   Case c = load_case(std::string(RODBED_SOURCE_DIR) + "/cases/small_bed.yaml");
   c.threads = 1;
   c.gravity = Vec3::Zero();
+  c.neighbour.rebalance_above = 1e6;  // the cuts stay where the test puts them
   c.domain = Vec3::Constant(kSide);
   c.gas.cells = {kCells, kCells, kCells};
   c.walls.box = true;
@@ -628,16 +629,9 @@ TEST(Migration, RodsCrossEveryCutWithLiveContactsAsInOneProcess) {
     EXPECT_GT(corner_jumps, 0u);
     EXPECT_GT(reached_opposite.size(), 0u);
   }
-  // Against one process. LIBRARY BUG: these fail at 2-4 ranks with DemSystem::step() as it is
-  // (src/rodbed/dem/dem_system.cpp): each process takes dt (max |v| + max |w| reach) over its own
-  // rods and ghosts as `near`, and the processes the largest of those, which is smaller than one
-  // process's dt (max |v| + max |w| reach) whenever the fastest-moving and the fastest-spinning
-  // rod have different owners. The wall law's choice of a rod lying flat (both caps within `near`
-  // of a wall) and the near-contact dashpots change with it (traced in a gas of this kind: a rod
-  // flat on the top wall, its other cap 2.4e-5 m off, took the other choice). Here one process's
-  // records first differ at step 2432 at 3 ranks, and positions by 1e-7 m at 2 and 4 ranks, 1e4
-  // to 1e5 times the round-off growth. The two maxima need reducing over the processes each on
-  // its own.
+  // Against one process. This is where a speed bound `near` taken per process would show (the
+  // wall law's choice of a rod lying flat depends on it): the processes must take the fastest
+  // rod and the fastest spin each over the whole bed, as one process does (DemSystem::step).
   EXPECT_EQ(missing_records, 0) << "first at step " << first_record_mismatch;
   EXPECT_EQ(extra_records, 0) << "first at step " << first_record_mismatch;
   // A gas is chaotic: each collision multiplies a difference of the colliding rods, so round-off

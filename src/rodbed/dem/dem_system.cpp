@@ -289,14 +289,14 @@ void DemSystem::restore_neighbours(const std::vector<ContactRecord>& records,
   }
 }
 
-double DemSystem::fill_scratch(std::size_t first, double dt) {
+std::pair<double, double> DemSystem::fill_scratch(std::size_t first) {
   const std::size_t n = ps_.size();
   geom_.resize(n);
   motion_.resize(n);
   double v2 = 0, w2 = 0;
   for (std::size_t i = first; i < n; ++i)
     store_scratch(i, ps_.position[i], ps_.axis[i], ps_.velocity[i], ps_.omega[i], v2, w2);
-  return dt * (std::sqrt(v2) + std::sqrt(w2));
+  return {v2, w2};
 }
 
 void DemSystem::update_shape_constants() {
@@ -502,7 +502,10 @@ void DemSystem::step(double dt) {
   update_shape_constants();
   // The first step of a run evaluates the initial forces (later steps reuse those of the
   // previous step, stored in particles().force/torque).
-  if (step_count_ == 0) compute_forces<false>(dt, comm_.max(fill_scratch(0, dt)));
+  if (step_count_ == 0) {
+    const auto [v2, w2] = fill_scratch(0);
+    compute_forces<false>(dt, near_bound(dt, v2, w2));
+  }
 
   v_half_.resize(n);
   l_half_.resize(n);
@@ -547,7 +550,7 @@ void DemSystem::step(double dt) {
       rebuild_distributed(list_.records(), nullptr);
       n = ps_.size();
       n_owned = ps_.n_owned;
-      near = std::max(near, fill_scratch(0, dt));  // the rods that arrived and the new ghosts
+      (void)fill_scratch(0);  // the copies of the rods that arrived and of the new ghosts
       kd.position = ps_.position.data();
       kd.orientation = ps_.orientation.data();
       kd.axis = ps_.axis.data();
@@ -560,17 +563,21 @@ void DemSystem::step(double dt) {
       kd.l_half = l_half_.data();
     } else {
       refresh_ghosts(ps_, halo_.rod_plan(), comm_);
-      near = std::max(near, fill_scratch(n_owned, dt));  // the ghosts' copies
+      (void)fill_scratch(n_owned);  // the ghosts' copies
     }
     // The bound of the whole bed, as in one process: the wall law's choice of a rod lying flat
-    // (both caps within `near` of a wall) depends on it.
-    near = comm_.max(near);
+    // (both caps within `near` of a wall) depends on it. The fastest rod and the fastest
+    // spinning one may live on different processes: each maximum is taken over all on its own.
+    near = near_bound(dt, v2, w2);
   } else {
-    if (n_owned < n) near = std::max(near, fill_scratch(n_owned, dt));  // ghosts
+    if (n_owned < n) {  // ghosts
+      const auto [gv2, gw2] = fill_scratch(n_owned);
+      near = std::max(near, dt * (std::sqrt(gv2) + std::sqrt(gw2)));
+    }
     if (moved != 0) {
       rebuild_neighbours();
       store_rods_in_slot_order();
-      fill_scratch(0, dt);  // the copies move to the new slots (same maxima, so `near` stands)
+      (void)fill_scratch(0);  // the copies move to the new slots (same maxima: `near` stands)
     }
   }
   compute_forces<true>(dt, near);

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -138,8 +139,12 @@ class DemSystem {
   PairBatch pair_batch(int t, std::uint32_t k0, double dt);
   WallBatch wall_batch(double dt, double near);
   void sum_thread_forces(std::size_t first, std::size_t end);
-  // The pair loop's compact copies of rods [first, n); returns the speed bound for `near`.
-  double fill_scratch(std::size_t first, double dt);
+  // The pair loop's copies of rods [first, n); returns the largest |v|^2 and (|w| reach)^2.
+  std::pair<double, double> fill_scratch(std::size_t first);
+  // dt x (max |v| + max |w| reach) over the whole bed, each maximum over all processes.
+  [[nodiscard]] double near_bound(double dt, double v2, double w2) const {
+    return dt * (std::sqrt(comm_.max(v2)) + std::sqrt(comm_.max(w2)));
+  }
   void ensure_list();
   void store_rods_in_slot_order();
   // The build of a distributed bed: migration, ghosts, list, owned rods into slot order. With
