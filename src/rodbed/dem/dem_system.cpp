@@ -174,9 +174,14 @@ void DemSystem::recut_if_unbalanced() {
       cost[cell_of(ps_.position[list_.order[list_.partner[k]]])] += 0.5 * kContactWeight;
     }
   comm_.sum_in_place(cost);
-  halo_ =
-      Halo(Decomposition::bisection(lo, hi, n, d.ghost_width(), comm_.size(), comm_.rank(), cost),
-           comm_);
+  Decomposition fresh =
+      Decomposition::bisection(lo, hi, n, d.ghost_width(), comm_.size(), comm_.rank(), cost);
+  // Where whole cells cannot balance better (a bed filling few cells), the present cut stays:
+  // a re-cut must lower the imbalance both cuts give this cost by more than 1 %.
+  if (Decomposition::imbalance(fresh.block_costs(cost)) >=
+      0.99 * Decomposition::imbalance(d.block_costs(cost)))
+    return;
+  halo_ = Halo(std::move(fresh), comm_);
   ++recuts_;
 }
 
@@ -476,8 +481,7 @@ void DemSystem::compute_forces(double dt, double near) {
     sum_thread_forces(rc.begin, rc.end);
   }
   // Contact forces on ghosts belong to their owners (Newton's third law across a cut).
-  halo_.reverse_sum_rods(ps_.force, std::min(ps_.n_owned, n));
-  halo_.reverse_sum_rods(ps_.torque, std::min(ps_.n_owned, n));
+  halo_.reverse_sum_rods(ps_.force, ps_.torque, std::min(ps_.n_owned, n));
   if constexpr (UpdateHistory) {
     ThreadStats all;
     for (const auto& st : thread_stats_) {

@@ -94,7 +94,9 @@ RodGhostPlan exchange_ghosts(ParticleStore& ps, const Decomposition& d, const Co
         pack_rod(ps, i, send[k], kGhost);
       }
   std::vector<ByteBuffer> in = comm.exchange(plan.peers, send);
+  plan.received_bytes.resize(np);
   for (std::size_t k = 0; k < np; ++k) {
+    plan.received_bytes[k] = in[k].size();  // each refresh sends the same fields of the same rods
     plan.received[k].first = ps.size();
     while (!in[k].fully_read()) (void)unpack_rod(in[k], ps, kGhost);
     plan.received[k].second = ps.size();
@@ -108,7 +110,7 @@ void refresh_ghosts(ParticleStore& ps, const RodGhostPlan& plan, const Communica
   std::vector<ByteBuffer> send(np);
   for (std::size_t k = 0; k < np; ++k)
     for (const std::uint32_t i : plan.sent[k]) pack_rod(ps, i, send[k], kGhost);
-  std::vector<ByteBuffer> in = comm.exchange(plan.peers, send);
+  std::vector<ByteBuffer> in = comm.exchange(plan.peers, send, plan.received_bytes);
   for (std::size_t k = 0; k < np; ++k) {
     for (std::size_t g = plan.received[k].first; g < plan.received[k].second; ++g)
       ps.visit_fields([&](const char*, auto& field, unsigned uses) {

@@ -156,6 +156,27 @@ std::vector<ByteBuffer> Communicator::exchange(std::span<const int> peers,
   return received;
 }
 
+std::vector<ByteBuffer> Communicator::exchange(std::span<const int> peers,
+                                               std::span<const ByteBuffer> send,
+                                               std::span<const std::size_t> recv_bytes) const {
+  std::vector<ByteBuffer> received(peers.size());
+  if (peers.empty()) return received;
+  if (!mpi_) throw RunError("exchange with other processes in a run of one process");
+  const std::size_t n = peers.size();
+  std::vector<MPI_Request> requests(2 * n);
+  std::vector<std::vector<std::byte>> bytes(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    bytes[k].resize(recv_bytes[k]);
+    MPI_Irecv(bytes[k].data(), to_int(bytes[k].size()), MPI_BYTE, peers[k], 4, MPI_COMM_WORLD,
+              &requests[k]);
+    MPI_Isend(send[k].data(), to_int(send[k].size()), MPI_BYTE, peers[k], 4, MPI_COMM_WORLD,
+              &requests[n + k]);
+  }
+  MPI_Waitall(to_int(2 * n), requests.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t k = 0; k < n; ++k) received[k].assign(bytes[k].data(), bytes[k].size());
+  return received;
+}
+
 std::vector<ByteBuffer> Communicator::all_to_all(std::span<const ByteBuffer> send) const {
   const auto p = static_cast<std::size_t>(size_);
   if (send.size() != p) throw RunError("all_to_all needs one buffer per process");

@@ -65,6 +65,11 @@ class Communicator {
   // buffer on the root, in rank order (empty elsewhere). broadcast: the root's buffer everywhere.
   [[nodiscard]] std::vector<ByteBuffer> exchange(std::span<const int> peers,
                                                  std::span<const ByteBuffer> send) const;
+  // The same with the sizes of what arrives known beforehand (recv_bytes[k] from peers[k]): one
+  // message each way per peer (the ghost refresh and the reverse sums of every step).
+  [[nodiscard]] std::vector<ByteBuffer> exchange(std::span<const int> peers,
+                                                 std::span<const ByteBuffer> send,
+                                                 std::span<const std::size_t> recv_bytes) const;
   [[nodiscard]] std::vector<ByteBuffer> all_to_all(std::span<const ByteBuffer> send) const;
   [[nodiscard]] std::vector<ByteBuffer> gather(const ByteBuffer& local) const;
   void broadcast(ByteBuffer& buffer) const;

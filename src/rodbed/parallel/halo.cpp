@@ -7,6 +7,28 @@ namespace rodbed {
 // The grid has no ghost layer yet (the gas runs whole on every process), so the cell exchanges
 // have nothing to move; the rods' reverse sum follows the plan of the last build.
 
+void Halo::reverse_sum_rods(std::span<Vec3> a, std::span<Vec3> b, std::size_t n_owned) const {
+  const RodGhostPlan& plan = rod_plan_;
+  if (!plan.peers.empty()) {
+    const std::size_t np = plan.peers.size();
+    std::vector<ByteBuffer> send(np);
+    std::vector<std::size_t> back_bytes(np);
+    for (std::size_t k = 0; k < np; ++k) {
+      for (std::size_t g = plan.received[k].first; g < plan.received[k].second; ++g)
+        for (const auto* v : {&a, &b})
+          for (int c = 0; c < 3; ++c) send[k].put((*v)[g][c]);
+      back_bytes[k] = plan.sent[k].size() * 6 * sizeof(double);
+    }
+    std::vector<ByteBuffer> back = comm_.exchange(plan.peers, send, back_bytes);
+    for (std::size_t k = 0; k < np; ++k)
+      for (const std::uint32_t i : plan.sent[k])
+        for (auto* v : {&a, &b})
+          for (int c = 0; c < 3; ++c) (*v)[i][c] += back[k].get<double>();
+  }
+  for (std::size_t i = n_owned; i < a.size(); ++i) a[i] = Vec3::Zero();
+  for (std::size_t i = n_owned; i < b.size(); ++i) b[i] = Vec3::Zero();
+}
+
 void Halo::reverse_sum_rods(std::span<Vec3> values, std::size_t n_owned) const {
   const RodGhostPlan& plan = rod_plan_;
   if (!plan.peers.empty()) {

@@ -26,6 +26,7 @@ struct RodGhostPlan {
   std::vector<int> peers;                        // neighbour ranks, ascending
   std::vector<std::vector<std::uint32_t>> sent;  // per peer: indices of owned rods sent to it
   std::vector<std::pair<std::size_t, std::size_t>> received;  // per peer: ghosts [first, end)
+  std::vector<std::size_t> received_bytes;  // per peer: the size of its ghosts' refresh
   [[nodiscard]] std::size_t ghosts() const {
     std::size_t n = 0;
     for (const auto& [first, end] : received) n += end - first;
@@ -50,6 +51,8 @@ class Halo {
   // owner adds the copies' values in ascending order of the ranks that hold them, so the sum
   // is the same in every run at this process count.
   void reverse_sum_rods(std::span<Vec3> values, std::size_t n_owned) const;
+  // Two such arrays (force and torque) in one message per neighbour.
+  void reverse_sum_rods(std::span<Vec3> a, std::span<Vec3> b, std::size_t n_owned) const;
   // A cell field over the owned cells and a ghost layer: ghost-cell contributions added into
   // the owners' cells (deposits), then the owners' values copied back into the ghosts.
   void reverse_sum_cells(std::span<double> field) const;
