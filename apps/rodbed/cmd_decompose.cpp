@@ -1,6 +1,8 @@
 // rodbed decompose: how a saved bed would be cut into one block per rank, by equal slabs along z
 // and by recursive bisection of the gas grid by cost, and what each cut would cost a run per DEM
-// step (balance, ghosts, neighbours, bytes, messages). It steps nothing.
+// step (balance, ghosts, neighbours, bytes, messages). With --cut-from OTHER.h5 it also shows the
+// bisection of OTHER's cost (the bed a run started from: a stale cut) applied to this bed, next
+// to this bed's own bisection (the re-cut). It steps nothing.
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -52,6 +54,10 @@ int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts) {
   const Case c = load_for_command(common);
   const Checkpoint state = read_checkpoint(opts.from);
   const BedCost bed = cell_cost_of_bed(c, state, opts.from, kDemCostWeights);
+  const bool stale = !opts.cut_from.empty();
+  BedCost old_bed;  // the cost the stale cut is made from
+  if (stale)
+    old_bed = cell_cost_of_bed(c, read_checkpoint(opts.cut_from), opts.cut_from, kDemCostWeights);
   double longest = 0;
   for (const ParticleSpec& p : c.particles) longest = std::max(longest, p.length);
   const double ghost_width = longest + c.neighbour.skin;
@@ -65,14 +71,19 @@ int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts) {
       "decompose {} ({}) from {}\n"
       "{} rods, {} rod-rod contacts; gas grid {} x {} x {}; ghost width {:.2f} mm (longest rod "
       "{:.2f} mm + skin {:.2f} mm)\n"
-      "cost per DEM step: rod {}, contact {}, cell {}\n\n"
+      "cost per DEM step: rod {}, contact {}, cell {}\n{}\n"
       "{:>6}  {:<9}  {:>9}  {:>15}  {:>16}  {:>11}  {:>17}  {:>11}\n"
       "{:>6}  {:<9}  {:>9}  {:>7} {:>7}  {:>8} {:>7}  {:>6} {:>4}  {:>8} {:>8}  {:>6} {:>4}\n",
       c.name, common.case_file, opts.from, bed.rods, bed.contacts, cells[0], cells[1], cells[2],
       1e3 * ghost_width, 1e3 * longest, 1e3 * c.neighbour.skin, kDemCostWeights.rod,
-      kDemCostWeights.contact, kDemCostWeights.cell, "", "", "", "rods/rank", "ghost rods/rank",
-      "neighbours", "kB/step/rank", "msgs/step", "ranks", "cut", "imbalance", "min", "max", "mean",
-      "max", "mean", "max", "mean", "max", "mean", "max");
+      kDemCostWeights.contact, kDemCostWeights.cell,
+      stale ? fmt::format("stale cut: the bisection of {} ({} rods, {} rod-rod contacts), "
+                          "evaluated on this bed; re-cut: the bisection of this bed\n",
+                          opts.cut_from, old_bed.rods, old_bed.contacts)
+            : std::string(),
+      "", "", "", "rods/rank", "ghost rods/rank", "neighbours", "kB/step/rank", "msgs/step",
+      "ranks", "cut", "imbalance", "min", "max", "mean", "max", "mean", "max", "mean", "max",
+      "mean", "max");
 
   nlohmann::json out{{"case", c.name},
                      {"state", opts.from},
@@ -86,26 +97,37 @@ int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts) {
                        {"cell", kDemCostWeights.cell}}},
                      {"bytes_per_ghost", kGhostUpdateBytes + kGhostReturnBytes},
                      {"counts", nlohmann::json::array()}};
+  if (stale)
+    out["cut_from"] = {
+        {"state", opts.cut_from}, {"rods", old_bed.rods}, {"contacts_particle", old_bed.contacts}};
   int cut_counts = 0;
   for (const int ranks : opts.ranks) {
     nlohmann::json entry{{"ranks", ranks}};
-    for (const std::string cut : {"slabs", "bisection"}) {
+    // "bisection" is this bed's own (the re-cut when there is a stale cut); "stale_cut" is
+    // the bisection of the --cut-from bed's cost, evaluated on this bed.
+    std::vector<std::string> cuts{"slabs", "bisection"};
+    if (stale) cuts.insert(cuts.begin() + 1, "stale_cut");
+    for (const std::string& cut : cuts) {
+      const std::string label = cut == "slabs"       ? "z slabs"
+                                : cut == "stale_cut" ? "stale cut"
+                                : stale              ? "re-cut"
+                                                     : cut;
       try {
         const Decomposition d =
-            cut == "slabs"
-                ? Decomposition::slabs(lo, hi, cells, ghost_width, ranks, 0)
-                : Decomposition::bisection(lo, hi, cells, ghost_width, ranks, 0, bed.cell_cost);
+            cut == "slabs" ? Decomposition::slabs(lo, hi, cells, ghost_width, ranks, 0)
+            : cut == "bisection"
+                ? Decomposition::bisection(lo, hi, cells, ghost_width, ranks, 0, bed.cell_cost)
+                : Decomposition::bisection(lo, hi, cells, ghost_width, ranks, 0, old_bed.cell_cost);
         const PartitionStats s = partition_stats(d, centres, bed.cell_cost);
-        std::cout << table_row(ranks, cut == "slabs" ? "z slabs" : cut, s);
+        std::cout << table_row(ranks, label, s);
         entry[cut] = to_json(s);
         auto& blocks = entry[cut]["cell_blocks"];  // per rank: lo i j k, hi i j k
         for (const CellBlock& b : d.cell_blocks())
           blocks.push_back({b.lo[0], b.lo[1], b.lo[2], b.hi[0], b.hi[1], b.hi[2]});
         if (cut == "bisection") ++cut_counts;
       } catch (const InputError& e) {
-        std::cout << fmt::format("{:>6}  {:<9}  cannot be cut (see the error)\n", ranks,
-                                 cut == "slabs" ? "z slabs" : cut);
-        std::cerr << "rodbed: error: " << cut << ": " << e.what() << "\n";
+        std::cout << fmt::format("{:>6}  {:<9}  cannot be cut (see the error)\n", ranks, label);
+        std::cerr << "rodbed: error: " << label << ": " << e.what() << "\n";
         entry[cut] = {{"error", e.what()}};
       }
     }

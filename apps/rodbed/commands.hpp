@@ -41,6 +41,7 @@ struct AnalyseOptions {
 };
 struct DecomposeOptions {
   std::string from;        // the saved bed whose rods and contacts give the cost
+  std::string cut_from;    // if set, also the bisection of this bed's cost, evaluated on FROM
   std::vector<int> ranks;  // rank counts to cut it for
   bool json = false;
 };

@@ -115,10 +115,16 @@ int main(int argc, char** argv) {
   s_decompose->add_option("--ranks", decompose.ranks, "Rank counts, e.g. 2,4,8,64,512")
       ->delimiter(',')
       ->required();
+  s_decompose->add_option(
+      "--cut-from", decompose.cut_from,
+      "Saved state (e.g. the packed bed a run started from) whose cost gives a stale cut, shown "
+      "on --from's bed next to the re-cut");
   s_decompose->add_flag("--json", decompose.json, "Last line: a JSON object with the same numbers");
   s_decompose->footer(
       "Example: rodbed decompose cases/small_bed.yaml --from cases/packed/small_bed_seed1.h5 "
-      "--ranks 2,4,8\nThe cost model, the cuts and the columns: docs/parallel.md");
+      "--ranks 2,4,8\n         rodbed decompose cases/small_bed.yaml --from run/checkpoint.h5 "
+      "--cut-from cases/packed/small_bed_seed1.h5 --ranks 2,4,8\n"
+      "The cost model, the cuts and the columns: docs/parallel.md");
 
   auto* s_analyse = app.add_subcommand("analyse", "Analyse a run folder (CSV + PNG)");
   s_analyse->add_option("run_dir", analyse.run_dir, "Output folder of a run")->required();

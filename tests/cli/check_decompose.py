@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """`rodbed decompose` on the packed small bed: bisection balances the settled bed where equal z
 slabs cannot, every rod has one owner, and a rank count the grid cannot be cut into is refused
-with an error naming `ranks` (exit 2 when no count works, 0 when another does)."""
+with an error naming `ranks` (exit 2 when no count works, 0 when another does). With
+`--cut-from`, the stale cut of the packed bed evaluated on itself is the fresh bisection exactly,
+and the cut of another bed is evaluated on --from's rods."""
 import json
 import subprocess
 import sys
@@ -49,4 +51,34 @@ check(mixed.returncode == 0, "one count that works is enough for exit 0")
 counts = json.loads(mixed.stdout.strip().splitlines()[-1])["counts"]
 check("error" in counts[1]["bisection"] and "imbalance" in counts[0]["bisection"],
       "the JSON has the error for the impossible count and numbers for the other")
+
+# A stale cut made from the bed itself is the re-cut, number for number and block for block.
+same = run("--ranks", "2,4,8", "--cut-from", state, "--json")
+check(same.returncode == 0, "decompose --cut-from (the same bed) exits 0")
+out = json.loads(same.stdout.strip().splitlines()[-1])
+check(out["cut_from"]["state"] == state and out["cut_from"]["rods"] == 8070,
+      "the JSON names the state the stale cut is made from")
+for count in out["counts"]:
+    n = count["ranks"]
+    check(count["stale_cut"] == count["bisection"],
+          f"{n} ranks: the stale cut of the packed bed on itself equals its bisection exactly")
+check("stale cut" in same.stdout and "re-cut" in same.stdout,
+      "the table names the stale cut and the re-cut")
+
+# A stale cut from another packing: its blocks, this bed's rods and costs.
+other = f"{src}/cases/packed/small_bed_seed1_table6_friction.h5"
+diff = run("--ranks", "2,8", "--cut-from", other, "--json")
+check(diff.returncode == 0, "decompose --cut-from (another bed) exits 0")
+out = json.loads(diff.stdout.strip().splitlines()[-1])
+check(out["cut_from"]["contacts_particle"] != out["contacts_particle"],
+      "the stale cut's bed is the other one (its own contact count)")
+for count in out["counts"]:
+    n, stale, recut = count["ranks"], count["stale_cut"], count["bisection"]
+    check(stale["rods_total"] == 8070, f"{n} ranks: the stale cut owns --from's 8070 rods")
+    check(stale["cell_blocks"] != recut["cell_blocks"],
+          f"{n} ranks: another bed's cut is not this bed's re-cut")
+    check(stale["imbalance"] >= 1.0, f"{n} ranks: the stale cut's imbalance is a max / mean")
+missing = run("--ranks", "2", "--cut-from", f"{src}/no_such_state.h5")
+check(missing.returncode == 2 and "no_such_state.h5" in missing.stderr,
+      "a missing --cut-from state exits 2 and is named")
 sys.exit(1 if failures else 0)
