@@ -1,6 +1,7 @@
 #include "rodbed/dem/dem_system.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <omp.h>
@@ -549,7 +550,10 @@ void DemSystem::step(double dt) {
   double near = dt * (std::sqrt(v2) + std::sqrt(w2));
   if (distributed_) {
     // One decision for all processes: a rod beyond half the skin anywhere rebuilds everywhere.
-    if (comm_.any(moved != 0)) {
+    // With it, in the same reduction, the whole bed's fastest rod and fastest spin.
+    std::array<double, 3> most{moved != 0 ? 1.0 : 0.0, v2, w2};
+    comm_.max_in_place(most);
+    if (most[0] > 0) {
       recut_if_unbalanced();
       rebuild_distributed(list_.records(), nullptr);
       n = ps_.size();
@@ -572,7 +576,7 @@ void DemSystem::step(double dt) {
     // The bound of the whole bed, as in one process: the wall law's choice of a rod lying flat
     // (both caps within `near` of a wall) depends on it. The fastest rod and the fastest
     // spinning one may live on different processes: each maximum is taken over all on its own.
-    near = near_bound(dt, v2, w2);
+    near = dt * (std::sqrt(most[1]) + std::sqrt(most[2]));
   } else {
     if (n_owned < n) {  // ghosts
       const auto [gv2, gw2] = fill_scratch(n_owned);

@@ -90,6 +90,12 @@ double Communicator::max(double local) const {
   MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return out;
 }
+void Communicator::max_in_place(std::span<double> values) const {
+  if (!mpi_ || values.empty()) return;
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), to_int(values.size()), MPI_DOUBLE, MPI_MAX,
+                MPI_COMM_WORLD);
+}
+
 double Communicator::min(double local) const {
   if (!mpi_) return local;
   double out = 0;

@@ -49,6 +49,8 @@ class Communicator {
   void sum_in_place(std::span<double> values) const;
 
   [[nodiscard]] double max(double local) const;
+  // Element-wise maxima of a few values in one reduction.
+  void max_in_place(std::span<double> values) const;
   [[nodiscard]] double min(double local) const;
   [[nodiscard]] bool any(bool local) const;  // true if true on any process (a tripped guard)
   [[nodiscard]] bool all(bool local) const;
