@@ -519,17 +519,21 @@ void DemSystem::step(double dt) {
   // First half kick and drift, the predicted end-of-step velocities for the velocity-dependent
   // forces, the pair loop's copies and the skin test (kick_drift.hpp, four rods at a time).
   KickDrift kd;
-  kd.position = ps_.position.data();
-  kd.orientation = ps_.orientation.data();
-  kd.axis = ps_.axis.data();
-  kd.velocity = ps_.velocity.data();
-  kd.omega = ps_.omega.data();
-  kd.force = ps_.force.data();
-  kd.torque = ps_.torque.data();
-  kd.shape = ps_.shape.data();
+  // The rods' arrays (again after a distributed rebuild, which moves rods in and out).
+  const auto point_at_rods = [&] {
+    kd.position = ps_.position.data();
+    kd.orientation = ps_.orientation.data();
+    kd.axis = ps_.axis.data();
+    kd.velocity = ps_.velocity.data();
+    kd.omega = ps_.omega.data();
+    kd.force = ps_.force.data();
+    kd.torque = ps_.torque.data();
+    kd.shape = ps_.shape.data();
+    kd.v_half = v_half_.data();
+    kd.l_half = l_half_.data();
+  };
+  point_at_rods();
   kd.shapes = shape_constants_.data();
-  kd.v_half = v_half_.data();
-  kd.l_half = l_half_.data();
   kd.geom = geom_.data();
   kd.motion = motion_.data();
   kd.slot = list_.slot.data();
@@ -559,16 +563,7 @@ void DemSystem::step(double dt) {
       n = ps_.size();
       n_owned = ps_.n_owned;
       (void)fill_scratch(0);  // the copies of the rods that arrived and of the new ghosts
-      kd.position = ps_.position.data();
-      kd.orientation = ps_.orientation.data();
-      kd.axis = ps_.axis.data();
-      kd.velocity = ps_.velocity.data();
-      kd.omega = ps_.omega.data();
-      kd.force = ps_.force.data();
-      kd.torque = ps_.torque.data();
-      kd.shape = ps_.shape.data();
-      kd.v_half = v_half_.data();
-      kd.l_half = l_half_.data();
+      point_at_rods();
     } else {
       refresh_ghosts(ps_, halo_.rod_plan(), comm_);
       (void)fill_scratch(n_owned);  // the ghosts' copies

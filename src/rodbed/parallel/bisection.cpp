@@ -53,12 +53,7 @@ class Bisector {
       upper.lo[axis] = cut;
       const int lo_node = build(lower, first, lower_ranks);
       const int hi_node = build(upper, first + lower_ranks, upper_ranks);
-      CutTree::Node& n = tree_.nodes[static_cast<std::size_t>(node)];
-      n.axis = a;
-      n.cut = cut;
-      n.lower = lo_node;
-      n.upper = hi_node;
-      return node;
+      return tree_.join(node, a, cut, lo_node, hi_node);
     }
     // The root's capacity was checked, and every cut keeps room for both sides' ranks.
     throw std::logic_error("bisection: a box that fits its ranks has no cut");

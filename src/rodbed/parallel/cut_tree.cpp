@@ -57,12 +57,7 @@ class TreeOfBlocks {
         const std::vector<int> above(ranks.begin() + static_cast<long>(t), ranks.end());
         const int lo_node = build(lower, below);
         const int hi_node = build(upper, above);
-        CutTree::Node& n = tree_.nodes[static_cast<std::size_t>(node)];
-        n.axis = a;
-        n.cut = cut;
-        n.lower = lo_node;
-        n.upper = hi_node;
-        return node;
+        return tree_.join(node, a, cut, lo_node, hi_node);
       }
     }
     not_a_tiling(

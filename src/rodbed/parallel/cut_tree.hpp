@@ -20,7 +20,16 @@ struct CutTree {
     int lower = -1, upper = -1;
     int rank = -1;  // a leaf's rank
   };
-  std::vector<Node> nodes;        // nodes[0] is the root
+  std::vector<Node> nodes;  // nodes[0] is the root
+  // Makes NODE the cut at cell CUT along AXIS between two built subtrees; returns NODE.
+  int join(int node, int axis, int cut, int lower, int upper) {
+    Node& n = nodes[static_cast<std::size_t>(node)];
+    n.axis = axis;
+    n.cut = cut;
+    n.lower = lower;
+    n.upper = upper;
+    return node;
+  }
   std::vector<CellBlock> blocks;  // rank order
 
   // One rank owning the whole grid.
