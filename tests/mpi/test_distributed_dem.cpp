@@ -269,7 +269,7 @@ TEST(DistributedDem, AnUnbalancedCutIsCutAfresh) {
   dem->distribute(Decomposition::from_cell_blocks(Vec3::Zero(), c.domain, n, dem->ghost_width(),
                                                   blocks, comm.rank()),
                   comm);
-  const std::size_t rods = dem->particles().size() > 0 ? comm.sum(dem->particles().n_owned) : 0;
+  const std::size_t rods = comm.sum(dem->particles().n_owned);
   const double start = comm.max(double(dem->particles().n_owned)) / (double(rods) / comm.size());
   EXPECT_GT(start, 1.5);
   for (int k = 0; k < 3000 && dem->recuts() == 0; ++k) dem->step(c.time.dem_step);

@@ -8,19 +8,6 @@
 
 namespace rodbed {
 
-namespace {
-
-void put_vec3(ByteBuffer& out, const Vec3& v) {
-  for (int a = 0; a < 3; ++a) out.put(v[a]);
-}
-Vec3 get_vec3(ByteBuffer& in) {
-  Vec3 v;
-  for (int a = 0; a < 3; ++a) v[a] = in.get<double>();
-  return v;
-}
-
-}  // namespace
-
 void migrate_rods(ParticleStore& ps, std::vector<std::vector<Vec3>*> carried,
                   std::vector<ContactRecord>& records, const Decomposition& d,
                   const Communicator& comm, const std::vector<Vec3>* place) {
@@ -46,7 +33,7 @@ void migrate_rods(ParticleStore& ps, std::vector<std::vector<Vec3>*> carried,
     }
     ByteBuffer& out = rods_to[static_cast<std::size_t>(dest[i])];
     pack_rod(ps, i, out, kTravels);
-    for (const auto* c : carried) put_vec3(out, (*c)[i]);
+    for (const auto* c : carried) detail::put_value(out, (*c)[i]);
   }
   std::vector<ContactRecord> kept;
   kept.reserve(records.size());
@@ -71,7 +58,7 @@ void migrate_rods(ParticleStore& ps, std::vector<std::vector<Vec3>*> carried,
   for (std::size_t r = 0; r < p; ++r) {
     while (!rods_in[r].fully_read()) {
       (void)unpack_rod(rods_in[r], ps, kTravels);
-      for (auto* c : carried) c->push_back(get_vec3(rods_in[r]));
+      for (auto* c : carried) c->push_back(detail::get_value<Vec3>(rods_in[r]));
     }
     while (!records_in[r].fully_read()) kept.push_back(unpack_contact(records_in[r]));
   }
@@ -135,8 +122,8 @@ GatheredBed gather_bed(const LocalBed& local, const Communicator& comm, const De
   out.put(static_cast<std::uint64_t>(ps.n_owned));
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     pack_rod(ps, i, out, kCheckpointed);
-    put_vec3(out, have_ref ? mine.position[i] : ps.position[i]);
-    put_vec3(out, have_ref ? mine.axis[i] : ps.axis[i]);
+    detail::put_value(out, have_ref ? mine.position[i] : ps.position[i]);
+    detail::put_value(out, have_ref ? mine.axis[i] : ps.axis[i]);
     out.put(per_rod != nullptr ? (*per_rod)[i] : 0);
   }
   out.put(static_cast<std::uint64_t>(local.records.size()));
@@ -157,8 +144,8 @@ GatheredBed gather_bed(const LocalBed& local, const Communicator& comm, const De
     const auto n = in.get<std::uint64_t>();
     for (std::uint64_t k = 0; k < n; ++k) {
       (void)unpack_rod(in, rods, kCheckpointed);
-      position.push_back(get_vec3(in));
-      axis.push_back(get_vec3(in));
+      position.push_back(detail::get_value<Vec3>(in));
+      axis.push_back(detail::get_value<Vec3>(in));
       values.push_back(in.get<int>());
     }
     const auto nr = in.get<std::uint64_t>();

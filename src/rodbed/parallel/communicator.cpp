@@ -123,10 +123,7 @@ std::optional<std::string> Communicator::first_message(
   int first = size_;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (first == size_) return std::nullopt;
-  ByteBuffer text;
-  if (rank_ == first)
-    for (const char ch : *local) text.put(ch);
-  long long n = static_cast<long long>(text.size());
+  long long n = rank_ == first ? static_cast<long long>(local->size()) : 0;
   MPI_Bcast(&n, 1, MPI_LONG_LONG, first, MPI_COMM_WORLD);
   std::string message(static_cast<std::size_t>(n), '\0');
   if (rank_ == first) message = *local;
