@@ -71,7 +71,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
       "particle-steps/s   {:.4g} per DEM sub-step, gas and coupling included\n", psps);
   std::cout << fmt::format("vs DPMFoam         {:.1f}x its {:.2g}\n",
                            psps / kDpmFoamParticleStepsPerSecond, kDpmFoamParticleStepsPerSecond);
-  std::cout << performance_line(wall, static_cast<long long>(dem_steps), rods) << "\n";
+  std::cout << performance_line(wall, static_cast<long long>(dem_steps), rods, dem.threads()) << "\n";
   std::cout << timing.table(wall, dem.threads());
   if (opts.json) {
     nlohmann::json j{{"mode", "coupled"},
@@ -144,7 +144,7 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
                     pr.inserted, pr.steps, pr.settle_time, pr.kinetic_per_rod,
                     pr.settled ? "settled" : "NOT settled (max_time reached)",
                     100.0 * pr.max_overlap_fraction, pr.outside, wall));
-    say(performance_line(wall, pr.steps, pr.inserted));
+    say(performance_line(wall, pr.steps, pr.inserted, dem.threads()));
   }
 
   ParticleStore& ps = dem.particles();
@@ -206,7 +206,7 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
       rods, comm.size(), dem.threads(), dt, dem.neighbour_builds() - builds0,
       dem.reorders() - reorders0, pairs, st.contacts_particle, st.contacts_wall,
       100.0 * st.max_overlap_fraction);
-  std::cout << performance_line(wall, opts.steps, rods) << "\n";
+  std::cout << performance_line(wall, opts.steps, rods, dem.threads(), comm.size()) << "\n";
   if (comm.size() > 1)
     std::cout << fmt::format(
         "processes          {}: imbalance {:.3f} (busiest / mean cost at the "

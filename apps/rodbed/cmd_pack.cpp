@@ -1,5 +1,7 @@
 // rodbed pack: pour the case's rods into the bed and let them settle (no gas); the packed state
 // goes to OUT/packed.h5, from which `rodbed run --from` (or initial_state) starts.
+#include <optional>
+
 #include "commands.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/io/output_lock.hpp"
@@ -23,13 +25,11 @@ std::vector<std::string> pack_command(const CommonOptions& common) {
 
 int cmd_pack(const CommonOptions& common) {
   const Case c = load_for_command(common);
-  if (Communicator::world().size() > 1)
-    throw InputError("(command line)", "mpirun",
-                     "rodbed pack pours in one process: run it without mpirun, then run from "
-                     "its packed.h5 over several processes (docs/parallel.md)");
   PackConfig config;
   config.out_dir = output_dir(common, c, "_packed");
-  const OutputFolderLock lock(config.out_dir);
+  // The first process holds the folder for all (a refusal stops every process).
+  std::optional<OutputFolderLock> lock;
+  Communicator::world().on_root([&] { lock.emplace(config.out_dir); });
   config.quiet = common.quiet;
   config.command_again = shell_command(pack_command(common));
   const auto summary = pack_simulation(c, config, [] { return stop_signal() != 0; });

@@ -6,8 +6,11 @@
   rods, contacts and list reference: the file does not depend on the process count;
 - one time series, one summary, one snapshot collection, written once;
 - bad input stops all processes with one message and exit code 2: more processes than the grid
-  can be cut into, a run with the gas on (not yet spread over processes), packing (one process).
+  can be cut into, a run with the gas on (not yet spread over processes);
+- `mpirun rodbed pack`: the pour follows one process's, the packed bed is one process's within
+  the scatter between seeds, and runs at other process counts.
 Usage: check_mpi_runs.py RODBED MPIEXEC SOURCE_DIR TEST_MPI"""
+import json
 import os
 import pathlib
 import subprocess
@@ -107,12 +110,71 @@ with tempfile.TemporaryDirectory() as tmp:
     check(gas.returncode == 2 and "gas.enabled" in text and text.count("rodbed: error") == 1,
           f"gas on over 2 processes: exit 2, one message naming gas.enabled ({text.strip()[-300:]})")
 
-    pack = subprocess.run([mpiexec, "--oversubscribe", "-np", "2", rodbed, "pack", str(case),
-                           "--out", str(tmp / "pack"), "--quiet"],
-                          capture_output=True, text=True, timeout=600, env=env)
-    text = pack.stdout + pack.stderr
-    check(pack.returncode == 2 and "without mpirun" in text and text.count("rodbed: error") == 1,
-          f"pack over 2 processes: refused, exit 2, one message ({text.strip()[-200:]})")
+    # Packing over processes: 1000 small-bed rods in a 0.03 m slice (as tests/integration's
+    # PackBed). Every process inserts the same lattice and keeps its block.
+    def pack(np_, out, *extra):
+        cmd = [mpiexec, "--oversubscribe", "-np", str(np_), rodbed, "pack", str(case),
+               "--out", str(out), "--threads", "1", "--quiet",
+               "--set", "particles.0.count=1000", "--set", "domain.size=[0.03,0.014,1.0]",
+               "--set", "gas.cells=[3,1,100]", *extra]
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
+
+    def rods(path):
+        with h5py.File(path) as f:
+            ids = f["particles/id"][()]
+            order = np.argsort(ids, kind="stable")
+            return ids[order], f["particles/position"][()][order], f["particles/velocity"][()][order]
+
+    # The first 0.1 s of the pour (10^4 steps: the fall and the first impacts on the floor,
+    # contacts across the cuts) follow one process's to round-off growth, which stays far below
+    # 1e-9 m in that time (measured: equal to the bit at 2 and 3 processes).
+    poured = {}
+    for np_ in (1, 2, 3):
+        r = pack(np_, tmp / f"pour{np_}", "--set", "packing.max_time=0.1",
+                 "--set", "output.snapshots=false")
+        check(r.returncode == 1 and "NOT settled" in r.stdout,
+              f"0.1 s of pouring at {np_} process(es): written, not settled, exit 1")
+        poured[np_] = rods(tmp / f"pour{np_}" / "packed.h5")
+    for np_ in (2, 3):
+        ids, x, v = poured[np_]
+        check(np.array_equal(ids, np.arange(1000)) and np.abs(x - poured[1][1]).max() < 1e-9
+              and np.abs(v - poured[1][2]).max() < 1e-6,
+              f"0.1 s of pouring at {np_} processes: every rod once, positions within 1e-9 m "
+              f"of one process's (largest {np.abs(x - poured[1][1]).max():.2e} m)")
+
+    # A whole pack at 2 processes against one: the runs part chaotically once the bed piles up,
+    # so the packed beds are two realisations. Five one-process seeds gave heights 43.7-44.2 mm
+    # (sd 0.2 mm) and solids fractions 0.5175-0.5237 (sd 0.0026): the two must agree within
+    # 4 sd of a difference (4 sqrt(2) sd = 1.1 mm and 0.015).
+    one, two = pack(1, tmp / "pack1"), pack(2, tmp / "pack2")
+    check(one.returncode == 0 and two.returncode == 0,
+          f"pack at 1 and 2 processes: settled, exit 0 ({two.stderr.strip()[-300:]})")
+    summaries = [json.loads((tmp / d / "summary.json").read_text()) for d in ("pack1", "pack2")]
+    a, b = summaries
+    check(b["rods"] == 1000 and b["rods_outside"] == 0 and b["performance"]["processes"] == 2
+          and b["max_overlap_fraction"] < 0.01,
+          "pack at 2 processes: 1000 rods, none outside, overlaps under 1 % of d_p")
+    check(abs(a["bed_height_m"] - b["bed_height_m"]) < 1.1e-3
+          and abs(a["mean_solids_fraction"] - b["mean_solids_fraction"]) < 0.015,
+          f"pack at 2 processes against 1: bed height {b['bed_height_m']:.4f} against "
+          f"{a['bed_height_m']:.4f} m, solids fraction {b['mean_solids_fraction']:.4f} "
+          f"against {a['mean_solids_fraction']:.4f}")
+    ids, x, v = rods(tmp / "pack2" / "packed.h5")
+    check(np.array_equal(ids, np.arange(1000)), "the packed state holds every rod once, by ID")
+    frames = list((tmp / "pack2" / "snapshots").glob("rods_*.vtp"))
+    check(len(frames) == 1, f"one snapshot of the packed bed ({len(frames)})")
+    # the packed bed runs in one process and in three
+    for np_ in (1, 3):
+        r = subprocess.run([mpiexec, "--oversubscribe", "-np", str(np_), rodbed, "run", str(case),
+                            "--from", str(tmp / "pack2" / "packed.h5"),
+                            "--out", str(tmp / f"packrun{np_}"), "--threads", "1", "--quiet",
+                            "--set", "particles.0.count=1000",
+                            "--set", "domain.size=[0.03,0.014,1.0]", "--set", "gas.cells=[3,1,100]",
+                            "--set", "gas.enabled=false", "--set", "coupling.enabled=false",
+                            "--set", "time.end=0.001"],
+                           capture_output=True, text=True, timeout=600, env=env)
+        check(r.returncode == 0, f"run from the 2-process pack at {np_} process(es): exit 0 "
+                                 f"({r.stderr.strip()[-200:]})")
 
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)

@@ -7,7 +7,8 @@
 namespace rodbed {
 
 // "Performance: <wall> s for <steps> steps of <n> rods: <steps/s> steps/s, <n steps/s>
-// rod-steps/s, <threads> threads"
-std::string performance_line(double wall_s, long long steps, std::size_t n);
+// rod-steps/s, <threads> threads" (", <processes> processes x <threads> threads" over several)
+std::string performance_line(double wall_s, long long steps, std::size_t n, int threads,
+                             int processes = 1);
 
 }  // namespace rodbed

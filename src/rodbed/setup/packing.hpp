@@ -27,10 +27,18 @@ struct PackResult {
 // Called every few hundred steps with the simulated pouring time and the steps so far.
 using PackProgress = std::function<void(double time, long long steps, double kinetic_per_rod)>;
 
-// Inserts the case's rods into DEM (which must be empty) and pours them; seed from the case.
-PackResult pack_bed(const Case& c, DemSystem& dem, const PackProgress& progress = {});
+// Called once, after the rods are inserted and before they fall: spreads the bed over the
+// processes (every process inserts the same whole bed; sim/state_io.hpp spread_bed).
+using PackSpread = std::function<void(DemSystem& dem)>;
 
-// Bed height and mean solids fraction of the current rods, by the analysis' own method.
+// Inserts the case's rods into DEM (which must be empty) and pours them; seed from the case.
+// Over several processes (SPREAD given), collective, and the result is the whole bed's on
+// every process.
+PackResult pack_bed(const Case& c, DemSystem& dem, const PackProgress& progress = {},
+                    const PackSpread& spread = {});
+
+// Bed height, mean solids fraction and rods outside of the whole bed by the analysis' own
+// method (collective over DEM's processes; gathered and measured on the first, then shared).
 void measure_bed(const Case& c, const DemSystem& dem, PackResult& result);
 
 }  // namespace rodbed

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -12,7 +13,9 @@
 #include "rodbed/io/json_output.hpp"
 #include "rodbed/io/progress.hpp"
 #include "rodbed/io/snapshot_writer.hpp"
+#include "rodbed/parallel/communicator.hpp"
 #include "rodbed/setup/packing.hpp"
+#include "rodbed/sim/bed_snapshot.hpp"
 #include "rodbed/sim/state_io.hpp"
 
 namespace rodbed {
@@ -20,7 +23,7 @@ namespace rodbed {
 namespace {
 
 nlohmann::json pack_summary(const Case& c, const PackResult& r, const std::string& packed_state,
-                            double wall, int threads) {
+                            double wall, int threads, int processes) {
   nlohmann::json s;
   s["case"] = c.name;
   s["rodbed_version"] = kVersion;
@@ -42,6 +45,7 @@ nlohmann::json pack_summary(const Case& c, const PackResult& r, const std::strin
       {"wall_s", wall},
       {"dem_steps", r.steps},
       {"threads", threads},
+      {"processes", processes},
       {"particle_steps_per_s",
        wall > 0 ? static_cast<double>(r.steps) * static_cast<double>(r.rods) / wall : 0.0}};
   s["status"] = r.settled ? "completed" : "not_settled";
@@ -49,13 +53,13 @@ nlohmann::json pack_summary(const Case& c, const PackResult& r, const std::strin
 }
 
 void print_result(const Case& c, const PackResult& r, const std::string& packed_state, double wall,
-                  bool quiet) {
+                  int threads, int processes, bool quiet) {
   std::cout << fmt::format(
       "pack: {} rods, bed height {:.4f} m, solids fraction {:.4f}, largest overlap {:.3f}% of d_p, "
       "{} after {:.3f} s\n",
       r.rods, r.bed_height, r.mean_solids_fraction, 100 * r.max_overlap_fraction,
       r.settled ? "settled" : "NOT settled", r.settle_time);
-  if (!quiet) std::cout << performance_line(wall, r.steps, r.rods) << "\n";
+  if (!quiet) std::cout << performance_line(wall, r.steps, r.rods, threads, processes) << "\n";
   std::cout << "pack: packed state in " << packed_state << "\n";
   if (!r.settled) {
     std::cerr << fmt::format(
@@ -70,31 +74,44 @@ void print_result(const Case& c, const PackResult& r, const std::string& packed_
 nlohmann::json pack_simulation(const Case& c, const PackConfig& config,
                                const StopRequested& stop_requested) {
   const std::string& out = config.out_dir;
-  write_case_echo(out, case_to_yaml(c));
+  // Over several processes every one inserts the same whole bed and keeps its block of it; the
+  // first writes the files.
+  const Communicator comm = Communicator::world();
+  if (comm.is_root()) write_case_echo(out, case_to_yaml(c));
   DemSystem dem(c);
   const auto start = std::chrono::steady_clock::now();
-  Progress progress("pack", c.packing.max_time, config.quiet);
-  const PackResult r = pack_bed(c, dem, [&](double t, long long steps, double) {
-    // Checked between the settling checks (every 200 steps): a pour has no checkpoint to
-    // continue from, so nothing is written and the command is simply repeated.
-    if (stop_requested && stop_requested())
-      throw Interrupted(fmt::format(
-          "packing stopped at t = {:.4f} s of pouring; a packing cannot be continued (nothing "
-          "was written to {}): run\n  {}\nagain to pack afresh",
-          t, out, config.command_again));
-    progress.update(t, steps);
-  });
+  Progress progress("pack", c.packing.max_time, config.quiet || !comm.is_root());
+  const auto spread = [&](DemSystem& d) { spread_bed(c, d, comm); };
+  const PackResult r = pack_bed(
+      c, dem,
+      [&](double t, long long steps, double) {
+        // Checked between the settling checks (every 200 steps), and agreed by all processes:
+        // a pour has no checkpoint to continue from, so nothing is written and the command is
+        // simply repeated.
+        if (comm.any(stop_requested && stop_requested()))
+          throw Interrupted(fmt::format(
+              "packing stopped at t = {:.4f} s of pouring; a packing cannot be continued "
+              "(no packed state was written to {}): run\n  {}\nagain to pack afresh",
+              t, out, config.command_again));
+        progress.update(t, steps);
+      },
+      comm.size() > 1 ? PackSpread(spread) : PackSpread());
   progress.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string packed_state = out + "/packed.h5";
   save_state(packed_state, kStatePacked, c, dem, nullptr, 0);
-  if (c.output.snapshots)
-    SnapshotWriter(out).write(dem.time(), dem.particles(), dem.coordination_numbers(), nullptr);
+  if (c.output.snapshots) {
+    std::unique_ptr<SnapshotWriter> writer;
+    if (comm.is_root()) writer = std::make_unique<SnapshotWriter>(out);
+    write_bed_snapshot(writer.get(), dem, nullptr);
+  }
 
-  nlohmann::json summary = pack_summary(c, r, packed_state, wall, dem.threads());
-  write_summary(out, summary);
-  print_result(c, r, packed_state, wall, config.quiet);
+  nlohmann::json summary = pack_summary(c, r, packed_state, wall, dem.threads(), comm.size());
+  if (comm.is_root()) {
+    write_summary(out, summary);
+    print_result(c, r, packed_state, wall, dem.threads(), comm.size(), config.quiet);
+  }
   return summary;
 }
 

@@ -21,6 +21,7 @@
 #include "rodbed/io/progress.hpp"
 #include "rodbed/io/snapshot_writer.hpp"
 #include "rodbed/setup/packing.hpp"
+#include "rodbed/sim/bed_snapshot.hpp"
 #include "rodbed/sim/guards.hpp"
 #include "rodbed/sim/last_good_state.hpp"
 #include "rodbed/sim/run_summary.hpp"
@@ -145,17 +146,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
 
   auto record = [&]() { series.record(dem, gas.get()); };
   auto snapshot = [&]() {
-    if (!c.output.snapshots) return;
-    std::vector<int> coordination = dem.coordination_numbers();
-    if (!dem.distributed()) {
-      snapshots->write(dem.time(), dem.particles(), coordination, fields);
-      return;
-    }
-    ParticleStore rods;
-    NeighbourReference ref;
-    std::vector<ContactRecord> records;
-    dem.gather(rods, ref, records, &coordination);
-    if (snapshots) snapshots->write(dem.time(), rods, coordination, fields);
+    if (c.output.snapshots) write_bed_snapshot(snapshots.get(), dem, fields);
   };
   const std::string checkpoint_path = (out / "checkpoint.h5").string();
   auto checkpoint = [&]() { save_state(checkpoint_path, kStateRun, c, dem, fields, gas_steps); };
@@ -249,11 +240,13 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   performance.gas_steps = macro_done - first_macro;
   performance.dem_steps = performance.gas_steps * sub_steps;
   performance.threads = dem.threads();
+  performance.processes = comm.size();
   performance.rods = comm.sum(dem.particles().n_owned);
   nlohmann::json completed =
       summary.write_completed(dem.time(), series.rows(), performance, timing);
   if (!config.quiet) {
-    std::cout << performance_line(loop_wall, performance.dem_steps, performance.rods) << "\n";
+    std::cout << performance_line(loop_wall, performance.dem_steps, performance.rods, dem.threads(),
+                                      comm.size()) << "\n";
     std::cout << timing.table(loop_wall, dem.threads());
   }
   return completed;

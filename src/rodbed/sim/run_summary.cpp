@@ -99,6 +99,7 @@ const nlohmann::json& RunSummary::write_completed(double time,
                           {"dem_steps", p.dem_steps},
                           {"gas_steps", p.gas_steps},
                           {"threads", p.threads},
+                          {"processes", p.processes},
                           {"steps_per_s", loop > 0 ? steps / loop : 0.0},
                           {"particle_steps_per_s", loop > 0 ? n * steps / loop : 0.0}};
   json_["performance"].update(timing.json(loop));

@@ -23,7 +23,8 @@ struct RunPerformance {
   double loop_wall_s = 0;  // the time loop
   long long dem_steps = 0;
   long long gas_steps = 0;
-  int threads = 1;
+  int threads = 1;    // per process
+  int processes = 1;  // MPI ranks
   std::size_t rods = 0;
 };
 
