@@ -287,3 +287,39 @@ TEST(DistributedDem, AnUnbalancedCutIsCutAfresh) {
 
 }  // namespace
 }  // namespace rodbed
+
+namespace rodbed {
+namespace {
+
+// A rod gone non-finite in one block is that process's alone to see: every process must stop
+// with the same error at the same rebuild, in step for what a failed run does next (gathering
+// the last good state), instead of the others waiting for messages that never come.
+TEST(DistributedDem, ARodGoneNonFiniteInOneBlockStopsEveryProcess) {
+  const Communicator comm = Communicator::world();
+  const Case c = small_bed();
+  auto dem = packed_bed(c);
+  dem->distribute(cut(c, comm, dem->ghost_width(), 60), comm);
+  for (int k = 0; k < 5; ++k) dem->step(c.time.dem_step);
+  const int victim = comm.size() > 1 ? 1 : 0;  // not the root; a block with rods at 2-4
+  ParticleStore& ps = dem->particles();
+  std::int64_t broken = -1;
+  if (comm.rank() == victim && ps.n_owned > 0) {
+    ps.position[0].x() = std::numeric_limits<double>::quiet_NaN();
+    broken = ps.id[0];
+  }
+  broken = comm.max(static_cast<long long>(broken));
+  ASSERT_GE(broken, 0);
+  try {
+    dem->rebuild_neighbours();
+    ADD_FAILURE() << "the rebuild went on with a non-finite rod";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("rod " + std::to_string(broken) + " has a non-finite"),
+              std::string::npos)
+        << e.what();
+  }
+  // Every process is at the same point: a collective after the failure completes.
+  EXPECT_EQ(comm.sum(std::size_t{1}), static_cast<std::size_t>(comm.size()));
+}
+
+}  // namespace
+}  // namespace rodbed

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include "rodbed/core/error.hpp"
@@ -22,6 +23,12 @@
 namespace rodbed {
 
 namespace {
+
+void require_finite_positions(const ParticleStore& ps) {
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    if (!ps.position[i].allFinite())
+      throw RunError(fmt::format("neighbour list: rod {} has a non-finite position", ps.id[i]));
+}
 
 Vec3 principal_moments(const RodShape& s) {
   return {s.transverse_inertia, s.axial_inertia, s.transverse_inertia};  // body axis = y
@@ -201,10 +208,13 @@ void DemSystem::rebuild_distributed(const std::vector<ContactRecord>& records,
     ps_.position = ref->position;
     ps_.axis = ref->axis;
   } else {
+    // A rod gone non-finite has no block to move to; its process alone would find it, so all
+    // stop here together (the run's guards then name the rod and keep the last good state).
+    comm_.together([&] { require_finite_positions(ps_); });
     migrate_rods(ps_, {&v_half_, &l_half_}, carry, d, comm_);
   }
   RodGhostPlan plan = exchange_ghosts(ps_, d, comm_);
-  list_.build(ps_, walls_, skin_, threads_, carry);
+  comm_.together([&] { list_.build(ps_, walls_, skin_, threads_, carry); });
   halo_.set_rod_plan(std::move(plan));
   if (ref != nullptr) {
     std::copy(now_position.begin(), now_position.end(), ps_.position.begin());

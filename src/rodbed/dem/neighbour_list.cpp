@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include "rodbed/core/error.hpp"
@@ -51,9 +52,11 @@ struct CellGrid {
   void build(const std::vector<Vec3>& pos, const std::vector<std::int64_t>& ids, double cell) {
     const std::size_t n = pos.size();
     Vec3 lo = pos[0], hi = pos[0];
-    for (const auto& p : pos) {
-      // A grid over an infinite box cannot be sized; the caller's guard names the rod.
-      if (!p.allFinite()) throw RunError("neighbour list: a rod has a non-finite position");
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& p = pos[i];
+      // A grid over an infinite box cannot be sized.
+      if (!p.allFinite())
+        throw RunError(fmt::format("neighbour list: rod {} has a non-finite position", ids[i]));
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }

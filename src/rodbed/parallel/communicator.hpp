@@ -84,6 +84,26 @@ class Communicator {
     if (is_root()) run_guarded(fn, failure, kind);
     rethrow_everywhere(failure, kind);
   }
+  // Runs FN on every rank; where it throws on any, every rank throws a RunError (InputError if
+  // that was the kind) with the lowest failing rank's message. A failure that one process finds
+  // alone (a rod gone non-finite in its block) then stops all of them at the same point, ready
+  // for the collective steps of a failed run, instead of leaving the others waiting for a
+  // message. One reduction (two on a failure).
+  template <class Fn>
+  void together(Fn&& fn) const {
+    if (size_ == 1) {
+      fn();
+      return;
+    }
+    std::optional<std::string> failure;
+    int kind = 0;
+    run_guarded(fn, failure, kind);
+    const std::optional<std::string> first = first_message(
+        failure ? std::optional<std::string>(std::to_string(kind) + *failure) : std::nullopt);
+    if (!first) return;
+    if (first->front() == '1') throw InputError(first->substr(1));
+    throw RunError(first->substr(1));
+  }
   void barrier() const;
 
  private:
