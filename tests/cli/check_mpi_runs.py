@@ -6,7 +6,8 @@
   rods, contacts and list reference: the file does not depend on the process count;
 - one time series, one summary, one snapshot collection, written once;
 - bad input stops all processes with one message and exit code 2: more processes than the grid
-  can be cut into, a run with the gas on (not yet spread over processes);
+  can be cut into, a ghost width wider than a block, another case's checkpoint, a run with the
+  gas on (not yet spread over processes);
 - `mpirun rodbed pack`: the pour follows one process's, the packed bed is one process's within
   the scatter between seeds, and runs at other process counts.
 Usage: check_mpi_runs.py RODBED MPIEXEC SOURCE_DIR TEST_MPI"""
@@ -102,6 +103,23 @@ with tempfile.TemporaryDirectory() as tmp:
     text = too_many.stdout + too_many.stderr
     check(too_many.returncode == 2 and "ranks" in text and text.count("rodbed: error") == 1,
           f"4 processes on a 1x1x1 grid: exit 2, one message naming ranks ({text.strip()[-300:]})")
+    wide = run(2, tmp / "wide", packed, 0.001, "--set", "neighbour.skin=0.6")
+    text = wide.stdout + wide.stderr
+    check(wide.returncode == 2 and "ghost width (606 mm)" in text
+          and text.count("rodbed: error") == 1,
+          f"a ghost width wider than half the box at 2 processes: exit 2, one message "
+          f"({text.strip()[-300:]})")
+    foreign = subprocess.run([mpiexec, "--oversubscribe", "-np", "3", rodbed, "run",
+                              str(source / "cases" / "large_bed.yaml"), "--from", str(packed),
+                              "--out", str(tmp / "foreign"), "--quiet",
+                              "--set", "gas.enabled=false", "--set", "coupling.enabled=false",
+                              "--set", "time.end=0.001"],
+                             capture_output=True, text=True, timeout=600, env=env)
+    text = foreign.stdout + foreign.stderr
+    check(foreign.returncode == 2 and str(packed.name) in text and "particles[0]" in text
+          and text.count("rodbed: error") == 1,
+          f"another case's checkpoint at 3 processes: exit 2, one message naming the file and "
+          f"key ({text.strip()[-300:]})")
     gas = subprocess.run([mpiexec, "--oversubscribe", "-np", "2", rodbed, "run", str(case),
                           "--from", str(packed), "--out", str(tmp / "gas"), "--quiet",
                           "--set", "time.end=0.001"],
