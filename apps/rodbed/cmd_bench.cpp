@@ -61,8 +61,11 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
     coupler.step();
     timing.add_step(coupler.last_report());
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::size_t rods = dem.particles().n_owned;
+  // The slowest process's time; every process's rods (the gas runs whole on each).
+  const Communicator& comm = dem.communicator();
+  const double wall =
+      comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const std::size_t rods = comm.sum(dem.particles().n_owned);
   const double dem_steps = static_cast<double>(macro) * sub;
   const double psps = dem_steps * static_cast<double>(rods) / wall;
   std::cout << fmt::format("wall time          {:.3f} s\n", wall);
@@ -71,13 +74,15 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
       "particle-steps/s   {:.4g} per DEM sub-step, gas and coupling included\n", psps);
   std::cout << fmt::format("vs DPMFoam         {:.1f}x its {:.2g}\n",
                            psps / kDpmFoamParticleStepsPerSecond, kDpmFoamParticleStepsPerSecond);
-  std::cout << performance_line(wall, static_cast<long long>(dem_steps), rods, dem.threads()) << "\n";
+  std::cout << performance_line(wall, static_cast<long long>(dem_steps), rods, dem.threads(),
+                                comm.size()) << "\n";
   std::cout << timing.table(wall, dem.threads());
   if (opts.json) {
     nlohmann::json j{{"mode", "coupled"},
                      {"gas_start", saved_gas ? "checkpoint" : "hydrostatic"},
                      {"rods", rods},
                      {"threads", dem.threads()},
+                     {"processes", comm.size()},
                      {"gas_steps", macro},
                      {"dem_substeps", sub},
                      {"wall_s", wall},
@@ -170,11 +175,6 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   dem.rebuild_neighbours();
   dem.set_spatial_order(!opts.no_reorder);
   const Communicator comm = Communicator::world();
-  if (opts.coupled && comm.size() > 1)
-    throw InputError("(command line)", "--coupled",
-                     "the gas runs in one process only for now: bench the coupled step without "
-                     "mpirun");
-  if (opts.coupled) return bench_coupled(c, dem, saved_gas, opts);
   if (comm.size() > 1) {
     spread_bed(c, dem, comm);
     say(fmt::format("bench: {} processes, {} to {} rods each, {} ghosts on the busiest",
@@ -182,6 +182,7 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
                     static_cast<std::size_t>(comm.max(double(ps.n_owned))),
                     static_cast<std::size_t>(comm.max(double(ps.size() - ps.n_owned)))));
   }
+  if (opts.coupled) return bench_coupled(c, dem, saved_gas, opts);
   const std::size_t builds0 = dem.neighbour_builds();
   const std::size_t reorders0 = dem.reorders();
   const double dt = c.time.dem_step;

@@ -6,8 +6,8 @@
   rods, contacts and list reference: the file does not depend on the process count;
 - one time series, one summary, one snapshot collection, written once;
 - bad input stops all processes with one message and exit code 2: more processes than the grid
-  can be cut into, a ghost width wider than a block, another case's checkpoint, a run with the
-  gas on (not yet spread over processes);
+  can be cut into, a ghost width wider than a block, another case's checkpoint;
+- a coupled run (gas whole on every process): continued at 2 bit for bit, at 1 and 3;
 - `mpirun rodbed pack`: the pour follows one process's, the packed bed is one process's within
   the scatter between seeds, and runs at other process counts.
 Usage: check_mpi_runs.py RODBED MPIEXEC SOURCE_DIR TEST_MPI"""
@@ -120,13 +120,38 @@ with tempfile.TemporaryDirectory() as tmp:
           and text.count("rodbed: error") == 1,
           f"another case's checkpoint at 3 processes: exit 2, one message naming the file and "
           f"key ({text.strip()[-300:]})")
-    gas = subprocess.run([mpiexec, "--oversubscribe", "-np", "2", rodbed, "run", str(case),
-                          "--from", str(packed), "--out", str(tmp / "gas"), "--quiet",
-                          "--set", "time.end=0.001"],
-                         capture_output=True, text=True, timeout=600, env=env)
-    text = gas.stdout + gas.stderr
-    check(gas.returncode == 2 and "gas.enabled" in text and text.count("rodbed: error") == 1,
-          f"gas on over 2 processes: exit 2, one message naming gas.enabled ({text.strip()[-300:]})")
+    # A coupled run (the gas whole on every process, the rods' deposits summed over all):
+    # checkpointed at 2 processes and continued at 2 it ends bit for bit where the uninterrupted
+    # run ends, gas fields included; the checkpoint continues at 1 and 3 processes.
+    def coupled(np_, out, start, end):
+        cmd = [mpiexec, "--oversubscribe", "-np", str(np_), rodbed, "run", str(case), "--from",
+               str(start), "--out", str(out), "--threads", "1", "--quiet",
+               "--set", "gas.inlet_velocity=2.0", "--set", f"time.end={end}",
+               "--set", "output.checkpoint_interval=1", "--set", "output.snapshots=false"]
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
+
+    def gas_datasets(path):
+        with h5py.File(path) as f:
+            return {"gas/" + k: d[()] for k, d in f["gas"].items() if isinstance(d, h5py.Dataset)}
+
+    cwhole = coupled(2, tmp / "cwhole", packed, 0.002)
+    check(cwhole.returncode == 0,
+          f"coupled, 2 processes, 0.002 s: exit 0 ({cwhole.stderr.strip()[-300:]})")
+    cfirst = coupled(2, tmp / "cfirst", packed, 0.001)
+    csaved = tmp / "cfirst" / "checkpoint.h5"
+    cmore = coupled(2, tmp / "cmore", csaved, 0.002)
+    check(cfirst.returncode == 0 and cmore.returncode == 0, "coupled, continued at 2: exit 0")
+    a_end, b_end = tmp / "cwhole" / "checkpoint.h5", tmp / "cmore" / "checkpoint.h5"
+    check(same(datasets(a_end), datasets(b_end)) and same(gas_datasets(a_end), gas_datasets(b_end)),
+          "coupled, continued at 2 processes: rods and gas bit-identical to the uninterrupted run")
+    for np_ in (1, 3):
+        r = coupled(np_, tmp / f"cat{np_}", csaved, 0.002)
+        check(r.returncode == 0, f"coupled checkpoint of 2 processes continued at {np_}: exit 0 "
+                                 f"({r.stderr.strip()[-200:]})")
+    summary = json.loads((tmp / "cwhole" / "summary.json").read_text())
+    check(summary["performance"]["processes"] == 2 and summary["rods"] == 8070
+          and summary.get("pressure_drop_mean_pa", 0) > 0,
+          "coupled at 2 processes: one summary of the whole bed with its pressure drop")
 
     # Packing over processes: 1000 small-bed rods in a 0.03 m slice (as tests/integration's
     # PackBed). Every process inserts the same lattice and keeps its block.

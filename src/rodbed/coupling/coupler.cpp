@@ -71,6 +71,7 @@ void Coupler::exchange() {
     rod_volume += ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
   report_.solids_volume_rods = comm.sum(rod_volume);
   report_.min_voidage = comm.min(*std::min_element(f.voidage.begin(), f.voidage.end()));
+  const Halo& halo = voidage_.halo();
   report_.deposition_seconds = clock.lap();
 
   const Grid& g = f.grid;
@@ -102,7 +103,7 @@ void Coupler::exchange() {
       f.explicit_source[c] =
           -(cell_drag_[c] + cell_lift_[c]) / vc + k * (u_before[c] - f.solids_velocity[c]);
     }
-    report_.capped_cells = comm.sum(capped);
+    report_.capped_cells = halo.sum_over_cells(capped);
   } else {
     std::fill(f.exchange_coefficient.begin(), f.exchange_coefficient.end(), 0.0);
     std::fill(f.explicit_source.begin(), f.explicit_source.end(), Vec3::Zero());
@@ -236,6 +237,16 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
       report_.rotational_torque += force_partial_[q].rotational_total;
     }
   }
+  // The rods of the other processes reacted on cells of this one too: the cells' sums over all
+  // (deposited, never lumped, so the exchange does not depend on the cut).
+  const Halo& halo = voidage_.halo();
+  halo.reverse_sum_cells(cell_drag_);
+  halo.reverse_sum_cells(cell_lift_);
+  halo.reverse_sum_cells(cell_beta_);
+  const Communicator& comm = halo.communicator();
+  report_.drag = comm.sum(report_.drag);
+  report_.lift = comm.sum(report_.lift);
+  report_.rotational_torque = comm.sum(report_.rotational_torque);
 }
 
 void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
@@ -310,6 +321,12 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
     report_.force_on_particles += apply_partial_[q].force_on_particles;
     report_.pressure_gradient_force += apply_partial_[q].pressure_gradient_force;
   }
+  // Rods are each process's own; the cells are every process's while the gas is whole on each.
+  const Halo& halo = voidage_.halo();
+  const Communicator& comm = halo.communicator();
+  report_.force_on_particles = comm.sum(report_.force_on_particles);
+  report_.pressure_gradient_force = comm.sum(report_.pressure_gradient_force);
+  if (!halo.cells_whole_everywhere()) report_.force_on_gas = comm.sum(report_.force_on_gas);
 }
 
 }  // namespace rodbed

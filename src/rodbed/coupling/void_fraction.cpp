@@ -81,7 +81,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
 }
 
 double VoidFraction::total_solids_volume() const {
-  return halo_.communicator().sum(std::accumulate(solids_.begin(), solids_.end(), 0.0));
+  return halo_.sum_over_cells(std::accumulate(solids_.begin(), solids_.end(), 0.0));
 }
 
 }  // namespace rodbed

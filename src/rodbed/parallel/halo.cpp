@@ -1,11 +1,14 @@
 #include "rodbed/parallel/halo.hpp"
 
+#include <stdexcept>
+
 #include "rodbed/core/byte_buffer.hpp"
 
 namespace rodbed {
 
-// The grid has no ghost layer yet (the gas runs whole on every process), so the cell exchanges
-// have nothing to move; the rods' reverse sum follows the plan of the last build.
+// The grid has no ghost layer yet (the gas runs whole on every process), so a deposit is summed
+// over all processes and the ghost exchange has nothing to move; the rods' reverse sum follows
+// the plan of the last build.
 
 void Halo::reverse_sum_rods(std::span<Vec3> a, std::span<Vec3> b, std::size_t n_owned) const {
   const RodGhostPlan& plan = rod_plan_;
@@ -43,8 +46,18 @@ void Halo::reverse_sum_rods(std::span<Vec3> values, std::size_t n_owned) const {
   }
   for (std::size_t i = n_owned; i < values.size(); ++i) values[i] = Vec3::Zero();
 }
-void Halo::reverse_sum_cells(std::span<double> /*field*/) const {}
-void Halo::reverse_sum_cells(std::span<Vec3> /*field*/) const {}
+void Halo::reverse_sum_cells(std::span<double> field) const {
+  if (comm_.size() == 1) return;
+  if (decomposition_.ranks() > 1)
+    throw std::logic_error("reverse_sum_cells: the gas grid cut over processes has no ghost cells");
+  comm_.sum_in_place(field);
+}
+
+void Halo::reverse_sum_cells(std::span<Vec3> field) const {
+  if (field.empty()) return;
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 is three packed doubles");
+  reverse_sum_cells(std::span<double>(field.data()->data(), 3 * field.size()));
+}
 void Halo::exchange_ghost_cells(std::span<double> /*field*/) const {}
 void Halo::exchange_ghost_cells(std::span<Vec3> /*field*/) const {}
 

@@ -54,9 +54,21 @@ class Halo {
   // Two such arrays (force and torque) in one message per neighbour.
   void reverse_sum_rods(std::span<Vec3> a, std::span<Vec3> b, std::size_t n_owned) const;
   // A cell field over the owned cells and a ghost layer: ghost-cell contributions added into
-  // the owners' cells (deposits), then the owners' values copied back into the ghosts.
+  // the owners' cells (deposits), then the owners' values copied back into the ghosts. While
+  // the gas grid is whole on every process (one block: the gas is not cut yet), each process
+  // holds every cell, and the fields of all processes are added cell by cell in rank order, so
+  // every process ends with the same sums, whatever rods it owns.
   void reverse_sum_cells(std::span<double> field) const;
   void reverse_sum_cells(std::span<Vec3> field) const;
+  // A sum over the cells of this process's field (a total solids volume, a count of cells): over
+  // every process's owned cells, or this process's alone while every process holds every cell.
+  [[nodiscard]] double sum_over_cells(double local) const {
+    return cells_whole_everywhere() ? local : comm_.sum(local);
+  }
+  [[nodiscard]] std::size_t sum_over_cells(std::size_t local) const {
+    return cells_whole_everywhere() ? local : comm_.sum(local);
+  }
+  [[nodiscard]] bool cells_whole_everywhere() const { return decomposition_.ranks() == 1; }
   // Owners' values into the ghost layer (for stencils and interpolation at rods near a cut).
   void exchange_ghost_cells(std::span<double> field) const;
   void exchange_ghost_cells(std::span<Vec3> field) const;

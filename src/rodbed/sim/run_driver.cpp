@@ -90,11 +90,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
                               const StopRequested& stop_requested) {
   const fs::path out = config.out_dir;
   const Communicator comm = Communicator::world();
-  // Over several processes the DEM is spread; the gas is not yet (docs/parallel.md).
-  if (comm.size() > 1 && c.gas.enabled)
-    throw InputError(c.source_file, "gas.enabled",
-                     "a run over several processes (mpirun) needs gas.enabled: false for now; "
-                     "run the coupled case in one process (without mpirun)");
+  // Over several processes the DEM is spread and the gas runs whole on every process, with
+  // the rods' deposits summed over all (docs/parallel.md).
   if (comm.size() > 1 && config.from.empty() && c.initial_state.empty())
     throw InputError(c.source_file, "initial_state",
                      "a run over several processes starts from a packed or saved state: give "

@@ -1,0 +1,136 @@
+// The coupled step over processes while the gas grid is whole on every process: each process
+// deposits the satellites of its own rods, the cell sums are added over all processes in rank
+// order, and every process solves the same gas. Against the same step in one process (every
+// rank also steps the whole bed alone as the reference):
+//   - the first exchange's void fraction, exchange coefficient and pressure, and every rod's
+//     fluid force, equal one process's to round-off;
+//   - the momentum handed to the gas equals minus what the rods receive at every step, and the
+//     deposited solids volume equals the rods' volume.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rodbed/case/case_loader.hpp"
+#include "rodbed/cfd/gas_settings.hpp"
+#include "rodbed/cfd/gas_solver.hpp"
+#include "rodbed/coupling/coupler.hpp"
+#include "rodbed/coupling/coupler_settings.hpp"
+#include "rodbed/dem/dem_system.hpp"
+#include "rodbed/parallel/communicator.hpp"
+#include "rodbed/sim/state_io.hpp"
+
+namespace rodbed {
+namespace {
+
+const std::string kPacked = std::string(RODBED_SOURCE_DIR) + "/cases/packed/small_bed_seed1.h5";
+
+Case coupled_small_bed() {
+  Case c = load_case(std::string(RODBED_SOURCE_DIR) + "/cases/small_bed.yaml");
+  c.threads = 1;
+  c.gas.inlet_velocity = 2.0;
+  c.coupling.lift = "anisotropic_drag";  // every exchange term in play
+  c.coupling.torque = "zastawny";
+  c.coupling.rotational_torque = "stokes_dennis";
+  return c;
+}
+
+struct CoupledBed {
+  std::unique_ptr<DemSystem> dem;
+  std::unique_ptr<GasSolver> gas;
+  std::unique_ptr<Coupler> coupler;
+};
+
+// The packed bed, spread over COMM's processes when SPREAD, with a fresh coupled start.
+CoupledBed coupled_bed(const Case& c, const Communicator& comm, bool spread) {
+  CoupledBed b;
+  b.dem = std::make_unique<DemSystem>(c);
+  (void)load_state(kPacked, c, *b.dem, nullptr);
+  if (spread) spread_bed(c, *b.dem, comm);
+  b.gas = std::make_unique<GasSolver>(GasSettings::from_case(c));
+  b.coupler =
+      std::make_unique<Coupler>(CouplerSettings::from_case(c), *b.dem, *b.gas, CouplerStart::fresh);
+  return b;
+}
+
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+double largest_magnitude(const std::vector<double>& a) {
+  double m = 0;
+  for (const double x : a) m = std::max(m, std::abs(x));
+  return m;
+}
+
+TEST(DistributedCoupling, FirstExchangeEqualsOneProcess) {
+  const Communicator comm = Communicator::world();
+  const Case c = coupled_small_bed();
+  CoupledBed one = coupled_bed(c, comm, false);
+  CoupledBed many = coupled_bed(c, comm, true);
+  one.coupler->exchange();
+  many.coupler->exchange();
+  const GasFields& a = one.gas->fields();
+  const GasFields& b = many.gas->fields();
+  // A cell's solids volume is a sum of about 300 satellite shares, added in another order over
+  // the processes: a few hundred ulps of the cell volume at most, far below 1e-12.
+  const double dv = largest_difference(a.voidage, b.voidage);
+  const double dk = largest_difference(a.exchange_coefficient, b.exchange_coefficient) /
+                    largest_magnitude(a.exchange_coefficient);
+  // The direct pressure solve is exact to round-off, amplified by the matrix's condition.
+  const double dp = largest_difference(a.pressure, b.pressure) / largest_magnitude(a.pressure);
+  EXPECT_LT(dv, 1e-12);
+  EXPECT_LT(dk, 1e-12);
+  EXPECT_LT(dp, 1e-12);
+  // Every rod's fluid force and torque, by ID, against the one-process force scale.
+  std::map<std::int64_t, std::size_t> at;
+  const ParticleStore& ref = one.dem->particles();
+  for (std::size_t i = 0; i < ref.n_owned; ++i) at[ref.id[i]] = i;
+  double force_scale = 0, torque_scale = 0;
+  for (std::size_t i = 0; i < ref.n_owned; ++i) {
+    force_scale = std::max(force_scale, ref.fluid_force[i].norm());
+    torque_scale = std::max(torque_scale, ref.fluid_torque[i].norm());
+  }
+  const ParticleStore& ps = many.dem->particles();
+  double df = 0, dt = 0;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    const std::size_t j = at.at(ps.id[i]);
+    df = std::max(df, (ps.fluid_force[i] - ref.fluid_force[j]).norm() / force_scale);
+    dt = std::max(dt, (ps.fluid_torque[i] - ref.fluid_torque[j]).norm() / torque_scale);
+  }
+  df = comm.max(df);
+  dt = comm.max(dt);
+  EXPECT_LT(df, 1e-12);
+  EXPECT_LT(dt, 1e-12);
+  EXPECT_EQ(comm.sum(ps.n_owned), ref.n_owned);
+  if (comm.is_root())
+    std::printf("%d processes: void fraction %.2e, exchange coefficient %.2e, pressure %.2e, "
+                "rod force %.2e, rod torque %.2e (relative)\n",
+                comm.size(), dv, dk, dp, df, dt);
+}
+
+TEST(DistributedCoupling, MomentumBalanceEveryStep) {
+  const Communicator comm = Communicator::world();
+  const Case c = coupled_small_bed();
+  CoupledBed many = coupled_bed(c, comm, true);
+  for (int s = 0; s < 10; ++s) {
+    many.coupler->step();
+    const CouplingReport r = many.coupler->last_report();
+    const double scale = r.drag.norm() + r.lift.norm();
+    ASSERT_GT(scale, 0);
+    EXPECT_LT((r.force_on_particles + r.force_on_gas).norm(), 1e-12 * scale) << "step " << s;
+    const Vec3 solver_side = r.gas.exchange_force + r.gas.exchange_force_on_walls;
+    EXPECT_LT((r.force_on_particles + solver_side).norm(), 1e-12 * scale) << "step " << s;
+    EXPECT_NEAR(r.solids_volume_grid, r.solids_volume_rods, 1e-12 * r.solids_volume_rods);
+  }
+}
+
+}  // namespace
+}  // namespace rodbed
