@@ -49,10 +49,11 @@ int cmd_run(const CommonOptions& common, const RunOptions& opts) {
     const std::string checkpoint = summary["checkpoint"].get<std::string>();
     std::vector<std::string> again = command_words(common, "run");
     again.insert(again.end(), {"--out", config.out_dir, "--from", checkpoint});
-    std::cerr << fmt::format(
-        "rodbed: {} received: stopped at t = {:.6f} s, the end of a step; checkpoint {}\n"
-        "rodbed: continue with:\n  {}\n",
-        signal_name(sig), summary["time_s"].get<double>(), checkpoint, shell_command(again));
+    if (Communicator::world().is_root())  // every process stopped at the same step
+      std::cerr << fmt::format(
+          "rodbed: {} received: stopped at t = {:.6f} s, the end of a step; checkpoint {}\n"
+          "rodbed: continue with:\n  {}\n",
+          signal_name(sig), summary["time_s"].get<double>(), checkpoint, shell_command(again));
     return exit_code_for_signal(sig);
   }
   std::cout << fmt::format("run: results in {} (summary.json, timeseries.csv, snapshots/)\n",

@@ -1,5 +1,5 @@
-// rodbed sweep: the case at several gas velocities, each a `rodbed run` process started from
-// one packed bed. A velocity whose run finished with the settings the sweep runs now is not
+// rodbed sweep: the case at several gas velocities, each a `rodbed run` process (or, with
+// --ranks R, an `mpirun -np R rodbed run` job) started from one packed bed. A velocity whose run finished with the settings the sweep runs now is not
 // rerun; an unfinished one continues from its checkpoint (its time series continues, and the
 // analysis covers the whole window); one that ran with other settings stops the sweep before it
 // starts anything (see sweep_point.hpp). SIGINT or SIGTERM is passed on to the running points,
@@ -53,8 +53,10 @@ Case case_at(const CommonOptions& common, double u) {
 }
 
 std::vector<std::string> child_args(const std::string& self, const std::string& command,
-                                    const CommonOptions& common) {
-  std::vector<std::string> a{self, command, common.case_file, "--quiet"};
+                                    const CommonOptions& common, const SweepOptions& opts) {
+  std::vector<std::string> a;
+  if (opts.ranks > 1) a = {opts.mpiexec, "-np", std::to_string(opts.ranks)};
+  a.insert(a.end(), {self, command, common.case_file, "--quiet"});
   for (const auto& o : common.overrides) a.insert(a.end(), {"--set", o});
   return a;
 }
@@ -98,11 +100,24 @@ void write_sweep_csv(const fs::path& out, const std::vector<double>& velocities,
   write_file_atomically((out / "sweep.csv").string(), csv.str());
 }
 
+// Whether the point's run stopped on a signal and wrote its checkpoint (summary status).
+bool stopped_with_checkpoint(const fs::path& dir) {
+  const fs::path summary = dir / "summary.json";
+  if (!fs::exists(summary)) return false;
+  try {
+    return read_json(summary.string()).value("status", std::string()) == "interrupted";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 std::vector<std::string> sweep_command(const CommonOptions& common, const SweepOptions& opts,
                                        const fs::path& out) {
   std::vector<std::string> w = command_words(common, "sweep");
   w.insert(w.end(), {"--velocities", opts.velocities, "--jobs", std::to_string(opts.jobs), "--out",
                      out.string()});
+  if (opts.ranks > 1)
+    w.insert(w.end(), {"--ranks", std::to_string(opts.ranks), "--mpiexec", opts.mpiexec});
   return w;
 }
 
@@ -114,6 +129,9 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
   if (opts.jobs < 1)
     throw InputError("(command line)", "--jobs",
                      fmt::format("{} given; at least 1 is needed", opts.jobs));
+  if (opts.ranks < 1)
+    throw InputError("(command line)", "--ranks",
+                     fmt::format("{} given; at least 1 is needed", opts.ranks));
   const fs::path out =
       common.out_dir.empty() ? fs::path("runs") / (c.name + "_sweep") : fs::path(common.out_dir);
   const OutputFolderLock lock(out.string());
@@ -143,9 +161,9 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
   write_case_echo(out.string(), case_to_yaml(c));
   const std::string self = self_executable();
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const auto workers = static_cast<unsigned>(opts.jobs) * static_cast<unsigned>(opts.ranks);
   const int threads_per_job =
-      common.threads > 0 ? common.threads
-                         : static_cast<int>(std::max(1u, cores / static_cast<unsigned>(opts.jobs)));
+      common.threads > 0 ? common.threads : static_cast<int>(std::max(1u, cores / workers));
 
   // One packed bed for every velocity (the case's initial_state if it names one).
   std::string packed = c.initial_state;
@@ -153,10 +171,13 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
     packed = (out / "packed" / "packed.h5").string();
     if (!fs::exists(packed)) {
       std::cout << "sweep: packing the bed into " << (out / "packed") << "\n" << std::flush;
-      auto args = child_args(self, "pack", common);
+      auto args = child_args(self, "pack", common, opts);
       args.insert(args.end(),
                   {"--out", (out / "packed").string(), "--threads",
-                   std::to_string(common.threads > 0 ? common.threads : static_cast<int>(cores))});
+                   std::to_string(common.threads > 0
+                                      ? common.threads
+                                      : static_cast<int>(std::max(
+                                            1u, cores / static_cast<unsigned>(opts.ranks))))});
       fs::create_directories(out / "packed");
       const int pid = spawn_logged(args, (out / "packed" / "log.txt").string());
       std::optional<std::pair<int, int>> ended;
@@ -197,7 +218,7 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
       const fs::path dir = out / velocity_dir_name(u);
       fs::create_directories(dir);
       const bool resume = plan.action == PointAction::resume;
-      auto args = child_args(self, "run", common);
+      auto args = child_args(self, "run", common, opts);
       args.insert(args.end(),
                   {"--set", velocity_override(u), "--from", resume ? plan.checkpoint : packed,
                    "--out", dir.string(), "--threads", std::to_string(threads_per_job)});
@@ -220,8 +241,10 @@ int cmd_sweep(const CommonOptions& common, const SweepOptions& opts) {
     if (it == running.end()) continue;
     const double u = it->second;
     running.erase(it);
+    // An MPI launcher reports a stopped job by its own exit code: the point's summary says.
     const bool interrupted =
-        code == exit_code_for_signal(SIGINT) || code == exit_code_for_signal(SIGTERM);
+        code == exit_code_for_signal(SIGINT) || code == exit_code_for_signal(SIGTERM) ||
+        (code != 0 && stopping && stopped_with_checkpoint(out / velocity_dir_name(u)));
     if (!interrupted) ++done;
     if (code != 0 && !interrupted) ++failures;
     std::cout << fmt::format("sweep: U0 = {:.3f} m/s {} ({}/{})\n", u,

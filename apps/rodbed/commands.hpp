@@ -35,6 +35,8 @@ struct BenchOptions {
 struct SweepOptions {
   std::string velocities = "0.2:2.6:0.2";
   int jobs = 1;
+  int ranks = 1;                  // processes per point (each point under MPIEXEC when > 1)
+  std::string mpiexec = "mpirun";  // the MPI launcher for points of several processes
 };
 struct AnalyseOptions {
   std::string run_dir;

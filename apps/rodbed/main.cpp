@@ -1,5 +1,7 @@
 // rodbed: CFD-DEM of rod-like particles in gas-fluidised beds. Command-line entry point.
 #include <iostream>
+#include <optional>
+#include <string_view>
 
 #include <mpi.h>
 #include <CLI/CLI.hpp>
@@ -53,7 +55,11 @@ int report_failure(const char* what, const std::string& message, int code, bool 
 
 int main(int argc, char** argv) {
   using namespace rodbed::app;
-  MpiSession mpi(argc, argv);
+  // A sweep starts its points as child processes, under mpirun with --ranks; MPI initialised
+  // here would hand its own environment to them, and mpirun does not start inside another MPI
+  // job. A sweep is one process, so it never initialises MPI.
+  std::optional<MpiSession> mpi;
+  if (!(argc > 1 && std::string_view(argv[1]) == "sweep")) mpi.emplace(argc, argv);
   if (!rodbed::Communicator::world().is_root()) std::cout.rdbuf(nullptr);
   CLI::App app{
       "rodbed: CFD-DEM simulation of rod-like (spherocylinder) particles in "
@@ -101,7 +107,11 @@ int main(int argc, char** argv) {
   auto* s_sweep = app.add_subcommand("sweep", "Run the case at several gas velocities");
   add_common(s_sweep, common);
   s_sweep->add_option("--velocities", sweep.velocities, "first:last:step in m/s, or a,b,c");
-  s_sweep->add_option("--jobs", sweep.jobs, "Velocities run at the same time (processes)");
+  s_sweep->add_option("--jobs", sweep.jobs, "Velocities run at the same time");
+  s_sweep->add_option("--ranks", sweep.ranks,
+                      "MPI processes per velocity (each point run as MPIEXEC -np RANKS rodbed run)");
+  s_sweep->add_option("--mpiexec", sweep.mpiexec, "MPI launcher for --ranks above 1")
+      ->capture_default_str();
 
   auto* s_decompose = app.add_subcommand(
       "decompose",

@@ -39,7 +39,10 @@ int spawn_logged(const std::vector<std::string>& argv, const std::string& log_fi
     const int fd = ::open(log_file.c_str(), flags, 0644);
     if (fd < 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
     if (fd > 2) ::close(fd);
-    ::execv(args[0], args.data());
+    ::execvp(args[0], args.data());  // a launcher (mpirun) is found on PATH
+    const std::string why = std::string("rodbed: cannot start ") + args[0] + ": " +
+                            std::strerror(errno) + "\n";
+    (void)!::write(2, why.data(), why.size());  // into the log
     ::_exit(127);
   }
   return pid;

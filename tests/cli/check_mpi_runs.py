@@ -8,15 +8,18 @@
 - bad input stops all processes with one message and exit code 2: more processes than the grid
   can be cut into, a ghost width wider than a block, another case's checkpoint;
 - a coupled run (gas whole on every process): continued at 2 bit for bit, at 1 and 3;
+- `rodbed sweep --ranks 2`: a point stopped by a signal continues from its checkpoint;
 - `mpirun rodbed pack`: the pour follows one process's, the packed bed is one process's within
   the scatter between seeds, and runs at other process counts.
 Usage: check_mpi_runs.py RODBED MPIEXEC SOURCE_DIR TEST_MPI"""
 import json
 import os
 import pathlib
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 
 import h5py
 import numpy as np
@@ -152,6 +155,34 @@ with tempfile.TemporaryDirectory() as tmp:
     check(summary["performance"]["processes"] == 2 and summary["rods"] == 8070
           and summary.get("pressure_drop_mean_pa", 0) > 0,
           "coupled at 2 processes: one summary of the whole bed with its pressure drop")
+
+    # rodbed sweep --ranks 2: each point an mpirun job; stopped by SIGTERM it keeps its
+    # checkpoint, and the same command continues it to the end with one seamless time series.
+    sweep_cmd = [rodbed, "sweep", str(case), "--set", f"initial_state={packed}",
+                 "--set", "time.end=0.05", "--set", "output.snapshots=false",
+                 "--set", "output.timeseries_interval=0.001", "--velocities", "2.0",
+                 "--jobs", "1", "--ranks", "2", "--mpiexec", mpiexec, "--threads", "1",
+                 "--out", str(tmp / "sweep")]
+    series = tmp / "sweep" / "U_2.000" / "timeseries.csv"
+    first_sweep = subprocess.Popen(sweep_cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                   text=True, env=env)
+    for _ in range(1200):  # until the point has stepped a few ms (at most 120 s)
+        if series.exists() and len(series.read_text().splitlines()) > 4:
+            break
+        time.sleep(0.1)
+    first_sweep.send_signal(signal.SIGTERM)
+    text = first_sweep.communicate(timeout=600)[0]
+    status = json.loads((tmp / "sweep" / "U_2.000" / "summary.json").read_text())["status"]
+    check(first_sweep.returncode == 143 and "stopped with a checkpoint" in text
+          and status == "interrupted",
+          f"sweep --ranks 2 stopped by SIGTERM: exit 143, the point's checkpoint kept ({text[-300:]})")
+    again = subprocess.run(sweep_cmd, capture_output=True, text=True, timeout=600, env=env)
+    times = [float(r.split(",")[0]) for r in series.read_text().splitlines()[1:]]
+    steps = [b - a for a, b in zip(times, times[1:])]
+    check(again.returncode == 0 and "continuing U0 = 2.000" in again.stdout
+          and abs(times[-1] - 0.05) < 1e-9 and min(steps) > 0.9e-3 and max(steps) < 1.1e-3,
+          f"sweep --ranks 2 rerun: the point continued to 0.05 s, one row per ms throughout "
+          f"({again.stdout[-300:]})")
 
     # Packing over processes: 1000 small-bed rods in a 0.03 m slice (as tests/integration's
     # PackBed). Every process inserts the same lattice and keeps its block.
