@@ -75,7 +75,8 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
   std::cout << fmt::format("vs DPMFoam         {:.1f}x its {:.2g}\n",
                            psps / kDpmFoamParticleStepsPerSecond, kDpmFoamParticleStepsPerSecond);
   std::cout << performance_line(wall, static_cast<long long>(dem_steps), rods, dem.threads(),
-                                comm.size()) << "\n";
+                                comm.size())
+            << "\n";
   std::cout << timing.table(wall, dem.threads());
   if (opts.json) {
     nlohmann::json j{{"mode", "coupled"},

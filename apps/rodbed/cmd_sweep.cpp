@@ -1,9 +1,10 @@
 // rodbed sweep: the case at several gas velocities, each a `rodbed run` process (or, with
-// --ranks R, an `mpirun -np R rodbed run` job) started from one packed bed. A velocity whose run finished with the settings the sweep runs now is not
-// rerun; an unfinished one continues from its checkpoint (its time series continues, and the
-// analysis covers the whole window); one that ran with other settings stops the sweep before it
-// starts anything (see sweep_point.hpp). SIGINT or SIGTERM is passed on to the running points,
-// which stop with a checkpoint; the same command then continues the sweep.
+// --ranks R, an `mpirun -np R rodbed run` job) started from one packed bed. A velocity whose run
+// finished with the settings the sweep runs now is not rerun; an unfinished one continues from its
+// checkpoint (its time series continues, and the analysis covers the whole window); one that ran
+// with other settings stops the sweep before it starts anything (see sweep_point.hpp). SIGINT or
+// SIGTERM is passed on to the running points, which stop with a checkpoint; the same command then
+// continues the sweep.
 #include <cmath>
 #include <csignal>
 #include <filesystem>

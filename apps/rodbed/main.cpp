@@ -108,8 +108,9 @@ int main(int argc, char** argv) {
   add_common(s_sweep, common);
   s_sweep->add_option("--velocities", sweep.velocities, "first:last:step in m/s, or a,b,c");
   s_sweep->add_option("--jobs", sweep.jobs, "Velocities run at the same time");
-  s_sweep->add_option("--ranks", sweep.ranks,
-                      "MPI processes per velocity (each point run as MPIEXEC -np RANKS rodbed run)");
+  s_sweep->add_option(
+      "--ranks", sweep.ranks,
+      "MPI processes per velocity (each point run as MPIEXEC -np RANKS rodbed run)");
   s_sweep->add_option("--mpiexec", sweep.mpiexec, "MPI launcher for --ranks above 1")
       ->capture_default_str();
 

@@ -34,8 +34,8 @@ std::vector<std::string> command_words(const CommonOptions& common, const std::s
   // A command run over several processes is repeated the same way.
   const int processes = Communicator::world().size();
   if (processes > 1) w = {"mpirun", "-np", std::to_string(processes)};
-  w.insert(w.end(), {common.program.empty() ? "rodbed" : common.program, subcommand,
-                     common.case_file});
+  w.insert(w.end(),
+           {common.program.empty() ? "rodbed" : common.program, subcommand, common.case_file});
   for (const auto& o : common.overrides) w.insert(w.end(), {"--set", o});
   if (common.threads > 0) w.insert(w.end(), {"--threads", std::to_string(common.threads)});
   if (common.quiet) w.emplace_back("--quiet");

@@ -40,8 +40,8 @@ int spawn_logged(const std::vector<std::string>& argv, const std::string& log_fi
     if (fd < 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
     if (fd > 2) ::close(fd);
     ::execvp(args[0], args.data());  // a launcher (mpirun) is found on PATH
-    const std::string why = std::string("rodbed: cannot start ") + args[0] + ": " +
-                            std::strerror(errno) + "\n";
+    const std::string why =
+        std::string("rodbed: cannot start ") + args[0] + ": " + std::strerror(errno) + "\n";
     (void)!::write(2, why.data(), why.size());  // into the log
     ::_exit(127);
   }

@@ -111,9 +111,10 @@ TEST(DistributedCoupling, FirstExchangeEqualsOneProcess) {
   EXPECT_LT(dt, 1e-12);
   EXPECT_EQ(comm.sum(ps.n_owned), ref.n_owned);
   if (comm.is_root())
-    std::printf("%d processes: void fraction %.2e, exchange coefficient %.2e, pressure %.2e, "
-                "rod force %.2e, rod torque %.2e (relative)\n",
-                comm.size(), dv, dk, dp, df, dt);
+    std::printf(
+        "%d processes: void fraction %.2e, exchange coefficient %.2e, pressure %.2e, "
+        "rod force %.2e, rod torque %.2e (relative)\n",
+        comm.size(), dv, dk, dp, df, dt);
 }
 
 TEST(DistributedCoupling, MomentumBalanceEveryStep) {

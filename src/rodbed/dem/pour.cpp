@@ -121,8 +121,7 @@ SettleResult settle(DemSystem& dem, double dt, double ke_threshold, double min_t
   SettleResult res;
   const double start = dem.time();
   // the whole bed's count: stats() sums the energies over the processes
-  const double n =
-      std::max<double>(1.0, double(dem.communicator().sum(dem.particles().n_owned)));
+  const double n = std::max<double>(1.0, double(dem.communicator().sum(dem.particles().n_owned)));
   while (dem.time() - start < max_time) {
     for (int k = 0; k < kCheckEvery; ++k) dem.step(dt);
     res.steps += kCheckEvery;

@@ -243,7 +243,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
       summary.write_completed(dem.time(), series.rows(), performance, timing);
   if (!config.quiet) {
     std::cout << performance_line(loop_wall, performance.dem_steps, performance.rods, dem.threads(),
-                                      comm.size()) << "\n";
+                                  comm.size())
+              << "\n";
     std::cout << timing.table(loop_wall, dem.threads());
   }
   return completed;
