@@ -1,6 +1,6 @@
 // rodbed: CFD-DEM of rod-like particles in gas-fluidised beds. Command-line entry point.
+#include <cstdio>
 #include <iostream>
-#include <optional>
 #include <string_view>
 
 #include <mpi.h>
@@ -29,8 +29,13 @@ void add_common(CLI::App* sub, rodbed::app::CommonOptions& o, bool needs_case = 
 
 // hypre is built on MPI; a serial run is one rank.
 struct MpiSession {
-  MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
-  ~MpiSession() { MPI_Finalize(); }
+  MpiSession(int& argc, char**& argv, bool wanted) noexcept : active(wanted) {
+    if (active) MPI_Init(&argc, &argv);
+  }
+  ~MpiSession() {
+    if (active) MPI_Finalize();
+  }
+  bool active;
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 };
@@ -53,13 +58,14 @@ int report_failure(const char* what, const std::string& message, int code, bool 
   return code;
 }
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command_line(int argc, char** argv) {
   using namespace rodbed::app;
   // A sweep starts its points as child processes, under mpirun with --ranks; MPI initialised
   // here would hand its own environment to them, and mpirun does not start inside another MPI
   // job. A sweep is one process, so it never initialises MPI.
-  std::optional<MpiSession> mpi;
-  if (!(argc > 1 && std::string_view(argv[1]) == "sweep")) mpi.emplace(argc, argv);
+  const MpiSession mpi(argc, argv, !(argc > 1 && std::string_view(argv[1]) == "sweep"));
   if (!rodbed::Communicator::world().is_root()) std::cout.rdbuf(nullptr);
   CLI::App app{
       "rodbed: CFD-DEM simulation of rod-like (spherocylinder) particles in "
@@ -170,4 +176,15 @@ int main(int argc, char** argv) {
     return report_failure("failed: ", e.what(), rodbed::kExitRunFailure, false);
   }
   return rodbed::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_command_line(argc, argv);
+  } catch (...) {  // only the set-up of the command line is left to fail here (out of memory)
+    std::fputs("rodbed: failed: the command line could not be set up\n", stderr);
+    return rodbed::kExitRunFailure;
+  }
 }

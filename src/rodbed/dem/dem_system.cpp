@@ -189,7 +189,7 @@ void DemSystem::recut_if_unbalanced() {
   if (Decomposition::imbalance(fresh.block_costs(cost)) >=
       0.99 * Decomposition::imbalance(d.block_costs(cost)))
     return;
-  halo_ = Halo(std::move(fresh), comm_);
+  halo_ = Halo(fresh, comm_);
   ++recuts_;
 }
 
