@@ -95,7 +95,7 @@ int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts) {
                       {{"rod", kDemCostWeights.rod},
                        {"contact", kDemCostWeights.contact},
                        {"cell", kDemCostWeights.cell}}},
-                     {"bytes_per_ghost", kGhostUpdateBytes + kGhostReturnBytes},
+                     {"bytes_per_ghost", ghost_update_bytes() + kGhostReturnBytes},
                      {"counts", nlohmann::json::array()}};
   if (stale)
     out["cut_from"] = {

@@ -42,9 +42,9 @@ PartitionStats partition_stats(const Decomposition& d, std::span<const Vec3> cen
   s.ghosts_max = largest(ghosts);
   s.neighbours_mean = mean(neighbours);
   s.neighbours_max = largest(neighbours);
-  constexpr auto kBytesPerGhost = static_cast<double>(kGhostUpdateBytes + kGhostReturnBytes);
-  s.bytes_mean = kBytesPerGhost * s.ghosts_mean;
-  s.bytes_max = kBytesPerGhost * static_cast<double>(s.ghosts_max);
+  const auto bytes_per_ghost = static_cast<double>(ghost_update_bytes() + kGhostReturnBytes);
+  s.bytes_mean = bytes_per_ghost * s.ghosts_mean;
+  s.bytes_max = bytes_per_ghost * static_cast<double>(s.ghosts_max);
   s.messages_mean = kMessagesPerNeighbour * s.neighbours_mean;
   s.messages_max = kMessagesPerNeighbour * static_cast<double>(s.neighbours_max);
   return s;

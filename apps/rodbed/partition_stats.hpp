@@ -6,13 +6,15 @@
 #include <span>
 
 #include "rodbed/core/types.hpp"
+#include "rodbed/dem/rod_pack.hpp"
 #include "rodbed/parallel/decomposition.hpp"
 
 namespace rodbed::app {
 
-// A ghost's forward update: position 3, orientation 4, axis 3, velocity 3 and omega 3 doubles
-// (its id stays with the ghost); the reverse sum returns force and torque, 6 doubles.
-inline constexpr std::size_t kGhostUpdateBytes = 16 * sizeof(double);
+// A ghost's forward update is what the refresh sends: its kGhost fields (id, shape, position,
+// orientation, axis, velocity, omega: 140 bytes, dem/rod_fields.hpp); the reverse sum returns
+// force and torque, 6 doubles.
+inline std::size_t ghost_update_bytes() { return packed_rod_bytes(kGhost); }
 inline constexpr std::size_t kGhostReturnBytes = 6 * sizeof(double);
 // A neighbour gets one message of ghost updates and sends one of force sums back per step.
 inline constexpr int kMessagesPerNeighbour = 2;

@@ -38,8 +38,10 @@ for count in out["counts"]:
         check(cut["rods_total"] == 8070, f"{n} ranks: 8070 rods owned in all")
     check(bisection["neighbours_per_rank_max"] >= 1 and bisection["ghost_rods_per_rank_max"] > 0,
           f"{n} ranks: bisection blocks have neighbours and ghosts")
+    # what the ghost refresh packs (id 8 + shape 4 + 16 doubles) and the force and torque back
     check(bisection["bytes_per_step_per_rank_max"] ==
-          176 * bisection["ghost_rods_per_rank_max"], f"{n} ranks: 176 bytes per ghost")
+          (8 + 4 + 16 * 8 + 6 * 8) * bisection["ghost_rods_per_rank_max"],
+          f"{n} ranks: 188 bytes per ghost")
 check("bisection" in r.stdout and "z slabs" in r.stdout, "the table names both cuts")
 
 bad = run("--ranks", "100000")

@@ -163,6 +163,7 @@ TEST(FieldList, PackedRodsAndContactsUnpackToTheSameBits) {
     // test_ghost_tag 24 (ghost).
     const std::size_t per_rod = use == kTravels ? 140 + 96 + 8 : 140 + 24;
     EXPECT_EQ(message.size(), ps.size() * per_rod);
+    EXPECT_EQ(packed_rod_bytes(use), per_rod);  // what rodbed decompose counts per ghost
     ParticleStore out;
     out.shapes = ps.shapes;
     for (std::size_t i = 0; i < ps.size(); ++i) EXPECT_EQ(unpack_rod(message, out, use), i);

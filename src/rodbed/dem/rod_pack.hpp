@@ -41,6 +41,17 @@ inline void pack_rod(const ParticleStore& p, std::size_t i, ByteBuffer& out,
   });
 }
 
+// The bytes pack_rod writes per rod for USE (a ghost refresh: kGhost), from the field list.
+inline std::size_t packed_rod_bytes(unsigned use) {
+  std::size_t bytes = 0;
+  const ParticleStore none;
+  none.visit_fields([&](const char*, const auto& field, unsigned uses) {
+    using Value = FieldValue<typename std::decay_t<decltype(field)>::value_type>;
+    if ((uses & use) != 0) bytes += Value::kScalars * sizeof(typename Value::Scalar);
+  });
+  return bytes;
+}
+
 // Appends to P the rod that pack_rod wrote with the same USE (fields not sent are zero); returns
 // its index. n_owned is left to the caller.
 inline std::size_t unpack_rod(ByteBuffer& in, ParticleStore& p, unsigned use = kTravels) {

@@ -15,7 +15,9 @@ void LastGoodState::keep(const Case& c, const DemSystem& dem, const GasFields* g
   meta_.time = dem.time();
   meta_.dem_steps = dem.step_count();
   meta_.gas_steps = gas_steps;
-  meta_.case_yaml = case_to_yaml(c);
+  // The case of a run does not change: written out once, not at every guard check.
+  if (case_ != &c) meta_.case_yaml = case_to_yaml(c);
+  case_ = &c;
   meta_.extra_text["state_kind"] = kStateRun;
   dem_ = &dem;
 }

@@ -29,6 +29,7 @@ class LastGoodState {
   std::optional<GasFields> gas_;
   CheckpointMeta meta_;
   const DemSystem* dem_ = nullptr;  // whose processes and cut the parts follow
+  const Case* case_ = nullptr;      // whose text meta_ holds
 };
 
 }  // namespace rodbed
