@@ -323,4 +323,29 @@ inline double wall_shear_estimate(const Case& c) {
   return (x_walls + y_walls) / (w * d);
 }
 
+// The slow column's claims (FluidisedBedCarriesItsWeight, in one process and over processes):
+// the rods' and the gas's balances, then the pressure drop carries the buoyant weight less what
+// the walls and the plate carry (measured at the contacts), less the momentum the gas brings in,
+// plus the gas's shear on the no-slip walls (estimated, good to tens of per cent), within the
+// 99 % interval; and the walls carry part of the weight, not most of it.
+inline void expect_slow_column_carries_its_weight(const Case& c, const ColumnResult& r,
+                                                  bool print) {
+  expect_column_balance(r, false);
+  const double k = t99(r.batches - 1);
+  const double shear = wall_shear_estimate(c);
+  // the gas side's balance leaves the wall shear, which the test does not measure
+  EXPECT_NEAR(r.gas_side_residual, shear, k * r.gas_side_error + 0.5 * shear);
+  const double expected =
+      r.weight - r.walls + r.momentum - r.momentum_flux + r.pressure_discretisation + shear;
+  if (print)
+    std::printf(
+        "slow column: dP %.2f Pa, expected %.2f Pa (weight %.2f - walls %.2f + momentum "
+        "change %.2f - gas momentum flux %.2f + discretisation %.2f + wall shear %.2f)\n",
+        r.pressure_drop, expected, r.weight, r.walls, r.momentum, r.momentum_flux,
+        r.pressure_discretisation, shear);
+  EXPECT_NEAR(r.pressure_drop, expected, k * r.standard_error + 0.5 * shear);
+  EXPECT_GT(r.walls, 0.0);
+  EXPECT_LT(r.walls, 0.1 * r.weight);
+}
+
 }  // namespace rodbed::column_test

@@ -71,14 +71,11 @@ TEST(CouplingFluidisedBed, MomentumBalanceEveryStep) {
   for (int s = 0; s < 60; ++s) {
     rig.coupler->step();
     const CouplingReport r = rig.coupler->last_report();
+    coupling_test::expect_exchange_balance(r, s);
+    // vertically the gas takes it all: nothing is left to the side walls
     const double scale = r.drag.norm() + r.lift.norm();
-    ASSERT_GT(scale, 0);
-    EXPECT_LT((r.force_on_particles + r.force_on_gas).norm(), 1e-12 * scale) << "step " << s;
-    const Vec3 solver_side = r.gas.exchange_force + r.gas.exchange_force_on_walls;
-    EXPECT_LT((r.force_on_particles + solver_side).norm(), 1e-12 * scale) << "step " << s;
     EXPECT_NEAR(r.gas.exchange_force.z(), -r.force_on_particles.z(), 1e-12 * scale) << s;
     EXPECT_EQ(r.gas.exchange_force_on_walls.z(), 0.0);
-    EXPECT_NEAR(r.solids_volume_grid, r.solids_volume_rods, 1e-12 * r.solids_volume_rods);
   }
 }
 
@@ -107,22 +104,7 @@ TEST(CouplingFluidisedBed, FluidisedBedCarriesItsWeight) {
   const Case c = bed_case(env_double("RODBED_BED_U0", 2.0), env_double("RODBED_BED_WIDTH", 0.1),
                           env_double("RODBED_BED_HEIGHT", 0.5));
   const ColumnResult r = run_column(c, rods, 1.0, 6.0, 0.5);
-  expect_column_balance(r, false);
-  const double k = t99(r.batches - 1);
-  const double shear = wall_shear_estimate(c);
-  // the gas side's balance leaves the wall shear, which the test does not measure
-  EXPECT_NEAR(r.gas_side_residual, shear, k * r.gas_side_error + 0.5 * shear);
-  const double expected =
-      r.weight - r.walls + r.momentum - r.momentum_flux + r.pressure_discretisation + shear;
-  std::printf(
-      "slow column: dP %.2f Pa, expected %.2f Pa (weight %.2f - walls %.2f + momentum "
-      "change %.2f - gas momentum flux %.2f + discretisation %.2f + wall shear %.2f)\n",
-      r.pressure_drop, expected, r.weight, r.walls, r.momentum, r.momentum_flux,
-      r.pressure_discretisation, shear);
-  EXPECT_NEAR(r.pressure_drop, expected, k * r.standard_error + 0.5 * shear);
-  // the walls carry part of the weight, not most of it
-  EXPECT_GT(r.walls, 0.0);
-  EXPECT_LT(r.walls, 0.1 * r.weight);
+  expect_slow_column_carries_its_weight(c, r, true);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // gas solver and the coupler that joins them.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <memory>
 
 #include "rodbed/case/case.hpp"
@@ -50,5 +52,17 @@ struct Rig {
         std::make_unique<Coupler>(CouplerSettings::from_case(c), *dem, *gas, CouplerStart::fresh);
   }
 };
+
+// The exchange of one coupled step conserves momentum: the drag + lift given to the rods equals,
+// to round-off of their size, minus what the gas took (the coupler's sum over cells, and the
+// gas solver's own account of its momentum equations plus what the side walls hold).
+inline void expect_exchange_balance(const CouplingReport& r, int step) {
+  const double scale = r.drag.norm() + r.lift.norm();
+  ASSERT_GT(scale, 0);
+  EXPECT_LT((r.force_on_particles + r.force_on_gas).norm(), 1e-12 * scale) << "step " << step;
+  const Vec3 solver_side = r.gas.exchange_force + r.gas.exchange_force_on_walls;
+  EXPECT_LT((r.force_on_particles + solver_side).norm(), 1e-12 * scale) << "step " << step;
+  EXPECT_NEAR(r.solids_volume_grid, r.solids_volume_rods, 1e-12 * r.solids_volume_rods);
+}
 
 }  // namespace rodbed::coupling_test

@@ -33,9 +33,7 @@ TEST(DistributedColumn, SmallColumnBalancesItsWeightOverTwoProcesses) {
 }
 
 // Slow (RODBED_SLOW_TESTS=1, scripts/slow-tests.sh): the 4000-rod column of
-// CouplingFluidisedBed.FluidisedBedCarriesItsWeight over 2 processes, with its assertions: the
-// pressure drop carries the buoyant weight less what the walls and the plate carry, less the gas
-// momentum flux, plus the gas's wall shear (estimated), within the 99 % interval.
+// CouplingFluidisedBed.FluidisedBedCarriesItsWeight over 2 processes, with its assertions.
 TEST(DistributedColumn, FluidisedBedCarriesItsWeightOverTwoProcesses) {
   const char* slow = std::getenv("RODBED_SLOW_TESTS");
   if (slow == nullptr || std::string(slow) != "1") GTEST_SKIP() << "set RODBED_SLOW_TESTS=1";
@@ -43,19 +41,7 @@ TEST(DistributedColumn, FluidisedBedCarriesItsWeightOverTwoProcesses) {
   if (comm.size() != 2) GTEST_SKIP() << "runs at 2 processes";
   const Case c = bed_case(2.0, 0.1, 0.5);
   const ColumnResult r = run_column(c, 4000, 1.0, 6.0, 0.5, &comm);
-  expect_column_balance(r, false);
-  const double k = t99(r.batches - 1);
-  const double shear = wall_shear_estimate(c);
-  EXPECT_NEAR(r.gas_side_residual, shear, k * r.gas_side_error + 0.5 * shear);
-  const double expected =
-      r.weight - r.walls + r.momentum - r.momentum_flux + r.pressure_discretisation + shear;
-  if (comm.is_root())
-    std::printf(
-        "slow column, 2 processes: dP %.2f Pa, expected %.2f Pa (weight %.2f, walls %.2f)\n",
-        r.pressure_drop, expected, r.weight, r.walls);
-  EXPECT_NEAR(r.pressure_drop, expected, k * r.standard_error + 0.5 * shear);
-  EXPECT_GT(r.walls, 0.0);
-  EXPECT_LT(r.walls, 0.1 * r.weight);
+  expect_slow_column_carries_its_weight(c, r, comm.is_root());
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "integration/test_coupling_support.hpp"
 #include "rodbed/case/case_loader.hpp"
 #include "rodbed/cfd/gas_settings.hpp"
 #include "rodbed/cfd/gas_solver.hpp"
@@ -123,13 +124,7 @@ TEST(DistributedCoupling, MomentumBalanceEveryStep) {
   CoupledBed many = coupled_bed(c, comm, true);
   for (int s = 0; s < 10; ++s) {
     many.coupler->step();
-    const CouplingReport r = many.coupler->last_report();
-    const double scale = r.drag.norm() + r.lift.norm();
-    ASSERT_GT(scale, 0);
-    EXPECT_LT((r.force_on_particles + r.force_on_gas).norm(), 1e-12 * scale) << "step " << s;
-    const Vec3 solver_side = r.gas.exchange_force + r.gas.exchange_force_on_walls;
-    EXPECT_LT((r.force_on_particles + solver_side).norm(), 1e-12 * scale) << "step " << s;
-    EXPECT_NEAR(r.solids_volume_grid, r.solids_volume_rods, 1e-12 * r.solids_volume_rods);
+    coupling_test::expect_exchange_balance(many.coupler->last_report(), s);
   }
 }
 
