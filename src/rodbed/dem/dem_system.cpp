@@ -9,6 +9,7 @@
 
 #include "rodbed/core/error.hpp"
 #include "rodbed/dem/contact_law.hpp"
+#include "rodbed/dem/dem_cost.hpp"
 #include "rodbed/dem/kick_drift.hpp"
 #include "rodbed/dem/pair_classify.hpp"
 #include "rodbed/dem/pair_contacts.hpp"
@@ -149,37 +150,29 @@ void DemSystem::distribute(const Decomposition& d, const Communicator& comm) {
   }
 }
 
-// The cost weights of sim/bed_cost.hpp (a rod 1, a contact 0.75: multiples of 1/8, so the sums
-// over processes are exact in any order); the cut is a bisection of the grid's cell costs
+// The DEM's cost weights (dem/dem_cost.hpp: a rod 1, a contact 0.75, multiples of 1/8, so the
+// sums over processes are exact in any order); the cut is a bisection of the grid's cell costs
 // (parallel/decomposition.hpp), the same on every process.
 void DemSystem::recut_if_unbalanced() {
-  constexpr double kContactWeight = 0.75;
-  const double mine = static_cast<double>(ps_.n_owned) +
-                      kContactWeight * static_cast<double>(last_.contacts_particle);
+  const double w_rod = kDemCostWeights.rod, w_contact = kDemCostWeights.contact;
+  const double mine = w_rod * static_cast<double>(ps_.n_owned) +
+                      w_contact * static_cast<double>(last_.contacts_particle);
   const double mean = comm_.sum(mine) / comm_.size();
   imbalance_ = mean > 0 ? comm_.max(mine) / mean : 1.0;
   if (imbalance_ <= rebalance_above_) return;
   const Decomposition& d = halo_.decomposition();
-  const std::array<int, 3>& n = d.grid_cells();
-  const Vec3 lo = d.domain_lo(), hi = d.domain_hi();
-  const auto cell_of = [&](const Vec3& x) {
-    std::size_t index = 0, stride = 1;
-    for (int a = 0; a < 3; ++a) {
-      const auto ua = static_cast<std::size_t>(a);
-      const double h = (hi[a] - lo[a]) / n[ua];
-      const int c = std::clamp(static_cast<int>(std::floor((x[a] - lo[a]) / h)), 0, n[ua] - 1);
-      index += stride * static_cast<std::size_t>(c);
-      stride *= static_cast<std::size_t>(n[ua]);
-    }
-    return index;
-  };
-  std::vector<double> cost(static_cast<std::size_t>(n[0]) * n[1] * n[2], 0.0);
-  for (std::size_t i = 0; i < ps_.n_owned; ++i) cost[cell_of(ps_.position[i])] += 1.0;
+  const CellGrid& grid = d.cell_grid();
+  const std::array<int, 3>& n = grid.cells;
+  const Vec3 lo = grid.lo, hi = grid.hi;
+  std::vector<double> cost(grid.cell_count(), 0.0);
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) cost[grid.nearest_cell(ps_.position[i])] += w_rod;
+  // Each touching pair of the list (listed once, by the owner of its smaller-ID rod), half in
+  // each of its rods' cells.
   for (std::size_t a = 0; a < ps_.size(); ++a)
     for (std::uint32_t k = list_.begin[a]; k < list_.begin[a + 1]; ++k) {
       if (!list_.touching[k]) continue;
-      cost[cell_of(ps_.position[list_.order[a]])] += 0.5 * kContactWeight;
-      cost[cell_of(ps_.position[list_.order[list_.partner[k]]])] += 0.5 * kContactWeight;
+      cost[grid.nearest_cell(ps_.position[list_.order[a]])] += 0.5 * w_contact;
+      cost[grid.nearest_cell(ps_.position[list_.order[list_.partner[k]]])] += 0.5 * w_contact;
     }
   comm_.sum_in_place(cost);
   Decomposition fresh =

@@ -31,6 +31,8 @@ struct CellGrid {
     const auto z = [](int v) { return static_cast<std::size_t>(v); };
     return (z(k) * z(cells[1]) + z(j)) * z(cells[0]) + z(i);
   }
+  // Flat index of the cell holding X, or of the nearest one for a point outside the box.
+  [[nodiscard]] std::size_t nearest_cell(const Vec3& x) const;
   // The fewest cells along `axis` whose thickness reaches `width` (at least one): the thinnest
   // side a cut may leave.
   [[nodiscard]] int cells_spanning(int axis, double width) const;

@@ -52,6 +52,7 @@ class Decomposition {
   [[nodiscard]] const SpatialBlock& owned_block() const { return block_; }
   [[nodiscard]] const CellBlock& owned_cells() const { return cells_; }
   [[nodiscard]] const std::array<int, 3>& grid_cells() const { return grid_.cells; }
+  [[nodiscard]] const CellGrid& cell_grid() const { return grid_; }
   [[nodiscard]] const Vec3& domain_lo() const { return grid_.lo; }
   [[nodiscard]] const Vec3& domain_hi() const { return grid_.hi; }
   // Ranks other than this one whose block lies within the ghost width of this block (box to box

@@ -8,6 +8,7 @@
 
 #include "rodbed/case/case.hpp"
 #include "rodbed/dem/contact_record.hpp"
+#include "rodbed/dem/dem_cost.hpp"
 #include "rodbed/dem/dem_system.hpp"
 #include "rodbed/dem/particles.hpp"
 #include "rodbed/io/checkpoint.hpp"
@@ -16,20 +17,7 @@
 
 namespace rodbed {
 
-// Cost weights of the DEM, in units of one rod's own work per step, measured with callgrind on
-// the settled small bed (bench, 1 thread, 40 steps, 8070 rods, 40131 listed pairs, 22151
-// touching pairs): a rod's own work is about 500 instructions (kick and drift 230, the wall pass
-// 190, the force sum and clearing 80), a listed pair about 85 (classifying it) and a touching
-// pair about 225 more (frame and law). With 1.8 listed pairs per touching pair, a contact costs
-// 225 + 1.8 x 85 = 380 instructions: 0.75 of a rod. (The thread split of
-// DemSystem::update_force_chunks counts a rod's share of the force pass alone as 1 unit of 25
-// instructions against 9 for a touching pair; measured, that share is about 270 instructions
-// and kick and drift come on top, so rods weigh much more than it says.) An agitated bed
-// rebuilds its neighbour list about every 30 steps, at about 12000 instructions per rod, which
-// makes rods heavier still (a contact then weighs about 0.4); the settled weights suit the
-// packed states that runs start and restart from. Gas cells are not counted: this balances the
-// DEM.
-inline constexpr CostWeights kDemCostWeights{1.0, 0.75, 0.0};
+// Cost weights of the DEM: kDemCostWeights (dem/dem_cost.hpp).
 
 struct BedCost {
   std::vector<double> cell_cost;  // per gas cell, indexed as Decomposition::bisection takes it
