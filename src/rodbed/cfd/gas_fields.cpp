@@ -3,9 +3,10 @@
 namespace rodbed {
 
 GasFields::GasFields(const Grid& g) : grid(g) {
-  const auto nx = static_cast<std::size_t>(g.n[0]);
-  const auto ny = static_cast<std::size_t>(g.n[1]);
-  const auto nz = static_cast<std::size_t>(g.n[2]);
+  const auto e = g.stored_extent();
+  const auto nx = static_cast<std::size_t>(e[0]);
+  const auto ny = static_cast<std::size_t>(e[1]);
+  const auto nz = static_cast<std::size_t>(e[2]);
   u.assign((nx + 1) * ny * nz, 0.0);
   v.assign(nx * (ny + 1) * nz, 0.0);
   w.assign(nx * ny * (nz + 1), 0.0);

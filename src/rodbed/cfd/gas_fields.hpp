@@ -26,14 +26,15 @@ struct GasFields {
   std::vector<Vec3> explicit_source;
 
   explicit GasFields(const Grid& g = Grid());
-  [[nodiscard]] std::size_t u_index(int i, int j, int k) const {
-    return linear_index(i, j, k, grid.n[0] + 1, grid.n[1]);
-  }
-  [[nodiscard]] std::size_t v_index(int i, int j, int k) const {
-    return linear_index(i, j, k, grid.n[0], grid.n[1] + 1);
-  }
-  [[nodiscard]] std::size_t w_index(int i, int j, int k) const {
-    return linear_index(i, j, k, grid.n[0], grid.n[1]);
+  // Where face (i, j, k) of u, v or w (global indices: the faces of the stored cells) is held.
+  [[nodiscard]] std::size_t u_index(int i, int j, int k) const { return face_index(0, i, j, k); }
+  [[nodiscard]] std::size_t v_index(int i, int j, int k) const { return face_index(1, i, j, k); }
+  [[nodiscard]] std::size_t w_index(int i, int j, int k) const { return face_index(2, i, j, k); }
+  [[nodiscard]] std::size_t face_index(int d, int i, int j, int k) const {
+    const auto& lo = grid.stored.lo;
+    const auto e = grid.stored_extent();
+    return linear_index(i - lo[0], j - lo[1], k - lo[2], e[0] + (d == 0 ? 1 : 0),
+                        e[1] + (d == 1 ? 1 : 0));
   }
   // Interstitial gas velocity at the centre of cell (i, j, k), averaged from its faces.
   [[nodiscard]] Vec3 cell_velocity(int i, int j, int k) const;

@@ -85,12 +85,12 @@ Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field, const
 
 Vec3 GasSolver::pressure_gradient_at(const Vec3& x) const {
   const Grid& g = fields_.grid;
+  const auto e = g.stored_extent();
+  const auto nx = static_cast<std::size_t>(e[0]), ny = static_cast<std::size_t>(e[1]);
   return cell_trilinear(g, x, [&](std::size_t ci) -> Vec3 {
-    const int i = static_cast<int>(ci % static_cast<std::size_t>(g.n[0]));
-    const int j = static_cast<int>((ci / static_cast<std::size_t>(g.n[0])) %
-                                   static_cast<std::size_t>(g.n[1]));
-    const int k = static_cast<int>(
-        ci / (static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1])));
+    const int i = static_cast<int>(ci % nx) + g.stored.lo[0];
+    const int j = static_cast<int>(ci / nx % ny) + g.stored.lo[1];
+    const int k = static_cast<int>(ci / (nx * ny)) + g.stored.lo[2];
     return cell_pressure_gradient(i, j, k);
   });
 }
@@ -104,33 +104,39 @@ struct StencilAxis {
   double w_lo = 1, w_hi = 0;
 };
 
+// Where lattice point m (global) is stored, for a stored block starting at `origin`.
+std::size_t offset(int m, int origin, std::size_t stride) {
+  return static_cast<std::size_t>(m - origin) * stride;
+}
+
 // Along a velocity component's own direction: the faces at m h, m = 0..n.
-StencilAxis face_axis(double x, double h, int n, std::size_t stride) {
+StencilAxis face_axis(double x, double h, int n, std::size_t stride, int origin) {
   const double t = x / h;
   const int lo = std::clamp(static_cast<int>(std::floor(t)), 0, n - 1);
   const double w = std::clamp(t - lo, 0.0, 1.0);
-  return {lo * stride, (lo + 1) * stride, 1.0 - w, w};
+  return {offset(lo, origin, stride), offset(lo + 1, origin, stride), 1.0 - w, w};
 }
 
 // Across it: the cell centres (m + 1/2) h plus the two boundary planes, whose value is the
 // adjacent centre value times the boundary factor (0 where the velocity vanishes there).
 StencilAxis centre_axis(double x, double h, int n, std::size_t stride, double factor_lo,
-                        double factor_hi) {
+                        double factor_hi, int origin) {
   const double length = n * h;
   const double xe = std::clamp(x, 0.0, length);
   const double t = xe / h - 0.5;
   if (t <= 0) {  // between the lower plane and the first centre
     const double w = xe / (0.5 * h);
-    return {0, 0, (1.0 - w) * factor_lo, w};
+    const std::size_t first = offset(0, origin, stride);
+    return {first, first, (1.0 - w) * factor_lo, w};
   }
   if (t >= n - 1) {  // between the last centre and the upper plane
     const double w = std::clamp((xe - (length - 0.5 * h)) / (0.5 * h), 0.0, 1.0);
-    const std::size_t last = static_cast<std::size_t>(n - 1) * stride;
+    const std::size_t last = offset(n - 1, origin, stride);
     return {last, last, 1.0 - w, w * factor_hi};
   }
   const int lo = std::min(static_cast<int>(std::floor(t)), n - 2);
   const double w = t - lo;
-  return {lo * stride, (lo + 1) * stride, 1.0 - w, w};
+  return {offset(lo, origin, stride), offset(lo + 1, origin, stride), 1.0 - w, w};
 }
 
 }  // namespace
@@ -149,8 +155,9 @@ Vec3 GasSolver::velocity_at(const Vec3& x) const {
     std::array<StencilAxis, 3> a;
     for (std::size_t e = 0; e < 3; ++e) {
       const int ie = static_cast<int>(e);
-      a[e] = ie == d ? face_axis(x[ie], h_[ie], n[e], c.stride[e])
-                     : centre_axis(x[ie], h_[ie], n[e], c.stride[e], factor_lo[e], factor_hi[e]);
+      a[e] = ie == d ? face_axis(x[ie], h_[ie], n[e], c.stride[e], origin_[e])
+                     : centre_axis(x[ie], h_[ie], n[e], c.stride[e], factor_lo[e], factor_hi[e],
+                                   origin_[e]);
     }
     const std::array<std::size_t, 2> oz{a[2].lo, a[2].hi};
     const std::array<double, 2> wz{a[2].w_lo, a[2].w_hi};
@@ -170,9 +177,12 @@ Vec3 GasSolver::velocity_at(const Vec3& x) const {
 
 double GasSolver::pressure_drop() const {
   const Index3 n = fields_.grid.n;
+  const CellBlock& o = fields_.grid.owned;
   double mean = 0;
-  for (int j = 0; j < n[1]; ++j)
-    for (int i = 0; i < n[0]; ++i) mean += fields_.pressure[fields_.grid.index(i, j, 0)];
+  if (o.lo[2] == 0)
+    for (int j = o.lo[1]; j < o.hi[1]; ++j)
+      for (int i = o.lo[0]; i < o.hi[0]; ++i) mean += fields_.pressure[fields_.grid.index(i, j, 0)];
+  if (halo_) mean = comm_.sum(mean);
   mean /= static_cast<double>(n[0]) * static_cast<double>(n[1]);
   double dp = mean - settings_.outlet_pressure;
   // hydrostatic head of the gas between the bottom row's pressure (the inlet plane) and the

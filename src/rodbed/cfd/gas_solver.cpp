@@ -84,18 +84,44 @@ CvShare domain_share(int d, int m, int n) {
 }  // namespace detail
 
 GasSolver::GasSolver(const GasSettings& s)
+    : GasSolver(s, Decomposition::whole(Vec3::Zero(), s.domain, s.cells, 0.0),
+                Communicator::single(), 0) {}
+
+namespace {
+
+const Decomposition& checked(const Decomposition& d, const GasSettings& s,
+                             const Communicator& comm) {
+  if (d.grid_cells() != s.cells ||
+      !((d.domain_hi() - d.domain_lo() - s.domain).norm() <= 1e-12 * s.domain.norm()))
+    throw std::logic_error("GasSolver: the decomposition is of another grid than gas.cells");
+  if (d.ranks() != comm.size() || d.rank() != comm.rank())
+    throw std::logic_error("GasSolver: the decomposition's ranks are not the communicator's");
+  return d;
+}
+
+}  // namespace
+
+GasSolver::GasSolver(const GasSettings& s, const Decomposition& decomposition,
+                     const Communicator& comm, int ghost_layers)
     : settings_(s),
-      decomposition_(Decomposition::whole(Vec3::Zero(), s.domain, s.cells, 0.0)),
-      fields_(Grid(decomposition_, s.domain)),
+      decomposition_(checked(decomposition, s, comm)),
+      comm_(comm),
+      fields_(Grid(decomposition_, s.domain,
+                   decomposition.ranks() > 1 ? std::max(1, ghost_layers) : 0)),
       h_(fields_.grid.spacing()),
-      pressure_solver_(decomposition_, s.solver_tolerance, s.solver_max_iterations,
+      pressure_solver_(decomposition_, comm, s.solver_tolerance, s.solver_max_iterations,
                        s.pressure_method),
       momentum_(std::make_unique<detail::MomentumSystem>()) {
   if (s.pressure_corrections < 1) throw InputError("gas.pressure_corrections must be at least 1");
-  const Index3 n = fields_.grid.n;
+  const Grid& grid = fields_.grid;
+  if (!grid.whole())
+    halo_ = std::make_unique<GasHalo>(decomposition_, std::max(1, ghost_layers), comm_);
+  const Index3 n = grid.n;
+  const Index3 cells_here = grid.stored_extent();
+  origin_ = grid.stored.lo;
   for (int d = 0; d < 3; ++d) {
     auto& c = momentum_->comp[ud(d)];
-    c.dims = staggered::face_dims(n, d);
+    c.dims = staggered::face_dims(cells_here, d);
     c.stride = detail::strides(c.dims);
     const std::size_t m = staggered::count(c.dims);
     c.ap.assign(m, 1.0);
@@ -103,36 +129,64 @@ GasSolver::GasSolver(const GasSettings& s)
     c.eps.assign(m, 1.0);
     for (auto& a : c.a) a.assign(m, 0.0);
     c.unknown.assign(m, 0);
+    c.owned.assign(m, 0);
+    c.solved.assign(m, 0);
     c.cell_lo.assign(m, -1);
     c.cell_hi.assign(m, -1);
     staggered::for_each(c.dims, [&](const Index3& f) {
       const std::size_t fi = staggered::linear(c.dims, f);
-      const int i = f[ud(d)];
+      const Index3 g = global(f);
+      const int i = g[ud(d)];
       // Walls fix the normal velocity on x and y boundary faces, the inlet the bottom face;
       // the outlet face (z = Lz) carries an unknown velocity.
       const bool fixed = i == 0 || (d < 2 && i == n[ud(d)]);
       c.unknown[fi] = fixed ? 0 : 1;
-      if (i > 0)
-        c.cell_lo[fi] =
-            static_cast<std::ptrdiff_t>(staggered::linear(n, staggered::shifted(f, d, -1)));
-      if (i < n[ud(d)]) c.cell_hi[fi] = static_cast<std::ptrdiff_t>(staggered::linear(n, f));
+      // this process solves the unknown faces it owns: those below its cells, and the grid's
+      // top face where its block reaches it (gas_halo.hpp)
+      Index3 cell = g;
+      cell[ud(d)] = std::min(i, n[ud(d)] - 1);
+      c.owned[fi] = grid.owned.contains(cell[0], cell[1], cell[2]) ? 1 : 0;
+      c.solved[fi] = !fixed && c.owned[fi] ? 1 : 0;
+      // the cells on either side, where they are stored here
+      if (i > 0 && f[ud(d)] > 0)
+        c.cell_lo[fi] = static_cast<std::ptrdiff_t>(
+            staggered::linear(cells_here, staggered::shifted(f, d, -1)));
+      if (i < n[ud(d)] && f[ud(d)] < cells_here[ud(d)])
+        c.cell_hi[fi] = static_cast<std::ptrdiff_t>(staggered::linear(cells_here, f));
     });
     momentum_->flux[ud(d)].assign(m, 0.0);
     hat_[ud(d)].assign(m, 0.0);
     r_[ud(d)].assign(m, 0.0);
   }
-  const std::size_t cells = fields_.grid.cells();
-  pressure_system_.diag.assign(cells, 0.0);
-  for (auto& o : pressure_system_.off) o.assign(cells, 0.0);
-  pressure_system_.rhs.assign(cells, 0.0);
-  fields_.pressure.assign(cells, s.outlet_pressure);
+  const auto owned = static_cast<std::size_t>(grid.owned.count());
+  pressure_system_.diag.assign(owned, 0.0);
+  for (auto& o : pressure_system_.off) o.assign(owned, 0.0);
+  pressure_system_.rhs.assign(owned, 0.0);
+  fields_.pressure.assign(grid.cells(), s.outlet_pressure);
+  if (halo_) owned_pressure_.assign(owned, 0.0);
+}
+
+Index3 GasSolver::global(const Index3& local) const {
+  return {local[0] + origin_[0], local[1] + origin_[1], local[2] + origin_[2]};
+}
+
+void GasSolver::refresh_faces(std::array<std::vector<double>*, 3> faces) const {
+  if (!halo_) return;
+  const std::array<HaloField, 3> f{HaloField{GasLattice::x_faces, *faces[0]},
+                                   HaloField{GasLattice::y_faces, *faces[1]},
+                                   HaloField{GasLattice::z_faces, *faces[2]}};
+  halo_->refresh(f);
+}
+
+void GasSolver::refresh_velocity() {
+  refresh_faces({&fields_.u, &fields_.v, &fields_.w});
 }
 
 GasSolver::~GasSolver() = default;
 
 double GasSolver::face_voidage(int d, int i, int j, int k) const {
   const auto& c = momentum_->comp[ud(d)];
-  return face_mean(c, staggered::linear(c.dims, {i, j, k}),
+  return face_mean(c, staggered::linear(c.dims, {i - origin_[0], j - origin_[1], k - origin_[2]}),
                    [&](std::size_t q) { return fields_.voidage[q]; });
 }
 
@@ -140,26 +194,29 @@ double GasSolver::face_volume_flux(int d, int i, int j, int k) const {
   const double area = h_[0] * h_[1] * h_[2] / h_[d];
   if (d == 2 && k == 0) return settings_.inlet_velocity * area;
   const auto& c = momentum_->comp[ud(d)];
-  const std::size_t fi = staggered::linear(c.dims, {i, j, k});
+  const std::size_t fi =
+      staggered::linear(c.dims, {i - origin_[0], j - origin_[1], k - origin_[2]});
   return face_voidage(d, i, j, k) * component(fields_, d)[fi] * area;
 }
 
 void GasSolver::initialise_hydrostatic() {
-  const Index3 n = fields_.grid.n;
+  const Index3 n = fields_.grid.stored_extent();
   std::fill(fields_.u.begin(), fields_.u.end(), 0.0);
   std::fill(fields_.v.begin(), fields_.v.end(), 0.0);
-  const Index3 wd = staggered::face_dims(n, 2);
-  staggered::for_each(wd, [&](const Index3& f) {
-    fields_.w[staggered::linear(wd, f)] =
-        settings_.inlet_velocity / face_voidage(2, f[0], f[1], f[2]);
+  const auto& cw = momentum_->comp[2];
+  staggered::for_each(cw.dims, [&](const Index3& f) {
+    const std::size_t fi = staggered::linear(cw.dims, f);
+    fields_.w[fi] = settings_.inlet_velocity /
+                    face_mean(cw, fi, [&](std::size_t q) { return fields_.voidage[q]; });
   });
   const double gz = settings_.gravity_on ? settings_.gravity[2] : 0.0;
   staggered::for_each(n, [&](const Index3& c) {
-    const double z = pressure_height(c[2]);
+    const double z = pressure_height(c[2] + origin_[2]);
     // dp/dz = rho g_z with p = p_out at z = Lz
     fields_.pressure[staggered::linear(n, c)] =
         settings_.outlet_pressure + settings_.density * gz * (z - settings_.domain[2]);
   });
+  refresh_velocity();  // the outer ghost faces saw one of their cells only
   fields_.voidage_old = fields_.voidage;
 }
 
@@ -176,13 +233,16 @@ void GasSolver::update_fluxes() {
       const auto fi = static_cast<std::size_t>(ff);
       flux[fi] = face_mean(c, fi, [&](std::size_t q) { return fields_.voidage[q]; }) * u[fi] * area;
     }
-    if (d == 2)  // the inlet flux is imposed exactly
+    if (d == 2 && origin_[2] == 0)  // the inlet flux is imposed exactly
       for (std::size_t fi = 0; fi < c.stride[2]; ++fi) flux[fi] = settings_.inlet_velocity * area;
   }
+  // the outer ghost faces saw one of their cells only; the owned faces read their neighbours'
+  auto& flux = momentum_->flux;
+  refresh_faces({&flux[0], &flux[1], &flux[2]});
 }
 
 void GasSolver::assemble_momentum(double dt) {
-  const Index3 n = fields_.grid.n;
+  const Index3 n = fields_.grid.n;  // the whole grid: boundaries are where global indices end
   const double rho = settings_.density;
   const double mu = settings_.viscosity;
   const double vol = fields_.grid.cell_volume();
@@ -201,12 +261,13 @@ void GasSolver::assemble_momentum(double dt) {
       const double eps_f = face_mean(c, fi, [&](std::size_t q) { return eps[q]; });
       c.eps[fi] = eps_f;
       for (auto& a : c.a) a[fi] = 0.0;
-      if (!c.unknown[fi]) {
+      if (!c.solved[fi]) {  // fixed, or a ghost face its owner solves
         c.ap[fi] = 1.0;
         c.b[fi] = vel[fi];
         return;
       }
-      const int m = f[ud(d)];
+      const Index3 fg = global(f);
+      const int m = fg[ud(d)];
       const bool outlet_face = m == n[ud(d)];
       const auto lo = static_cast<std::size_t>(c.cell_lo[fi]);
       // Control volume in cells and the shares of the two cells in it: the first z face reaches
@@ -286,7 +347,7 @@ void GasSolver::assemble_momentum(double dt) {
                                    ? rho * flux_e[ef_lo]
                                    : rho * (share.lo * flux_e[ef_lo] + share.hi * flux_e[ef_hi]);
           const bool inflow = s * mflux < 0;
-          const int nb = f[se] + s;
+          const int nb = fg[se] + s;
           if (nb < 0 || nb >= n[se]) {  // boundary across e
             if (e < 2) {
               if (no_slip) ap += 2 * diff;  // u = 0 on the wall: ghost value -u
@@ -313,7 +374,8 @@ void GasSolver::assemble_momentum(double dt) {
 // p_+ - p_- across face f of component d; the outlet face sees p_out at distance h/2.
 double GasSolver::face_pressure_difference(int d, int i, int j, int k) const {
   const auto& c = momentum_->comp[ud(d)];
-  const std::size_t fi = staggered::linear(c.dims, {i, j, k});
+  const std::size_t fi =
+      staggered::linear(c.dims, {i - origin_[0], j - origin_[1], k - origin_[2]});
   const double pm = fields_.pressure[static_cast<std::size_t>(c.cell_lo[fi])];
   if (c.cell_hi[fi] < 0) return 2.0 * (settings_.outlet_pressure - pm);
   return fields_.pressure[static_cast<std::size_t>(c.cell_hi[fi])] - pm;
@@ -335,7 +397,10 @@ inline double pressure_difference(const FaceSystem& c, std::size_t fi, const std
 // neighbours all have the other parity, so each half sweep updates independent unknowns and
 // runs over threads; the norms are summed by lattice rows in row order. The result is the same
 // on any number of threads, which a lexicographic sweep's is not (it depends on the order of
-// the unknowns, and would depend on the rank count once the grid is distributed).
+// the unknowns). On a cut grid the parity is that of the global indices and the ghost faces are
+// refreshed after every half sweep, so each sweep gives the one-process values; only the norms,
+// summed over the processes in rank order, may differ in their last bits, and with them (rarely)
+// the number of sweeps.
 void GasSolver::solve_predictor() {
   const double vol = fields_.grid.cell_volume();
   const double p_out = settings_.outlet_pressure;
@@ -359,7 +424,7 @@ void GasSolver::solve_predictor() {
         double squares = 0;
         const std::size_t f0 = row_start(r);
         for (std::size_t fi = f0; fi < f0 + static_cast<std::size_t>(nx); ++fi) {
-          if (!c.unknown[fi]) continue;
+          if (!c.solved[fi]) continue;
           const double v = value(fi);
           squares += v * v;
         }
@@ -367,7 +432,7 @@ void GasSolver::solve_predictor() {
       }
       double total = 0;
       for (const double v : row_squares) total += v;
-      return total;
+      return halo_ ? comm_.sum(total) : total;
     };
     // right-hand side with the old pressure (kept in hat_ as scratch)
     auto& rhs = hat_[ud(d)];
@@ -381,16 +446,19 @@ void GasSolver::solve_predictor() {
           [&](std::size_t fi) { return rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi]; });
       return rhs_norm > 0 ? std::sqrt(r2) / rhs_norm : std::sqrt(r2);
     };
+    const int origin_parity = origin_[0] + origin_[1] + origin_[2];
+    const GasLattice lattice = static_cast<GasLattice>(d);
     const auto half_sweep = [&](int parity) {
 #pragma omp parallel for schedule(static)
       for (int r = 0; r < rows; ++r) {
-        const int first = (parity + r % c.dims[1] + r / c.dims[1]) % 2;
+        const int first = (parity + origin_parity + r % c.dims[1] + r / c.dims[1]) % 2;
         const std::size_t f0 = row_start(r);
         for (int i = first; i < nx; i += 2) {
           const std::size_t fi = f0 + static_cast<std::size_t>(i);
-          if (c.unknown[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
+          if (c.solved[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
         }
       }
+      if (halo_) halo_->refresh(HaloField{lattice, u});
     };
     double rel = residual();
     int sweeps = 0;
@@ -408,7 +476,7 @@ void GasSolver::solve_predictor() {
 }
 
 void GasSolver::correct_pressure(double dt, bool new_matrix) {
-  const Index3 n = fields_.grid.n;
+  const Index3 n = fields_.grid.stored_extent();
   const double vol = fields_.grid.cell_volume();
   const double p_out = settings_.outlet_pressure;
   // u_f = hat_f - r_f (p_+ - p_-) / h with hat = (H(u) + b) / a_P and r = eps V / a_P
@@ -421,18 +489,29 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
 #pragma omp parallel for schedule(static)
     for (long long ff = 0; ff < m; ++ff) {
       const auto fi = static_cast<std::size_t>(ff);
-      if (!c.unknown[fi]) continue;
+      if (!c.solved[fi]) continue;
       hat[fi] = (c.b[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
       r[fi] = c.eps[fi] * vol / c.ap[fi];
     }
   }
+  // the upper faces of the owned cells at a cut are the neighbour's
+  refresh_faces({&hat_[0], &hat_[1], &hat_[2]});
+  refresh_faces({&r_[0], &r_[1], &r_[2]});
   // Continuity of cell c: sum of outward eps u A + V (eps - eps_old) / dt = 0. The matrix
   // (eps^2 A V / (a_P h) per face) is the same for every corrector of a step.
   auto& sys = pressure_system_;
-  staggered::parallel_for_each(n, [&](const Index3& cell) {
-    const std::size_t ci = staggered::linear(n, cell);
+  const CellBlock& owned = fields_.grid.owned;
+  const Index3 owned_n{owned.hi[0] - owned.lo[0], owned.hi[1] - owned.lo[1],
+                       owned.hi[2] - owned.lo[2]};
+  const Index3 to_stored{owned.lo[0] - origin_[0], owned.lo[1] - origin_[1],
+                         owned.lo[2] - origin_[2]};
+  staggered::parallel_for_each(owned_n, [&](const Index3& owned_cell) {
+    const std::size_t ci = staggered::linear(owned_n, owned_cell);  // in the system
+    const Index3 cell{owned_cell[0] + to_stored[0], owned_cell[1] + to_stored[1],
+                      owned_cell[2] + to_stored[2]};
+    const std::size_t si = staggered::linear(n, cell);  // stored
     double diag = 0;
-    double rhs = -vol * (fields_.voidage[ci] - fields_.voidage_old[ci]) / dt;
+    double rhs = -vol * (fields_.voidage[si] - fields_.voidage_old[si]) / dt;
     for (int d = 0; d < 3; ++d) {
       const auto& c = momentum_->comp[ud(d)];
       const double area = vol / h_[d];
@@ -461,7 +540,7 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
     sys.rhs[ci] = rhs;
   });
   if (new_matrix) pressure_solver_.set_matrix(sys);
-  const PressureSolveResult res = pressure_solver_.solve(sys.rhs, fields_.pressure);
+  const PressureSolveResult res = solve_pressure(sys.rhs);
   report_.pressure_solves.push_back(res);
   report_.pressure_iterations = std::max(report_.pressure_iterations, res.iterations);
   report_.pressure_residual = std::max(report_.pressure_residual, res.relative_residual);
@@ -474,32 +553,59 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
 #pragma omp parallel for schedule(static)
     for (long long ff = 0; ff < m; ++ff) {
       const auto fi = static_cast<std::size_t>(ff);
-      if (!c.unknown[fi]) continue;
+      if (!c.solved[fi]) continue;
       u[fi] = hat[fi] - r[fi] / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
     }
   }
+  refresh_velocity();
+}
+
+// The solve over the owned cells; on a cut grid their pressures are copied out of the stored
+// block and back, and the ghosts refreshed.
+PressureSolveResult GasSolver::solve_pressure(const std::vector<double>& rhs) {
+  if (!halo_) return pressure_solver_.solve(rhs, fields_.pressure);
+  const Grid& g = fields_.grid;
+  const CellBlock& o = g.owned;
+  std::size_t q = 0;
+  for (int k = o.lo[2]; k < o.hi[2]; ++k)
+    for (int j = o.lo[1]; j < o.hi[1]; ++j)
+      for (int i = o.lo[0]; i < o.hi[0]; ++i)
+        owned_pressure_[q++] = fields_.pressure[g.index(i, j, k)];
+  const PressureSolveResult res = pressure_solver_.solve(rhs, owned_pressure_);
+  q = 0;
+  for (int k = o.lo[2]; k < o.hi[2]; ++k)
+    for (int j = o.lo[1]; j < o.hi[1]; ++j)
+      for (int i = o.lo[0]; i < o.hi[0]; ++i)
+        fields_.pressure[g.index(i, j, k)] = owned_pressure_[q++];
+  halo_->refresh(HaloField{GasLattice::cells, fields_.pressure});
+  return res;
 }
 
 void GasSolver::step(double dt) {
   Stopwatch clock;
   if (!(dt > 0)) throw RunError("gas step must be positive");
+  const Index3 n = fields_.grid.stored_extent();
   for (std::size_t c = 0; c < fields_.voidage.size(); ++c) {
     const double e = fields_.voidage[c], e_old = fields_.voidage_old[c];
     const double k = fields_.exchange_coefficient[c];
     if (!(e > 0 && e <= 1 + 1e-12 && e_old > 0 && e_old <= 1 + 1e-12) || !(k >= 0) ||
-        !std::isfinite(k))
+        !std::isfinite(k)) {
+      const auto nx = static_cast<std::size_t>(n[0]), ny = static_cast<std::size_t>(n[1]);
+      const Index3 cell = global({static_cast<int>(c % nx), static_cast<int>(c / nx % ny),
+                                  static_cast<int>(c / (nx * ny))});
       throw RunError(
-          fmt::format("gas step: cell {} has void fraction {} (previous {}) and "
+          fmt::format("gas step: cell ({}, {}, {}) has void fraction {} (previous {}) and "
                       "exchange coefficient {}; expected 0 < eps <= 1 and K >= 0",
-                      c, e, e_old, k));
+                      cell[0], cell[1], cell[2], e, e_old, k));
+    }
   }
-  const Index3 n = fields_.grid.n;
   // the inlet face velocity follows the current void fraction: eps u_z = U0
-  const Index3 wd = staggered::face_dims(n, 2);
-  for (int j = 0; j < n[1]; ++j)
-    for (int i = 0; i < n[0]; ++i)
-      fields_.w[staggered::linear(wd, {i, j, 0})] =
-          settings_.inlet_velocity / face_voidage(2, i, j, 0);
+  if (origin_[2] == 0) {
+    const auto& cw = momentum_->comp[2];
+    for (std::size_t fi = 0; fi < cw.stride[2]; ++fi)
+      fields_.w[fi] = settings_.inlet_velocity /
+                      face_mean(cw, fi, [&](std::size_t q) { return fields_.voidage[q]; });
+  }
   // Reset in place: the vectors keep their capacity (no allocation in the step).
   report_.pressure_iterations = 0;
   report_.pressure_residual = 0;
@@ -536,7 +642,8 @@ void GasSolver::account_exchange() {
     const auto& u = component(fields_, d);
     staggered::for_each(c.dims, [&](const Index3& f) {
       const std::size_t fi = staggered::linear(c.dims, f);
-      const CvShare share = detail::domain_share(d, f[ud(d)], n[ud(d)]);
+      if (!c.owned[fi]) return;
+      const CvShare share = detail::domain_share(d, f[ud(d)] + origin_[ud(d)], n[ud(d)]);
       double force = 0;
       for (const auto& [q, w] :
            {std::pair{c.cell_lo[fi], share.lo}, std::pair{c.cell_hi[fi], share.hi}}) {
@@ -549,21 +656,28 @@ void GasSolver::account_exchange() {
       (c.unknown[fi] ? report_.exchange_force : report_.exchange_force_on_walls)[d] += force;
     });
   }
+  if (halo_) {
+    report_.exchange_force = comm_.sum(report_.exchange_force);
+    report_.exchange_force_on_walls = comm_.sum(report_.exchange_force_on_walls);
+  }
 }
 
 void GasSolver::update_report(double dt) {
-  const Index3 n = fields_.grid.n;
+  const Index3 n = fields_.grid.stored_extent();
+  const CellBlock& owned = fields_.grid.owned;
+  const Index3 on{owned.hi[0] - owned.lo[0], owned.hi[1] - owned.lo[1], owned.hi[2] - owned.lo[2]};
   const double vol = fields_.grid.cell_volume();
   double worst = 0;
   double scale = 0;
   double cfl = 0;
   int not_finite = 0;
-  const int rows = n[1] * n[2];
+  const int rows = on[1] * on[2];
   // maxima (and a count) only: the same in any order, so for any thread count
 #pragma omp parallel for schedule(static) reduction(max : worst, scale, cfl) reduction(+ : not_finite)
   for (int row = 0; row < rows; ++row) {
-    for (int i = 0; i < n[0]; ++i) {
-      const Index3 cell{i, row % n[1], row / n[1]};
+    for (int i = 0; i < on[0]; ++i) {
+      const Index3 cell{i + owned.lo[0] - origin_[0], row % on[1] + owned.lo[1] - origin_[1],
+                        row / on[1] + owned.lo[2] - origin_[2]};
       const std::size_t ci = staggered::linear(n, cell);
       const double storage = vol * (fields_.voidage[ci] - fields_.voidage_old[ci]) / dt;
       double net = storage;
@@ -584,6 +698,11 @@ void GasSolver::update_report(double dt) {
       scale = std::max(scale, throughput);
       cfl = std::max(cfl, courant);
     }
+  }
+  if (halo_) {
+    std::array<double, 4> m{worst, scale, cfl, static_cast<double>(not_finite)};
+    comm_.max_in_place(m);
+    worst = m[0], scale = m[1], cfl = m[2], not_finite = static_cast<int>(m[3]);
   }
   if (not_finite > 0) throw RunError("gas velocity is not finite after the gas step");
   report_.continuity_error = scale > 0 ? worst / scale : worst;

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "rodbed/cfd/gas_fields.hpp"
+#include "rodbed/cfd/gas_halo.hpp"
 #include "rodbed/cfd/gas_settings.hpp"
 #include "rodbed/cfd/pressure_solver.hpp"
+#include "rodbed/parallel/communicator.hpp"
 
 namespace rodbed {
 
@@ -50,9 +52,20 @@ struct GasStepReport {
 [[nodiscard]] Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field,
                                           const Vec3& x);
 
+// The gas over the whole grid in this process, or over the block of cells this process owns in
+// a grid cut over processes (a decomposition of gas.cells into comm's ranks): then every field
+// is held on the owned cells and `ghost_layers` (at least 1) layers of the neighbours' cells
+// around them (cfd/grid.hpp), each process solves its own faces and cells, the ghosts are
+// refreshed from their owners where a stencil needs them (gas_halo.hpp), and the pressure
+// equation is one hypre system over all processes (the multigrid solver; the direct one needs
+// the whole grid). Every gas step is collective. The results equal one process's up to the
+// pressure solver's tolerance (the sweeps of the predictor give the same values, its norms and
+// the sums of the report are added in another order).
 class GasSolver {
  public:
   explicit GasSolver(const GasSettings& s);
+  GasSolver(const GasSettings& s, const Decomposition& decomposition, const Communicator& comm,
+            int ghost_layers);
   ~GasSolver();
   GasSolver(const GasSolver&) = delete;
   GasSolver& operator=(const GasSolver&) = delete;
@@ -61,6 +74,16 @@ class GasSolver {
   [[nodiscard]] const GasFields& fields() const { return fields_; }
   [[nodiscard]] const Decomposition& decomposition() const { return decomposition_; }
   [[nodiscard]] const GasSettings& settings() const { return settings_; }
+  [[nodiscard]] const Communicator& communicator() const { return comm_; }
+  // Whether the grid is cut over processes (this process holds part of it).
+  [[nodiscard]] bool cut() const { return halo_ != nullptr; }
+
+  // The fields of the whole grid on every process, from the owners' values (collective; the
+  // fields themselves when the grid is whole here).
+  [[nodiscard]] GasFields gathered_fields() const;
+  // Takes every stored value (ghosts included) from fields of the whole grid, the same on every
+  // process (a continued run's saved gas).
+  void set_from_whole(const GasFields& whole);
 
   // Starts the gas over the present void fraction: uniform vertical velocity U0/eps on every
   // z face, the hydrostatic pressure, and voidage_old = voidage (no d eps/dt at the first step).
@@ -102,9 +125,17 @@ class GasSolver {
   void account_exchange();
   [[nodiscard]] double face_pressure_difference(int d, int i, int j, int k) const;
   void update_fluxes();
+  [[nodiscard]] PressureSolveResult solve_pressure(const std::vector<double>& rhs);
+  // Global indices of a stored lattice point.
+  [[nodiscard]] std::array<int, 3> global(const std::array<int, 3>& local) const;
+  void refresh_faces(std::array<std::vector<double>*, 3> faces) const;
+  void refresh_velocity();
 
   GasSettings settings_;
   Decomposition decomposition_;  // the cells this process owns (parallel/decomposition.hpp)
+  Communicator comm_;
+  std::unique_ptr<GasHalo> halo_;       // where the grid is cut
+  std::array<int, 3> origin_{0, 0, 0};  // global indices of the first stored cell
   GasFields fields_;
   Vec3 h_;
   PressureSolver pressure_solver_;
@@ -112,7 +143,8 @@ class GasSolver {
   GasStepReport report_;
   PressureSolver::System pressure_system_;  // kept to avoid reallocating every correction
   std::array<std::vector<double>, 3> hat_, r_;
-  std::vector<double> row_squares_;  // per lattice row, summed in row order (predictor)
+  std::vector<double> row_squares_;     // per lattice row, summed in row order (predictor)
+  std::vector<double> owned_pressure_;  // the owned cells' pressure, for the solver (cut grid)
 };
 
 }  // namespace rodbed

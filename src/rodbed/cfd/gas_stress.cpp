@@ -12,7 +12,11 @@ namespace rodbed::detail {
 using staggered::Index3;
 
 void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, MomentumSystem& m) {
-  const Index3 n = fields.grid.n;
+  // the stored block (global cell lo + local index); on a cut grid the values at its outer
+  // layer use clamped neighbours, and only the faces of owned cells read them
+  const Index3 n = fields.grid.stored_extent();
+  const Index3 origin = fields.grid.stored.lo;
+  const Index3 whole = fields.grid.n;
   const auto& eps = fields.voidage;
   const std::array<const std::vector<double>*, 3> vel{&fields.u, &fields.v, &fields.w};
   // cells: eps mu (du_d/dx_d - 2/3 div u)
@@ -57,7 +61,10 @@ void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, Mome
         const auto& ue = *vel[static_cast<std::size_t>(e)];
         staggered::parallel_for_each(dims, [&](const Index3& g) {
           const int a = g[static_cast<std::size_t>(d)];
-          if (a == 0 || a == n[static_cast<std::size_t>(d)]) return;
+          const int global = a + origin[static_cast<std::size_t>(d)];
+          if (a == 0 || a == n[static_cast<std::size_t>(d)] || global == 0 ||
+              global == whole[static_cast<std::size_t>(d)])
+            return;
           const std::size_t hi = staggered::linear(fe.dims, g);  // e-face at d-cell a
           const std::size_t lo = hi - fe.stride[static_cast<std::size_t>(d)];
           const std::size_t gi = staggered::linear(dims, g);

@@ -1,8 +1,13 @@
 // A uniform Cartesian grid over the bed's box [0, Lx] x [0, Ly] x [0, Lz], with nx x ny x nz
-// cells. Cell (i, j, k) has linear index i + nx (j + ny k). `owned` is the block of cells this
-// process owns (parallel/decomposition.hpp): all of them in one process.
+// cells. `owned` is the block of cells this process owns (parallel/decomposition.hpp): all of
+// them in one process. `stored` is the block whose values this process holds: the owned cells
+// and a ghost layer around them (clipped to the grid), copies of the neighbours' cells. Cells
+// are named by their global (i, j, k) everywhere; cell (i, j, k) is stored at
+// (i - lo) + sx ((j - lo) + sy (k - lo)), with lo and sx, sy of the stored block, which is
+// i + nx (j + ny k) when the grid is whole.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -21,13 +26,33 @@ struct Grid {
   std::array<int, 3> n{1, 1, 1};
   Vec3 length = Vec3::Ones();
   CellBlock owned{{0, 0, 0}, {1, 1, 1}};
+  CellBlock stored{{0, 0, 0}, {1, 1, 1}};
 
   Grid() = default;
   Grid(std::array<int, 3> cells, const Vec3& size)
-      : n(cells), length(size), owned{{0, 0, 0}, cells} {}
-  // The decomposition's grid, with the block of cells this process owns.
-  explicit Grid(const Decomposition& d, const Vec3& size)
-      : n(d.grid_cells()), length(size), owned(d.owned_cells()) {}
+      : n(cells), length(size), owned{{0, 0, 0}, cells}, stored{{0, 0, 0}, cells} {}
+  // The decomposition's grid, with the block of cells this process owns and `ghost_layers`
+  // layers of its neighbours' cells around it.
+  Grid(const Decomposition& d, const Vec3& size, int ghost_layers = 0)
+      : n(d.grid_cells()),
+        length(size),
+        owned(d.owned_cells()),
+        stored(ghosted_block(d.owned_cells(), d.grid_cells(), ghost_layers)) {}
+  // BLOCK grown by LAYERS cells on every side, clipped to a grid of CELLS.
+  [[nodiscard]] static CellBlock ghosted_block(const CellBlock& block, std::array<int, 3> cells,
+                                               int layers) {
+    CellBlock b = block;
+    for (std::size_t d = 0; d < 3; ++d) {
+      b.lo[d] = std::max(0, b.lo[d] - layers);
+      b.hi[d] = std::min(cells[d], b.hi[d] + layers);
+    }
+    return b;
+  }
+  [[nodiscard]] std::array<int, 3> stored_extent() const {
+    return {stored.hi[0] - stored.lo[0], stored.hi[1] - stored.lo[1], stored.hi[2] - stored.lo[2]};
+  }
+  // Whether this process holds every cell (one process, or the gas whole on every process).
+  [[nodiscard]] bool whole() const { return stored == CellBlock{{0, 0, 0}, n}; }
   [[nodiscard]] Vec3 spacing() const {
     return {length[0] / n[0], length[1] / n[1], length[2] / n[2]};
   }
@@ -35,20 +60,28 @@ struct Grid {
     const Vec3 h = spacing();
     return h[0] * h[1] * h[2];
   }
-  [[nodiscard]] std::size_t cells() const {
+  // Cells held here (the stored block; the whole grid in one process).
+  [[nodiscard]] std::size_t cells() const { return static_cast<std::size_t>(stored.count()); }
+  // Cells of the whole grid.
+  [[nodiscard]] std::size_t total_cells() const {
     return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) *
            static_cast<std::size_t>(n[2]);
   }
+  // Where global cell (i, j, k), which must be stored here, is held.
   [[nodiscard]] std::size_t index(int i, int j, int k) const {
-    return linear_index(i, j, k, n[0], n[1]);
+    return linear_index(i - stored.lo[0], j - stored.lo[1], k - stored.lo[2],
+                        stored.hi[0] - stored.lo[0], stored.hi[1] - stored.lo[1]);
   }
   // Cell that contains point x (clamped to the grid, so points on the boundary belong to it).
   [[nodiscard]] std::array<int, 3> locate(const Vec3& x) const;
   // Linear index of the cell a point's volume is counted in: the cell that contains it, or the
   // nearest one for a point outside the box (clamped into the box first, so that a point far
   // outside cannot overflow the integer cell index; docs/model.md section 6).
+  // Where the grid is cut, the nearest stored cell: the ghost layer must be wide enough that a
+  // point of an owned rod never needs this.
   [[nodiscard]] std::size_t nearest_cell(const Vec3& x) const {
-    const auto c = locate(x.cwiseMax(Vec3::Zero()).cwiseMin(length));
+    auto c = locate(x.cwiseMax(Vec3::Zero()).cwiseMin(length));
+    for (std::size_t d = 0; d < 3; ++d) c[d] = std::clamp(c[d], stored.lo[d], stored.hi[d] - 1);
     return index(c[0], c[1], c[2]);
   }
   [[nodiscard]] Vec3 cell_centre(int i, int j, int k) const {

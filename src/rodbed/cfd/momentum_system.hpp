@@ -11,7 +11,7 @@
 
 namespace rodbed::detail {
 
-// Momentum equation of face f of one component:
+// Momentum equation of face f of one component (faces of the stored cells, cfd/grid.hpp):
 //   ap[f] u_f = sum_dir a[dir][f] u_nb(dir) + b[f] - eps_f V (p_+ - p_-) / h
 // Neighbour dir is -x, +x, -y, +y, -z, +z; a is zero where the neighbour lies outside the
 // face lattice (boundary rules are folded into ap and b). Fixed faces have unknown[f] == 0.
@@ -19,6 +19,9 @@ struct FaceSystem {
   staggered::Index3 dims{};
   std::array<std::size_t, 3> stride{};
   std::vector<char> unknown;
+  // Faces this process owns (gas_halo.hpp), and those of them it solves (owned and unknown);
+  // the others are ghosts, copies of a neighbour's. Every face in one process.
+  std::vector<char> owned, solved;
   std::vector<std::ptrdiff_t> cell_lo, cell_hi;  // cells on either side; -1 where none
   std::vector<double> ap, b, eps;
   std::array<std::vector<double>, 6> a;

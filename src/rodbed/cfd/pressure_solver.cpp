@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -52,11 +53,22 @@ PressureSolver::PressureSolver(std::array<int, 3> cells, double tolerance, int m
                                PressureMethod method)
     : PressureSolver(
           Decomposition::whole(Vec3::Zero(), Vec3(cells[0], cells[1], cells[2]), cells, 0.0),
-          tolerance, max_iterations, method) {}
+          Communicator::single(), tolerance, max_iterations, method) {}
 
-PressureSolver::PressureSolver(const Decomposition& decomposition, double tolerance,
-                               int max_iterations, PressureMethod method)
-    : cells_(decomposition.grid_cells()), tolerance_(tolerance), max_iterations_(max_iterations) {
+namespace {
+MPI_Comm hypre_communicator(bool over_processes) {
+  return over_processes ? MPI_COMM_WORLD : MPI_COMM_SELF;
+}
+}  // namespace
+
+PressureSolver::PressureSolver(const Decomposition& decomposition, const Communicator& comm,
+                               double tolerance, int max_iterations, PressureMethod method)
+    : cells_(decomposition.grid_cells()),
+      over_processes_(decomposition.ranks() > 1),
+      tolerance_(tolerance),
+      max_iterations_(max_iterations) {
+  if (decomposition.ranks() != comm.size())
+    throw std::logic_error("PressureSolver: the decomposition's ranks are not the communicator's");
   const std::array<int, 3> cells = cells_;
   const CellBlock& owned = decomposition.owned_cells();
   if (decomposition.ranks() > 1 && method == PressureMethod::direct)
@@ -90,14 +102,13 @@ PressureSolver::PressureSolver(const Decomposition& decomposition, double tolera
     return;
   }
   hypre_ = std::make_unique<Hypre>();
-  // One process: its own communicator (a run spread over processes gives hypre theirs).
-  const MPI_Comm comm = MPI_COMM_SELF;
+  const MPI_Comm hypre_comm = hypre_communicator(over_processes_);
   auto& h = *hypre_;
   for (std::size_t d = 0; d < 3; ++d) {
     h.lower[d] = owned.lo[d];
     h.upper[d] = owned.hi[d] - 1;
   }
-  HYPRE_StructGridCreate(comm, 3, &h.grid);
+  HYPRE_StructGridCreate(hypre_comm, 3, &h.grid);
   HYPRE_StructGridSetExtents(h.grid, h.lower.data(), h.upper.data());
   HYPRE_StructGridAssemble(h.grid);
   HYPRE_StructStencilCreate(3, 7, &h.stencil);
@@ -105,11 +116,11 @@ PressureSolver::PressureSolver(const Decomposition& decomposition, double tolera
     auto offset = kOffsets[static_cast<std::size_t>(e)];
     HYPRE_StructStencilSetElement(h.stencil, e, offset.data());
   }
-  HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix);
+  HYPRE_StructMatrixCreate(hypre_comm, h.grid, h.stencil, &h.matrix);
   HYPRE_StructMatrixInitialize(h.matrix);
-  HYPRE_StructVectorCreate(comm, h.grid, &h.b);
+  HYPRE_StructVectorCreate(hypre_comm, h.grid, &h.b);
   HYPRE_StructVectorInitialize(h.b);
-  HYPRE_StructVectorCreate(comm, h.grid, &h.x);
+  HYPRE_StructVectorCreate(hypre_comm, h.grid, &h.x);
   HYPRE_StructVectorInitialize(h.x);
 }
 
@@ -150,7 +161,7 @@ void PressureSolver::set_matrix(const System& system) {
 
   if (h.pcg != nullptr) HYPRE_StructPCGDestroy(h.pcg);
   if (h.pfmg != nullptr) HYPRE_StructPFMGDestroy(h.pfmg);
-  const MPI_Comm comm = MPI_COMM_SELF;
+  const MPI_Comm comm = hypre_communicator(over_processes_);
   HYPRE_StructPCGCreate(comm, &h.pcg);
   HYPRE_StructPCGSetTol(h.pcg, tolerance_);
   HYPRE_StructPCGSetMaxIter(h.pcg, max_iterations_);

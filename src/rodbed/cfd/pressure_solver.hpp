@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "rodbed/parallel/communicator.hpp"
 #include "rodbed/parallel/decomposition.hpp"
 
 #include "rodbed/case/gas_models.hpp"
@@ -30,11 +31,11 @@ class PressureSolver {
     std::vector<double> rhs;
   };
 
-  // The system over the cells this process owns (decomposition.owned_cells()); hypre's Struct
-  // interface takes that block as its box on the processes' communicator. The direct method
-  // needs the whole grid in one process.
-  PressureSolver(const Decomposition& decomposition, double tolerance, int max_iterations,
-                 PressureMethod method = PressureMethod::automatic);
+  // The system over the cells this process owns (decomposition.owned_cells(), x fastest);
+  // hypre's Struct interface takes that block as this process's box of one grid over comm's
+  // processes (the decomposition's ranks). The direct method needs the whole grid in one process.
+  PressureSolver(const Decomposition& decomposition, const Communicator& comm, double tolerance,
+                 int max_iterations, PressureMethod method = PressureMethod::automatic);
   // The whole grid of `cells` in one process.
   PressureSolver(std::array<int, 3> cells, double tolerance, int max_iterations,
                  PressureMethod method = PressureMethod::automatic);
@@ -69,6 +70,7 @@ class PressureSolver {
   PressureSolveResult solve_direct(const std::vector<double>& rhs, std::vector<double>& x);
   PressureSolveResult solve_multigrid(const std::vector<double>& rhs, std::vector<double>& x);
   std::array<int, 3> cells_;
+  bool over_processes_ = false;  // hypre on every process of the run, not on this one alone
   double tolerance_;
   int max_iterations_;
   bool direct_ = false;
