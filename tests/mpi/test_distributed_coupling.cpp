@@ -1,9 +1,12 @@
-// The coupled step over processes while the gas grid is whole on every process: each process
+// The coupled step over processes, with the gas grid whole on every process (each process
 // deposits the satellites of its own rods, the cell sums are added over all processes in rank
-// order, and every process solves the same gas. Against the same step in one process (every
-// rank also steps the whole bed alone as the reference):
+// order, and every process solves the same gas) and with the gas grid cut along the rods' blocks
+// (satellites near a cut deposit into ghost cells, summed into their owners; each process solves
+// its own cells, the pressure in one hypre system over all). Against the same step in one
+// process (every rank also steps the whole bed alone as the reference):
 //   - the first exchange's void fraction, exchange coefficient and pressure, and every rod's
-//     fluid force, equal one process's to round-off;
+//     fluid force, equal one process's to round-off (whole gas) or, where the multigrid solve
+//     to a relative residual of 1e-12 enters (pressure, and through it the forces), to 1e-9;
 //   - the momentum handed to the gas equals minus what the rods receive at every step, and the
 //     deposited solids volume equals the rods' volume.
 #include <gtest/gtest.h>
@@ -47,13 +50,23 @@ struct CoupledBed {
   std::unique_ptr<Coupler> coupler;
 };
 
-// The packed bed, spread over COMM's processes when SPREAD, with a fresh coupled start.
-CoupledBed coupled_bed(const Case& c, const Communicator& comm, bool spread) {
+enum class Layout { one_process, gas_whole, gas_cut };
+
+// The packed bed in one process, or spread over COMM's processes with the gas whole on each or
+// cut along the rods' blocks, with a fresh coupled start.
+CoupledBed coupled_bed(const Case& c, const Communicator& comm, Layout layout) {
   CoupledBed b;
   b.dem = std::make_unique<DemSystem>(c);
   (void)load_state(kPacked, c, *b.dem, nullptr);
-  if (spread) spread_bed(c, *b.dem, comm);
-  b.gas = std::make_unique<GasSolver>(GasSettings::from_case(c));
+  if (layout != Layout::one_process) spread_bed(c, *b.dem, comm);
+  GasSettings gas = GasSettings::from_case(c);
+  if (layout == Layout::gas_cut) {
+    const Decomposition& d = b.dem->halo().decomposition();
+    gas.solver_tolerance = 1e-12;
+    b.gas = std::make_unique<GasSolver>(gas, d, comm, gas_ghost_layers(d));
+  } else {
+    b.gas = std::make_unique<GasSolver>(gas);
+  }
   b.coupler =
       std::make_unique<Coupler>(CouplerSettings::from_case(c), *b.dem, *b.gas, CouplerStart::fresh);
   return b;
@@ -71,15 +84,20 @@ double largest_magnitude(const std::vector<double>& a) {
   return m;
 }
 
-TEST(DistributedCoupling, FirstExchangeEqualsOneProcess) {
+class FirstExchange : public ::testing::TestWithParam<Layout> {};
+
+TEST_P(FirstExchange, EqualsOneProcess) {
   const Communicator comm = Communicator::world();
   const Case c = coupled_small_bed();
-  CoupledBed one = coupled_bed(c, comm, false);
-  CoupledBed many = coupled_bed(c, comm, true);
+  const bool cut = GetParam() == Layout::gas_cut;
+  CoupledBed one = coupled_bed(c, comm, Layout::one_process);
+  CoupledBed many = coupled_bed(c, comm, GetParam());
+  EXPECT_EQ(many.gas->cut(), cut && comm.size() > 1);
   one.coupler->exchange();
   many.coupler->exchange();
   const GasFields& a = one.gas->fields();
-  const GasFields& b = many.gas->fields();
+  const GasFields b = many.gas->gathered_fields();
+  const double solve = cut ? 1e-9 : 1e-12;  // what the pressure solve leaves
   // A cell's solids volume is a sum of about 300 satellite shares, added in another order over
   // the processes: a few hundred ulps of the cell volume at most, far below 1e-12.
   const double dv = largest_difference(a.voidage, b.voidage);
@@ -89,7 +107,7 @@ TEST(DistributedCoupling, FirstExchangeEqualsOneProcess) {
   const double dp = largest_difference(a.pressure, b.pressure) / largest_magnitude(a.pressure);
   EXPECT_LT(dv, 1e-12);
   EXPECT_LT(dk, 1e-12);
-  EXPECT_LT(dp, 1e-12);
+  EXPECT_LT(dp, solve);
   // Every rod's fluid force and torque, by ID, against the one-process force scale.
   std::map<std::int64_t, std::size_t> at;
   const ParticleStore& ref = one.dem->particles();
@@ -108,25 +126,44 @@ TEST(DistributedCoupling, FirstExchangeEqualsOneProcess) {
   }
   df = comm.max(df);
   dt = comm.max(dt);
-  EXPECT_LT(df, 1e-12);
-  EXPECT_LT(dt, 1e-12);
+  EXPECT_LT(df, solve);
+  EXPECT_LT(dt, solve);
   EXPECT_EQ(comm.sum(ps.n_owned), ref.n_owned);
+  const CouplingReport& r1 = one.coupler->last_report();
+  const CouplingReport& rn = many.coupler->last_report();
+  EXPECT_NEAR(rn.solids_volume_grid, r1.solids_volume_grid, 1e-12 * r1.solids_volume_grid);
+  EXPECT_EQ(rn.capped_cells, r1.capped_cells);
+  EXPECT_LE((rn.force_on_gas - r1.force_on_gas).norm(), solve * r1.force_on_gas.norm());
   if (comm.is_root())
     std::printf(
-        "%d processes: void fraction %.2e, exchange coefficient %.2e, pressure %.2e, "
+        "%d processes, gas %s: void fraction %.2e, exchange coefficient %.2e, pressure %.2e, "
         "rod force %.2e, rod torque %.2e (relative)\n",
-        comm.size(), dv, dk, dp, df, dt);
+        comm.size(), cut ? "cut" : "whole", dv, dk, dp, df, dt);
 }
 
-TEST(DistributedCoupling, MomentumBalanceEveryStep) {
+INSTANTIATE_TEST_SUITE_P(DistributedCoupling, FirstExchange,
+                         ::testing::Values(Layout::gas_whole, Layout::gas_cut),
+                         [](const auto& info) {
+                           return info.param == Layout::gas_cut ? "GasCut" : "GasWhole";
+                         });
+
+class MomentumBalance : public ::testing::TestWithParam<Layout> {};
+
+TEST_P(MomentumBalance, HoldsEveryStep) {
   const Communicator comm = Communicator::world();
   const Case c = coupled_small_bed();
-  CoupledBed many = coupled_bed(c, comm, true);
+  CoupledBed many = coupled_bed(c, comm, GetParam());
   for (int s = 0; s < 10; ++s) {
     many.coupler->step();
     coupling_test::expect_exchange_balance(many.coupler->last_report(), s);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(DistributedCoupling, MomentumBalance,
+                         ::testing::Values(Layout::gas_whole, Layout::gas_cut),
+                         [](const auto& info) {
+                           return info.param == Layout::gas_cut ? "GasCut" : "GasWhole";
+                         });
 
 }  // namespace
 }  // namespace rodbed

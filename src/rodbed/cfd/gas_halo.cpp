@@ -52,6 +52,14 @@ LatticeBox stored_points(const CellBlock& stored, GasLattice lattice) {
   return b;
 }
 
+int gas_ghost_layers(const Decomposition& decomposition) {
+  int layers = 1;
+  for (int a = 0; a < 3; ++a)
+    layers =
+        std::max(layers, decomposition.cell_grid().cells_spanning(a, decomposition.ghost_width()));
+  return layers + 1;
+}
+
 GasHalo::GasHalo(const Decomposition& decomposition, int ghost_layers, const Communicator& comm)
     : comm_(comm) {
   const auto& blocks = decomposition.cell_blocks();

@@ -41,6 +41,12 @@ struct HaloField {
   int components = 1;
 };
 
+// Ghost layers a gas grid cut along DECOMPOSITION's blocks needs: as many cells as its ghost
+// width (the longest rod plus the skin: the farthest a satellite of an owned rod lies from its
+// block) spans on the widest axis, plus one for the stencils of the pressure gradient and of the
+// trilinear interpolants there.
+[[nodiscard]] int gas_ghost_layers(const Decomposition& decomposition);
+
 class GasHalo {
  public:
   // The exchanges of this process (comm's rank) for blocks grown by GHOST_LAYERS cells.

@@ -89,8 +89,11 @@ GasSolver::GasSolver(const GasSettings& s)
 
 namespace {
 
-const Decomposition& checked(const Decomposition& d, const GasSettings& s,
-                             const Communicator& comm) {
+// The decomposition of a cut grid; one process (whatever the domain its decomposition states)
+// holds the whole grid.
+Decomposition checked(const Decomposition& d, const GasSettings& s, const Communicator& comm) {
+  if (d.ranks() == 1 && comm.size() == 1)
+    return Decomposition::whole(Vec3::Zero(), s.domain, s.cells, 0.0);
   if (d.grid_cells() != s.cells ||
       !((d.domain_hi() - d.domain_lo() - s.domain).norm() <= 1e-12 * s.domain.norm()))
     throw std::logic_error("GasSolver: the decomposition is of another grid than gas.cells");

@@ -77,6 +77,8 @@ class GasSolver {
   [[nodiscard]] const Communicator& communicator() const { return comm_; }
   // Whether the grid is cut over processes (this process holds part of it).
   [[nodiscard]] bool cut() const { return halo_ != nullptr; }
+  // The exchanges of a cut grid (null when it is whole here).
+  [[nodiscard]] const GasHalo* halo() const { return halo_.get(); }
 
   // The fields of the whole grid on every process, from the owners' values (collective; the
   // fields themselves when the grid is whole here).

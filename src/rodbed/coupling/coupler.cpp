@@ -11,12 +11,36 @@
 #include "rodbed/core/stopwatch.hpp"
 
 namespace rodbed {
+namespace {
+
+// Global (i, j, k) of stored cell c (cfd/grid.hpp).
+std::array<int, 3> stored_cell(const Grid& g, std::size_t c) {
+  const auto e = g.stored_extent();
+  const auto nx = static_cast<std::size_t>(e[0]), ny = static_cast<std::size_t>(e[1]);
+  return {static_cast<int>(c % nx) + g.stored.lo[0], static_cast<int>(c / nx % ny) + g.stored.lo[1],
+          static_cast<int>(c / (nx * ny)) + g.stored.lo[2]};
+}
+
+bool owned_cell(const Grid& g, std::size_t c) {
+  const auto ijk = stored_cell(g, c);
+  return g.owned.contains(ijk[0], ijk[1], ijk[2]);
+}
+
+// Owners' values into a cut grid's ghost cells.
+void refresh_cells(const GasSolver& gas, std::vector<Vec3>& field) {
+  if (!gas.cut()) return;
+  gas.halo()->refresh(
+      HaloField{GasLattice::cells, std::span<double>(field.data()->data(), 3 * field.size()), 3});
+}
+
+}  // namespace
 
 Coupler::Coupler(const CouplerSettings& s, DemSystem& dem, GasSolver& gas, CouplerStart start)
     : dem_(dem),
       gas_(gas),
       model_(s.model),
-      voidage_(dem.particles().shapes, Halo(gas.decomposition(), dem.communicator())),
+      voidage_(dem.particles().shapes, Halo(gas.decomposition(), dem.communicator()),
+               gas.cut() ? gas.halo() : nullptr),
       coupled_(s.exchange),
       gas_on_(s.gas),
       pressure_force_(s.pressure_gradient_force),
@@ -77,11 +101,13 @@ void Coupler::exchange() {
   const Grid& g = f.grid;
   std::vector<Vec3>& u_before = u_before_;
   u_before.resize(g.cells());
-  const int rows = g.n[1] * g.n[2];
+  const auto extent = g.stored_extent();
+  const int rows = extent[1] * extent[2];
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < rows; ++r) {
-    const int j = r % g.n[1], k = r / g.n[1];
-    for (int i = 0; i < g.n[0]; ++i) u_before[g.index(i, j, k)] = f.exchange_velocity(i, j, k);
+    const int j = r % extent[1] + g.stored.lo[1], k = r / extent[1] + g.stored.lo[2];
+    for (int i = g.stored.lo[0]; i < g.stored.hi[0]; ++i)
+      u_before[g.index(i, j, k)] = f.exchange_velocity(i, j, k);
   }
 
   if (coupled_) {
@@ -97,7 +123,7 @@ void Coupler::exchange() {
       // CFDEM implicitCouple: K = |sum F_d| / (V |u_f - u_s|), capped (kg/m^3/s).
       double k = 0;
       if (fd > 0) k = fd >= max_k_ * vc * slip ? max_k_ : fd / (vc * slip);
-      if (fd > 0 && k == max_k_) ++capped;
+      if (fd > 0 && k == max_k_ && (!gas_.cut() || owned_cell(g, c))) ++capped;
       f.exchange_coefficient[c] = k;
       // The gas feels -K (u_f - u_s) + explicit; at the present u_f this is -(F_d + F_L) / V.
       f.explicit_source[c] =
@@ -129,13 +155,8 @@ Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
   Vec3 uf = Vec3::Zero();
   for (int k = 0; k < kSatellites; ++k) {
     if (sampling_ == GasSampling::cell) {
-      const std::size_t c = voidage_.cell(i, k);
-      const int nx = g.n[0], ny = g.n[1];
-      const int ci = static_cast<int>(c % static_cast<std::size_t>(nx));
-      const int cj =
-          static_cast<int>((c / static_cast<std::size_t>(nx)) % static_cast<std::size_t>(ny));
-      const int ck = static_cast<int>(c / static_cast<std::size_t>(nx * ny));
-      uf += f.exchange_velocity(ci, cj, ck);
+      const auto c = stored_cell(g, voidage_.cell(i, k));
+      uf += f.exchange_velocity(c[0], c[1], c[2]);
     } else {
       uf += gas_.velocity_at(voidage_.position(i, k));
     }
@@ -157,7 +178,10 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   constexpr double w = 1.0 / kSatellites;
   const bool rotational = model_.rotational_torque != RotationalTorqueId::off;
   // (1/2) curl u per cell, sampled at the satellites' cells like the velocity (section 10.1)
-  if (rotational) gas_rotation_ = cell_gas_rotation(f);
+  if (rotational) {
+    gas_rotation_ = cell_gas_rotation(f);
+    refresh_cells(gas_, gas_rotation_);
+  }
 #pragma omp parallel
   {
     // Each thread takes a contiguous range of rods and adds their reactions into its own cell
@@ -239,11 +263,10 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   }
   // The rods of the other processes reacted on cells of this one too: the cells' sums over all
   // (deposited, never lumped, so the exchange does not depend on the cut).
-  const Halo& halo = voidage_.halo();
-  halo.reverse_sum_cells(cell_drag_);
-  halo.reverse_sum_cells(cell_lift_);
-  halo.reverse_sum_cells(cell_beta_);
-  const Communicator& comm = halo.communicator();
+  voidage_.sum_cells(cell_drag_);
+  voidage_.sum_cells(cell_lift_);
+  voidage_.sum_cells(cell_beta_);
+  const Communicator& comm = voidage_.halo().communicator();
   report_.drag = comm.sum(report_.drag);
   report_.lift = comm.sum(report_.lift);
   report_.rotational_torque = comm.sum(report_.rotational_torque);
@@ -264,7 +287,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   apply_partial_.resize(threads);
   for (ReportSums& sums : apply_partial_) sums = ReportSums{};
-  const std::size_t row = static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]);
+  const bool cut = gas_.cut();
 #pragma omp parallel
   {
     const int t = omp_get_thread_num();
@@ -279,18 +302,22 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
          pressure_gradient_force = Vec3::Zero();
     const auto [c0, c1] = chunk_range(cells, nt, t);
     for (std::size_t c = c0; c < c1; ++c) {
-      const int i = static_cast<int>(c % static_cast<std::size_t>(g.n[0]));
-      const int j = static_cast<int>((c / static_cast<std::size_t>(g.n[0])) %
-                                     static_cast<std::size_t>(g.n[1]));
-      const int k = static_cast<int>(c / row);
+      const auto [i, j, k] = stored_cell(g, c);
+      // a cut grid's ghost cells are their owners' to count, and the outer layer has no
+      // neighbours for the pressure gradient (refreshed below)
+      const bool mine_here = !cut || g.owned.contains(i, j, k);
       const Vec3 u_new = f.exchange_velocity(i, j, k);
       const double kk = f.exchange_coefficient[c];
       const Vec3 on_gas = vc * (-kk * (u_new - f.solids_velocity[c]) + f.explicit_source[c]);
-      force_on_gas += on_gas;
+      if (mine_here) force_on_gas += on_gas;
       extra[c] =
           cell_beta_[c] > 0 ? Vec3(kk * vc * (u_new - u_before[c]) / cell_beta_[c]) : Vec3::Zero();
-      if (pressure_force_) grad_p_[c] = gas_.cell_pressure_gradient(i, j, k);
+      if (pressure_force_)
+        grad_p_[c] = mine_here ? gas_.cell_pressure_gradient(i, j, k) : Vec3::Zero();
     }
+#pragma omp barrier
+#pragma omp master
+    if (pressure_force_) refresh_cells(gas_, grad_p_);  // MPI from the main thread only
 #pragma omp barrier
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {

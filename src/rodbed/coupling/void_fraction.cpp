@@ -10,8 +10,8 @@
 
 namespace rodbed {
 
-VoidFraction::VoidFraction(const std::vector<RodShape>& shapes, Halo halo)
-    : halo_(std::move(halo)) {
+VoidFraction::VoidFraction(const std::vector<RodShape>& shapes, Halo halo, const GasHalo* cut)
+    : halo_(std::move(halo)), cut_(cut) {
   patterns_.reserve(shapes.size());
   for (const RodShape& s : shapes)
     patterns_.push_back(SatellitePattern::of_rod(s.radius, s.shaft_length));
@@ -19,6 +19,8 @@ VoidFraction::VoidFraction(const std::vector<RodShape>& shapes, Halo halo)
 
 void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   const Grid& g = fields.grid;
+  owned_ = g.owned;
+  stored_ = g.stored;
   const std::size_t n = ps.n_owned;
   const std::size_t cells = g.cells();
   pos_.resize(n * kSatellites);
@@ -68,8 +70,8 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     }
   }
   // Satellites in another process's cells: their volume and momentum to the owners.
-  halo_.reverse_sum_cells(solids_);
-  halo_.reverse_sum_cells(momentum_);
+  sum_cells(solids_);
+  sum_cells(momentum_);
   const auto n_cells = static_cast<long long>(cells);
 #pragma omp parallel for schedule(static)
   for (long long cc = 0; cc < n_cells; ++cc) {
@@ -81,7 +83,39 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
 }
 
 double VoidFraction::total_solids_volume() const {
-  return halo_.sum_over_cells(std::accumulate(solids_.begin(), solids_.end(), 0.0));
+  return sum_over_owned(solids_);
+}
+
+void VoidFraction::sum_cells(std::span<double> field) const {
+  if (cut_ == nullptr) {
+    halo_.reverse_sum_cells(field);
+    return;
+  }
+  const HaloField f{GasLattice::cells, field};
+  cut_->reverse_sum(std::span<const HaloField>(&f, 1));
+}
+
+void VoidFraction::sum_cells(std::span<Vec3> field) const {
+  if (cut_ == nullptr) {
+    halo_.reverse_sum_cells(field);
+    return;
+  }
+  const HaloField f{GasLattice::cells, std::span<double>(field.data()->data(), 3 * field.size()),
+                    3};
+  cut_->reverse_sum(std::span<const HaloField>(&f, 1));
+}
+
+double VoidFraction::sum_over_owned(const std::vector<double>& per_cell) const {
+  if (cut_ == nullptr)
+    return halo_.sum_over_cells(std::accumulate(per_cell.begin(), per_cell.end(), 0.0));
+  const int sx = stored_.hi[0] - stored_.lo[0], sy = stored_.hi[1] - stored_.lo[1];
+  double sum = 0;
+  for (int k = owned_.lo[2]; k < owned_.hi[2]; ++k)
+    for (int j = owned_.lo[1]; j < owned_.hi[1]; ++j)
+      for (int i = owned_.lo[0]; i < owned_.hi[0]; ++i)
+        sum +=
+            per_cell[linear_index(i - stored_.lo[0], j - stored_.lo[1], k - stored_.lo[2], sx, sy)];
+  return halo_.communicator().sum(sum);
 }
 
 }  // namespace rodbed

@@ -4,13 +4,15 @@
 // solids volume on the grid always equals the total rod volume. The per-satellite cells are
 // kept, because the drag reaction goes back to the gas with the same weights. Deposits that fall
 // into another process's cells go through the halo's reverse sum into their owners
-// (parallel/halo.hpp), so the field does not depend on the decomposition.
+// (parallel/halo.hpp; on a gas grid cut over the processes, its ghost cells: cfd/gas_halo.hpp),
+// so the field does not depend on the decomposition.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "rodbed/cfd/gas_fields.hpp"
+#include "rodbed/cfd/gas_halo.hpp"
 #include "rodbed/dem/particles.hpp"
 #include "rodbed/parallel/halo.hpp"
 #include "rodbed/shape/satellite_points.hpp"
@@ -19,7 +21,10 @@ namespace rodbed {
 
 class VoidFraction {
  public:
-  explicit VoidFraction(const std::vector<RodShape>& shapes, Halo halo = Halo::one_process());
+  // CUT: the gas grid's exchanges where it is cut over the processes (null while the grid is
+  // whole on every process: the deposits are then summed over all of them through HALO).
+  explicit VoidFraction(const std::vector<RodShape>& shapes, Halo halo = Halo::one_process(),
+                        const GasHalo* cut = nullptr);
 
   // Fills fields.voidage = 1 - solids / V_cell and fields.solids_velocity (volume-weighted
   // velocity of the satellites in the cell, v + omega x r of their rod; zero in empty cells)
@@ -35,6 +40,13 @@ class VoidFraction {
   [[nodiscard]] const std::vector<double>& solids_volume() const { return solids_; }  // per cell
   [[nodiscard]] double total_solids_volume() const;  // sum over all cells (m^3)
   [[nodiscard]] const Halo& halo() const { return halo_; }
+  // Cell values summed over the processes: ghost cells into their owners on a cut grid, every
+  // process's whole grid in rank order otherwise; every copy ends with the sum.
+  void sum_cells(std::span<double> field) const;
+  void sum_cells(std::span<Vec3> field) const;
+  // Sum over the cells each process owns of a per-cell count or value (every cell once).
+  [[nodiscard]] double sum_over_owned(const std::vector<double>& per_cell) const;
+  [[nodiscard]] bool cut() const { return cut_ != nullptr; }
 
  private:
   static std::size_t slot(std::size_t i, int k) {
@@ -42,6 +54,8 @@ class VoidFraction {
   }
   std::vector<SatellitePattern> patterns_;
   Halo halo_;
+  const GasHalo* cut_ = nullptr;
+  CellBlock owned_, stored_;  // of the grid of the last deposit
   std::vector<Vec3> pos_;
   std::vector<std::uint32_t> cell_;
   std::vector<double> solids_;
