@@ -84,6 +84,10 @@ double largest_magnitude(const std::vector<double>& a) {
   return m;
 }
 
+std::string layout_name(const ::testing::TestParamInfo<Layout>& p) {
+  return p.param == Layout::gas_cut ? "GasCut" : "GasWhole";
+}
+
 class FirstExchange : public ::testing::TestWithParam<Layout> {};
 
 TEST_P(FirstExchange, EqualsOneProcess) {
@@ -142,10 +146,7 @@ TEST_P(FirstExchange, EqualsOneProcess) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DistributedCoupling, FirstExchange,
-                         ::testing::Values(Layout::gas_whole, Layout::gas_cut),
-                         [](const auto& info) {
-                           return info.param == Layout::gas_cut ? "GasCut" : "GasWhole";
-                         });
+                         ::testing::Values(Layout::gas_whole, Layout::gas_cut), layout_name);
 
 class MomentumBalance : public ::testing::TestWithParam<Layout> {};
 
@@ -160,10 +161,7 @@ TEST_P(MomentumBalance, HoldsEveryStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DistributedCoupling, MomentumBalance,
-                         ::testing::Values(Layout::gas_whole, Layout::gas_cut),
-                         [](const auto& info) {
-                           return info.param == Layout::gas_cut ? "GasCut" : "GasWhole";
-                         });
+                         ::testing::Values(Layout::gas_whole, Layout::gas_cut), layout_name);
 
 }  // namespace
 }  // namespace rodbed

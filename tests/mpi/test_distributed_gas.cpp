@@ -163,6 +163,34 @@ TEST(DistributedGas, SetFromWholeAndGatherRoundTrip) {
   expect_same_gas(gas.gathered_fields(), one.fields(), one.pressure_drop(), "continued");
 }
 
+// A re-cut (the rods' blocks changed at a rebuild) keeps the state exactly, and the steps after
+// it equal those of a grid never re-cut.
+TEST(DistributedGas, RecutKeepsTheState) {
+  const Communicator comm = Communicator::world();
+  const GasSettings s = bed_gas();
+  GasSolver kept(s, bisected(s, comm), comm, 1);
+  GasSolver moved(s, bisected(s, comm), comm, 1);
+  for (GasSolver* g : {&kept, &moved}) {
+    fill_bed(*g);
+    g->initialise_hydrostatic();
+    g->step(1e-4);
+  }
+  const GasFields before = moved.gathered_fields();
+  moved.recut(crosswise(s, comm));
+  EXPECT_EQ(moved.decomposition().cell_blocks(), crosswise(s, comm).cell_blocks());
+  const GasFields after = moved.gathered_fields();
+  EXPECT_EQ(after.u, before.u);
+  EXPECT_EQ(after.w, before.w);
+  EXPECT_EQ(after.pressure, before.pressure);
+  EXPECT_EQ(after.voidage_old, before.voidage_old);
+  EXPECT_EQ(after.exchange_coefficient, before.exchange_coefficient);
+  for (int n = 0; n < 3; ++n) {
+    kept.step(1e-4);
+    moved.step(1e-4);
+  }
+  expect_same_gas(moved.gathered_fields(), kept.gathered_fields(), kept.pressure_drop(), "re-cut");
+}
+
 // Laminar duct flow of tests/unit/cfd/test_gas_duct.cpp (8 cells across the depth), marched to
 // its steady state.
 TEST(DistributedGas, DuctFlowReachesTheOneProcessSteadyState) {

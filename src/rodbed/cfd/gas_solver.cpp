@@ -106,19 +106,30 @@ Decomposition checked(const Decomposition& d, const GasSettings& s, const Commun
 
 GasSolver::GasSolver(const GasSettings& s, const Decomposition& decomposition,
                      const Communicator& comm, int ghost_layers)
-    : settings_(s),
-      decomposition_(checked(decomposition, s, comm)),
-      comm_(comm),
-      fields_(Grid(decomposition_, s.domain,
-                   decomposition.ranks() > 1 ? std::max(1, ghost_layers) : 0)),
-      h_(fields_.grid.spacing()),
-      pressure_solver_(decomposition_, comm, s.solver_tolerance, s.solver_max_iterations,
-                       s.pressure_method),
-      momentum_(std::make_unique<detail::MomentumSystem>()) {
+    : settings_(s), comm_(comm), ghost_layers_(std::max(1, ghost_layers)) {
   if (s.pressure_corrections < 1) throw InputError("gas.pressure_corrections must be at least 1");
+  build(checked(decomposition, s, comm));
+}
+
+void GasSolver::recut(const Decomposition& decomposition) {
+  const GasFields whole = gathered_fields();
+  build(checked(decomposition, settings_, comm_));
+  set_from_whole(whole);
+}
+
+// The fields, exchanges, face systems and pressure solver of this process's part of the grid.
+void GasSolver::build(const Decomposition& decomposition) {
+  const GasSettings& s = settings_;
+  decomposition_ = decomposition;
+  fields_ =
+      GasFields(Grid(decomposition_, s.domain, decomposition_.ranks() > 1 ? ghost_layers_ : 0));
+  h_ = fields_.grid.spacing();
+  pressure_solver_ = std::make_unique<PressureSolver>(decomposition_, comm_, s.solver_tolerance,
+                                                      s.solver_max_iterations, s.pressure_method);
+  momentum_ = std::make_unique<detail::MomentumSystem>();
   const Grid& grid = fields_.grid;
-  if (!grid.whole())
-    halo_ = std::make_unique<GasHalo>(decomposition_, std::max(1, ghost_layers), comm_);
+  halo_.reset();
+  if (!grid.whole()) halo_ = std::make_unique<GasHalo>(decomposition_, ghost_layers_, comm_);
   const Index3 n = grid.n;
   const Index3 cells_here = grid.stored_extent();
   origin_ = grid.stored.lo;
@@ -166,7 +177,7 @@ GasSolver::GasSolver(const GasSettings& s, const Decomposition& decomposition,
   for (auto& o : pressure_system_.off) o.assign(owned, 0.0);
   pressure_system_.rhs.assign(owned, 0.0);
   fields_.pressure.assign(grid.cells(), s.outlet_pressure);
-  if (halo_) owned_pressure_.assign(owned, 0.0);
+  owned_pressure_.assign(halo_ ? owned : 0, 0.0);
 }
 
 Index3 GasSolver::global(const Index3& local) const {
@@ -542,7 +553,7 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
     sys.diag[ci] = diag;
     sys.rhs[ci] = rhs;
   });
-  if (new_matrix) pressure_solver_.set_matrix(sys);
+  if (new_matrix) pressure_solver_->set_matrix(sys);
   const PressureSolveResult res = solve_pressure(sys.rhs);
   report_.pressure_solves.push_back(res);
   report_.pressure_iterations = std::max(report_.pressure_iterations, res.iterations);
@@ -566,7 +577,7 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
 // The solve over the owned cells; on a cut grid their pressures are copied out of the stored
 // block and back, and the ghosts refreshed.
 PressureSolveResult GasSolver::solve_pressure(const std::vector<double>& rhs) {
-  if (!halo_) return pressure_solver_.solve(rhs, fields_.pressure);
+  if (!halo_) return pressure_solver_->solve(rhs, fields_.pressure);
   const Grid& g = fields_.grid;
   const CellBlock& o = g.owned;
   std::size_t q = 0;
@@ -574,7 +585,7 @@ PressureSolveResult GasSolver::solve_pressure(const std::vector<double>& rhs) {
     for (int j = o.lo[1]; j < o.hi[1]; ++j)
       for (int i = o.lo[0]; i < o.hi[0]; ++i)
         owned_pressure_[q++] = fields_.pressure[g.index(i, j, k)];
-  const PressureSolveResult res = pressure_solver_.solve(rhs, owned_pressure_);
+  const PressureSolveResult res = pressure_solver_->solve(rhs, owned_pressure_);
   q = 0;
   for (int k = o.lo[2]; k < o.hi[2]; ++k)
     for (int j = o.lo[1]; j < o.hi[1]; ++j)

@@ -86,6 +86,8 @@ class GasSolver {
   // Takes every stored value (ghosts included) from fields of the whole grid, the same on every
   // process (a continued run's saved gas).
   void set_from_whole(const GasFields& whole);
+  // Cuts the grid along new blocks (the rods' re-cut), the state kept exactly (collective).
+  void recut(const Decomposition& decomposition);
 
   // Starts the gas over the present void fraction: uniform vertical velocity U0/eps on every
   // z face, the hydrostatic pressure, and voidage_old = voidage (no d eps/dt at the first step).
@@ -127,6 +129,7 @@ class GasSolver {
   void account_exchange();
   [[nodiscard]] double face_pressure_difference(int d, int i, int j, int k) const;
   void update_fluxes();
+  void build(const Decomposition& decomposition);
   [[nodiscard]] PressureSolveResult solve_pressure(const std::vector<double>& rhs);
   // Global indices of a stored lattice point.
   [[nodiscard]] std::array<int, 3> global(const std::array<int, 3>& local) const;
@@ -136,11 +139,12 @@ class GasSolver {
   GasSettings settings_;
   Decomposition decomposition_;  // the cells this process owns (parallel/decomposition.hpp)
   Communicator comm_;
+  int ghost_layers_ = 1;                // where the grid is cut
   std::unique_ptr<GasHalo> halo_;       // where the grid is cut
   std::array<int, 3> origin_{0, 0, 0};  // global indices of the first stored cell
   GasFields fields_;
   Vec3 h_;
-  PressureSolver pressure_solver_;
+  std::unique_ptr<PressureSolver> pressure_solver_;
   std::unique_ptr<detail::MomentumSystem> momentum_;
   GasStepReport report_;
   PressureSolver::System pressure_system_;  // kept to avoid reallocating every correction

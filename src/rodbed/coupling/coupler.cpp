@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -56,6 +57,9 @@ Coupler::Coupler(const CouplerSettings& s, DemSystem& dem, GasSolver& gas, Coupl
     resistance_.push_back(
         RotationalResistance::of_rod(rod.radius, rod.shaft_length, s.gas_viscosity));
   }
+  recuts_seen_ = dem.recuts();
+  if (gas.cut() && !(gas.decomposition().cell_blocks() == dem.halo().decomposition().cell_blocks()))
+    throw std::logic_error("Coupler: the gas grid is cut along other blocks than the rods'");
   if (start == CouplerStart::fresh) {
     voidage_.deposit(dem_.particles(), gas_.fields());
     gas_.initialise_hydrostatic();  // over the void fraction just deposited
@@ -66,8 +70,19 @@ void Coupler::step() {
   exchange();
   Stopwatch clock;
   for (int s = 0; s < substeps_; ++s) dem_.step(dem_dt_);
+  follow_recut();
   report_.dem_seconds = clock.lap();
   report_.time = dem_.time();
+}
+
+// A cut gas grid follows the rods' blocks: when the DEM has cut the bed afresh (at a neighbour
+// list rebuild), the gas is cut along the new blocks with its state kept, before the next
+// deposit needs the new blocks' cells.
+void Coupler::follow_recut() {
+  if (!gas_.cut() || dem_.recuts() == recuts_seen_) return;
+  recuts_seen_ = dem_.recuts();
+  gas_.recut(dem_.halo().decomposition());
+  voidage_.set_cut(gas_.halo());
 }
 
 // A fresh report that keeps the capacity of the gas report's vectors (no allocation per step).

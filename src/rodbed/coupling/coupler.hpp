@@ -84,6 +84,7 @@ class Coupler {
   void compute_rod_forces(const std::vector<Vec3>& cell_velocity);
   void apply_after_gas_step(const std::vector<Vec3>& cell_velocity_before);
   void reset_report();
+  void follow_recut();
 
   DemSystem& dem_;
   GasSolver& gas_;
@@ -99,6 +100,7 @@ class Coupler {
   double max_k_ = 1e6;
   double gas_dt_ = 1e-4, dem_dt_ = 5e-6;
   int substeps_ = 20;
+  std::size_t recuts_seen_ = 0;
   Vec3 gravity_;
   double gas_density_ = 1.2;
 

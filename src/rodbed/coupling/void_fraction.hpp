@@ -47,6 +47,7 @@ class VoidFraction {
   // Sum over the cells each process owns of a per-cell count or value (every cell once).
   [[nodiscard]] double sum_over_owned(const std::vector<double>& per_cell) const;
   [[nodiscard]] bool cut() const { return cut_ != nullptr; }
+  void set_cut(const GasHalo* cut) { cut_ = cut; }
 
  private:
   static std::size_t slot(std::size_t i, int k) {
