@@ -21,6 +21,7 @@
 #include "rodbed/dem/pour.hpp"
 #include "rodbed/io/checkpoint.hpp"
 #include "rodbed/parallel/communicator.hpp"
+#include "rodbed/sim/gas_setup.hpp"
 #include "rodbed/sim/state_io.hpp"
 #include "rodbed/sim/timing_breakdown.hpp"
 #include "run_setup.hpp"
@@ -41,14 +42,15 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
                   const BenchOptions& opts) {
   if (!c.gas.enabled || !c.coupling.enabled)
     throw InputError("(command line)", "--coupled", "needs gas.enabled and coupling.enabled");
-  GasSolver gas(GasSettings::from_case(c));
-  if (saved_gas && saved_gas->grid.n != gas.fields().grid.n)
+  if (saved_gas && saved_gas->grid.n != c.gas.cells)
     throw InputError(opts.from, "/gas/cells",
                      fmt::format("the checkpoint's gas grid is {}x{}x{}, the case's gas.cells "
                                  "{}x{}x{}",
                                  saved_gas->grid.n[0], saved_gas->grid.n[1], saved_gas->grid.n[2],
                                  c.gas.cells[0], c.gas.cells[1], c.gas.cells[2]));
-  if (saved_gas) gas.fields() = *saved_gas;  // as a continued run does (voidage_old included)
+  // as a continued run does (voidage_old included); cut along the rods' blocks under mpirun
+  const std::unique_ptr<GasSolver> gas_solver = make_gas(c, dem, saved_gas ? &*saved_gas : nullptr);
+  GasSolver& gas = *gas_solver;
   Coupler coupler(CouplerSettings::from_case(c), dem, gas,
                   saved_gas ? CouplerStart::continued : CouplerStart::fresh);
   std::cout << (saved_gas ? "gas                the checkpoint's state\n"
@@ -61,7 +63,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
     coupler.step();
     timing.add_step(coupler.last_report());
   }
-  // The slowest process's time; every process's rods (the gas runs whole on each).
+  // The slowest process's time; every process's rods.
   const Communicator& comm = dem.communicator();
   const double wall =
       comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -7,7 +7,7 @@
 - one time series, one summary, one snapshot collection, written once;
 - bad input stops all processes with one message and exit code 2: more processes than the grid
   can be cut into, a ghost width wider than a block, another case's checkpoint;
-- a coupled run (gas whole on every process): continued at 2 bit for bit, at 1 and 3;
+- a coupled run (gas whole on every process, and cut): continued at 2 bit for bit, at 1 and 3;
 - `rodbed sweep --ranks 2`: a point stopped by a signal continues from its checkpoint;
 - `mpirun rodbed pack`: the pour follows one process's, the packed bed is one process's within
   the scatter between seeds, and runs at other process counts.
@@ -123,13 +123,15 @@ with tempfile.TemporaryDirectory() as tmp:
           and text.count("rodbed: error") == 1,
           f"another case's checkpoint at 3 processes: exit 2, one message naming the file and "
           f"key ({text.strip()[-300:]})")
-    # A coupled run (the gas whole on every process, the rods' deposits summed over all):
-    # checkpointed at 2 processes and continued at 2 it ends bit for bit where the uninterrupted
-    # run ends, gas fields included; the checkpoint continues at 1 and 3 processes.
-    def coupled(np_, out, start, end):
+    # A coupled run, the gas whole on every process (the rods' deposits summed over all) and cut
+    # along the rods' blocks (gas.over_processes): checkpointed at 2 processes and continued at 2
+    # it ends bit for bit where the uninterrupted run ends, gas fields included; the checkpoint
+    # continues at 1 and 3 processes, and loaded at 3 and saved at once its state is the saved one.
+    def coupled(np_, out, start, end, spread):
         cmd = [mpiexec, "--oversubscribe", "-np", str(np_), rodbed, "run", str(case), "--from",
                str(start), "--out", str(out), "--threads", "1", "--quiet",
                "--set", "gas.inlet_velocity=2.0", "--set", f"time.end={end}",
+               "--set", f"gas.over_processes={spread}",
                "--set", "output.checkpoint_interval=1", "--set", "output.snapshots=false"]
         return subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
 
@@ -137,24 +139,39 @@ with tempfile.TemporaryDirectory() as tmp:
         with h5py.File(path) as f:
             return {"gas/" + k: d[()] for k, d in f["gas"].items() if isinstance(d, h5py.Dataset)}
 
-    cwhole = coupled(2, tmp / "cwhole", packed, 0.002)
-    check(cwhole.returncode == 0,
-          f"coupled, 2 processes, 0.002 s: exit 0 ({cwhole.stderr.strip()[-300:]})")
-    cfirst = coupled(2, tmp / "cfirst", packed, 0.001)
-    csaved = tmp / "cfirst" / "checkpoint.h5"
-    cmore = coupled(2, tmp / "cmore", csaved, 0.002)
-    check(cfirst.returncode == 0 and cmore.returncode == 0, "coupled, continued at 2: exit 0")
-    a_end, b_end = tmp / "cwhole" / "checkpoint.h5", tmp / "cmore" / "checkpoint.h5"
-    check(same(datasets(a_end), datasets(b_end)) and same(gas_datasets(a_end), gas_datasets(b_end)),
-          "coupled, continued at 2 processes: rods and gas bit-identical to the uninterrupted run")
-    for np_ in (1, 3):
-        r = coupled(np_, tmp / f"cat{np_}", csaved, 0.002)
-        check(r.returncode == 0, f"coupled checkpoint of 2 processes continued at {np_}: exit 0 "
-                                 f"({r.stderr.strip()[-200:]})")
-    summary = json.loads((tmp / "cwhole" / "summary.json").read_text())
-    check(summary["performance"]["processes"] == 2 and summary["rods"] == 8070
-          and summary.get("pressure_drop_mean_pa", 0) > 0,
-          "coupled at 2 processes: one summary of the whole bed with its pressure drop")
+    for spread in ("whole", "cut"):
+        cwhole = coupled(2, tmp / f"cwhole_{spread}", packed, 0.002, spread)
+        check(cwhole.returncode == 0,
+              f"coupled ({spread} gas), 2 processes, 0.002 s: exit 0 ({cwhole.stderr.strip()[-300:]})")
+        cfirst = coupled(2, tmp / f"cfirst_{spread}", packed, 0.001, spread)
+        csaved = tmp / f"cfirst_{spread}" / "checkpoint.h5"
+        cmore = coupled(2, tmp / f"cmore_{spread}", csaved, 0.002, spread)
+        check(cfirst.returncode == 0 and cmore.returncode == 0,
+              f"coupled ({spread} gas), continued at 2: exit 0")
+        a_end, b_end = tmp / f"cwhole_{spread}" / "checkpoint.h5", tmp / f"cmore_{spread}" / "checkpoint.h5"
+        check(same(datasets(a_end), datasets(b_end)) and same(gas_datasets(a_end), gas_datasets(b_end)),
+              f"coupled ({spread} gas), continued at 2 processes: rods and gas bit-identical to the "
+              "uninterrupted run")
+        for np_ in (1, 3):
+            r = coupled(np_, tmp / f"cat{np_}_{spread}", csaved, 0.002, spread)
+            check(r.returncode == 0, f"coupled ({spread} gas) checkpoint of 2 processes continued "
+                                     f"at {np_}: exit 0 ({r.stderr.strip()[-200:]})")
+        kept = tmp / f"kept_{spread}.h5"
+        still = subprocess.run(
+            [mpiexec, "--oversubscribe", "-np", "3", test_mpi,
+             "--gtest_filter=DistributedCoupling.ResavesACoupledStateUnchanged"],
+            capture_output=True, text=True, timeout=600,
+            env=dict(env, RODBED_RESAVE_COUPLED_FROM=str(csaved), RODBED_RESAVE_COUPLED_TO=str(kept),
+                     RODBED_RESAVE_SPREAD=spread))
+        check(still.returncode == 0 and kept.exists() and same(gas_datasets(csaved), gas_datasets(kept))
+              and same(datasets(csaved), datasets(kept)),
+              f"coupled ({spread} gas) checkpoint of 2 processes loaded at 3 and saved: the same "
+              f"rods and gas ({still.stdout.strip()[-200:]})")
+        summary = json.loads((tmp / f"cwhole_{spread}" / "summary.json").read_text())
+        check(summary["performance"]["processes"] == 2 and summary["rods"] == 8070
+              and summary.get("pressure_drop_mean_pa", 0) > 0,
+              f"coupled ({spread} gas) at 2 processes: one summary of the whole bed with its "
+              "pressure drop")
 
     # rodbed sweep --ranks 2: each point an mpirun job; stopped by SIGTERM it keeps its
     # checkpoint, and the same command continues it to the end with one seamless time series.

@@ -27,6 +27,7 @@
 #include "rodbed/coupling/coupler_settings.hpp"
 #include "rodbed/dem/dem_system.hpp"
 #include "rodbed/parallel/communicator.hpp"
+#include "rodbed/sim/gas_setup.hpp"
 #include "rodbed/sim/state_io.hpp"
 
 namespace rodbed {
@@ -162,6 +163,28 @@ TEST_P(MomentumBalance, HoldsEveryStep) {
 
 INSTANTIATE_TEST_SUITE_P(DistributedCoupling, MomentumBalance,
                          ::testing::Values(Layout::gas_whole, Layout::gas_cut), layout_name);
+
+// A coupled run's checkpoint loaded here (gas whole or cut over these processes, by
+// RODBED_RESAVE_SPREAD) and saved at once: check_mpi_runs.py compares the files.
+TEST(DistributedCoupling, ResavesACoupledStateUnchanged) {
+  const char* from = std::getenv("RODBED_RESAVE_COUPLED_FROM");
+  const char* to = std::getenv("RODBED_RESAVE_COUPLED_TO");
+  const char* spread = std::getenv("RODBED_RESAVE_SPREAD");
+  if (from == nullptr || to == nullptr || spread == nullptr)
+    GTEST_SKIP() << "run by check_mpi_runs.py";
+  const Communicator comm = Communicator::world();
+  Case c = coupled_small_bed();
+  c.gas.over_processes = spread;
+  DemSystem dem(c);
+  const GasSettings s = GasSettings::from_case(c);
+  GasFields saved{Grid(s.cells, s.domain)};
+  const SavedState st = load_state(from, c, dem, &saved);
+  spread_bed(c, dem, comm, &st.cut);
+  const std::unique_ptr<GasSolver> gas = make_gas(c, dem, &saved);
+  EXPECT_EQ(gas->cut(), std::string(spread) == "cut" && comm.size() > 1);
+  GasFields buffer;
+  save_state(to, st.kind, c, dem, whole_gas_fields(gas.get(), buffer), st.meta.gas_steps, st.meta);
+}
 
 }  // namespace
 }  // namespace rodbed

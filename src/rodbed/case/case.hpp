@@ -69,6 +69,7 @@ struct GasSpec {
   int pressure_corrections = 2;
   bool gravity = true;  // eps rho_f g in the gas momentum equation
   std::string pressure_solver{model_name(pressure_methods(), PressureMethod::automatic)};
+  std::string over_processes{model_name(gas_spreads(), GasSpread::automatic)};
   double solver_tolerance = 1e-10;
   int solver_max_iterations = 500;
   double max_cfl = 0.5;  // only checked (the step is fixed by time.gas_step)

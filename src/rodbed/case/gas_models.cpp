@@ -13,6 +13,22 @@ ModelTable<WallCondition> wall_conditions() {
   return table;
 }
 
+ModelTable<GasSpread> gas_spreads() {
+  static constexpr std::array<ModelEntry<GasSpread>, 3> table{{
+      {"auto", GasSpread::automatic,
+       "whole where gas.pressure_solver = auto takes the direct solver for this grid (small "
+       "grids, where one direct solve costs less than a multigrid solve over the processes), "
+       "else cut"},
+      {"cut", GasSpread::cut,
+       "each process solves the gas cells of its rods' block (a ghost layer of its neighbours' "
+       "cells around them; the pressure by multigrid over all processes): the memory and work "
+       "of the gas spread with the bed"},
+      {"whole", GasSpread::whole,
+       "every process solves the whole grid, the rods' deposits summed over all processes"},
+  }};
+  return table;
+}
+
 ModelTable<PressureMethod> pressure_methods() {
   static constexpr std::array<ModelEntry<PressureMethod>, 3> table{{
       {"auto", PressureMethod::automatic,

@@ -215,6 +215,11 @@ std::vector<KeyDef> build_schema() {
   add(key("gas.pressure_solver", K::Choice, "-", d.gas.pressure_solver, any(),
           described("Pressure equation solver.", pressure_methods()),
           RB_FIELD(std::string, c.gas.pressure_solver), model_names(pressure_methods())));
+  add(key("gas.over_processes", K::Choice, "-", d.gas.over_processes, any(),
+          described("How the gas is spread over the processes of a run under mpirun (one process "
+                    "always solves the whole grid).",
+                    gas_spreads()),
+          RB_FIELD(std::string, c.gas.over_processes), model_names(gas_spreads())));
   add(key("gas.solver_tolerance", K::Double, "-", d.gas.solver_tolerance, open_closed(0, 1e-2),
           "Relative residual tolerance of the pressure solver.",
           RB_FIELD(double, c.gas.solver_tolerance)));

@@ -19,6 +19,7 @@ GasSettings GasSettings::from_case(const Case& c) {
   s.gravity = c.gravity;
   s.pressure_method =
       find_model(pressure_methods(), c.gas.pressure_solver, "gas.pressure_solver", c.source_file);
+  s.spread = find_model(gas_spreads(), c.gas.over_processes, "gas.over_processes", c.source_file);
   s.solver_tolerance = c.gas.solver_tolerance;
   s.solver_max_iterations = c.gas.solver_max_iterations;
   s.max_cfl = c.gas.max_cfl;

@@ -23,7 +23,8 @@ struct GasSettings {
   bool gravity_on = true;        // eps rho_f g in the momentum equation
   Vec3 gravity = Vec3(0, 0, -9.81);
   PressureMethod pressure_method = PressureMethod::automatic;
-  double solver_tolerance = 1e-10;  // relative residual of the pressure solve
+  GasSpread spread = GasSpread::automatic;  // under mpirun: cut or whole (sim/gas_setup.hpp)
+  double solver_tolerance = 1e-10;          // relative residual of the pressure solve
   int solver_max_iterations = 500;
   double max_cfl = 0.5;  // reported against, not enforced: the gas step is fixed
   // The momentum predictor is solved by red-black Gauss-Seidel sweeps; the system is strongly

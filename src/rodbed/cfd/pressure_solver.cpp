@@ -44,6 +44,12 @@ constexpr std::array<std::array<HYPRE_Int, 3>, 7> kOffsets{
     {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
 }  // namespace
 
+bool PressureSolver::direct_takes(std::array<int, 3> cells) {
+  return direct_band(cells) <= kDirectBandLimit &&
+         8.0 * static_cast<double>(direct_band(cells) + 1) * cells[0] * cells[1] * cells[2] <=
+             kDirectBytesLimit;
+}
+
 std::size_t PressureSolver::direct_band(std::array<int, 3> cells) {
   std::sort(cells.begin(), cells.end());
   return static_cast<std::size_t>(cells[0]) * static_cast<std::size_t>(cells[1]);
@@ -75,11 +81,8 @@ PressureSolver::PressureSolver(const Decomposition& decomposition, const Communi
     throw InputError("", "gas.pressure_solver",
                      "'direct' factors the whole grid in one process; use 'multigrid' (or "
                      "'auto') when the run is spread over processes");
-  direct_ = method == PressureMethod::direct ||
-            (method == PressureMethod::automatic && decomposition.ranks() == 1 &&
-             direct_band(cells) <= kDirectBandLimit &&
-             8.0 * static_cast<double>(direct_band(cells) + 1) * cells[0] * cells[1] * cells[2] <=
-                 kDirectBytesLimit);
+  direct_ = method == PressureMethod::direct || (method == PressureMethod::automatic &&
+                                                 decomposition.ranks() == 1 && direct_takes(cells));
   if (direct_) {
     direct_state_ = std::make_unique<Direct>();
     auto& d = *direct_state_;

@@ -60,6 +60,8 @@ class PressureSolver {
   // 120 cells), 1.4x faster at b = 72 (24 x 3 x 240), 1.1x slower at b = 108 (36 x 3 x 120) and
   // 2.3x slower at b = 144 (24 x 6 x 240) (BENCHMARKS.md).
   static std::size_t direct_band(std::array<int, 3> cells);
+  // Whether PressureMethod::automatic takes the direct solver for this grid in one process.
+  static bool direct_takes(std::array<int, 3> cells);
   static constexpr std::size_t kDirectBandLimit = 96;
   static constexpr double kDirectBytesLimit = 1024.0 * 1024.0 * 1024.0;
 

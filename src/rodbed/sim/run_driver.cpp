@@ -22,6 +22,7 @@
 #include "rodbed/io/snapshot_writer.hpp"
 #include "rodbed/setup/packing.hpp"
 #include "rodbed/sim/bed_snapshot.hpp"
+#include "rodbed/sim/gas_setup.hpp"
 #include "rodbed/sim/guards.hpp"
 #include "rodbed/sim/last_good_state.hpp"
 #include "rodbed/sim/run_summary.hpp"
@@ -90,8 +91,8 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
                               const StopRequested& stop_requested) {
   const fs::path out = config.out_dir;
   const Communicator comm = Communicator::world();
-  // Over several processes the DEM is spread and the gas runs whole on every process, with
-  // the rods' deposits summed over all (docs/parallel.md).
+  // Over several processes the DEM is spread and the gas grid cut along the rods' blocks, the
+  // deposits near a cut summed into their owners' cells (docs/parallel.md).
   if (comm.size() > 1 && config.from.empty() && c.initial_state.empty())
     throw InputError(c.source_file, "initial_state",
                      "a run over several processes starts from a packed or saved state: give "
@@ -104,13 +105,19 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
   const auto wall_start = std::chrono::steady_clock::now();
 
   DemSystem dem(c);
-  std::unique_ptr<GasSolver> gas;
-  if (c.gas.enabled) gas = std::make_unique<GasSolver>(GasSettings::from_case(c));
-  GasFields* fields = gas ? &gas->fields() : nullptr;
-
-  const Start start = load_start(c, config, dem, fields, stop_requested);
+  std::optional<GasFields> saved;  // the whole grid's gas as a checkpoint holds it
+  if (c.gas.enabled) {
+    const GasSettings s = GasSettings::from_case(c);
+    saved.emplace(Grid(s.cells, s.domain));
+  }
+  const Start start = load_start(c, config, dem, saved ? &*saved : nullptr, stop_requested);
   spread_bed(c, dem, comm, &start.cut);
   const bool continuing = start.continuing;
+  std::unique_ptr<GasSolver> gas;
+  if (c.gas.enabled) gas = make_gas(c, dem, continuing ? &*saved : nullptr);
+  saved.reset();
+  GasFields gathered;  // a cut grid's whole fields, for output
+  const auto fields = [&]() { return whole_gas_fields(gas.get(), gathered); };
   long long gas_steps = start.gas_steps;
   // A continued run keeps the gas state exactly as saved (voidage_old included); a new one
   // starts from the hydrostatic gas over the rods' void fraction.
@@ -143,12 +150,12 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
 
   auto record = [&]() { series.record(dem, gas.get()); };
   auto snapshot = [&]() {
-    if (c.output.snapshots) write_bed_snapshot(snapshots.get(), dem, fields);
+    if (c.output.snapshots) write_bed_snapshot(snapshots.get(), dem, fields());
   };
   const std::string checkpoint_path = (out / "checkpoint.h5").string();
-  auto checkpoint = [&]() { save_state(checkpoint_path, kStateRun, c, dem, fields, gas_steps); };
+  auto checkpoint = [&]() { save_state(checkpoint_path, kStateRun, c, dem, fields(), gas_steps); };
   LastGoodState good;
-  auto keep_good = [&]() { good.keep(c, dem, fields, gas_steps); };
+  auto keep_good = [&]() { good.keep(c, dem, fields(), gas_steps); };
 
   if (!continuing) {
     record();
