@@ -27,6 +27,7 @@ std::map<std::string, std::vector<std::string>> registry_names() {
       {"contact.flat_wall_damping", model_names(flat_wall_dampings())},
       {"gas.wall_condition", model_names(wall_conditions())},
       {"gas.pressure_solver", model_names(pressure_methods())},
+      {"gas.over_processes", model_names(gas_spreads())},
       {"coupling.preset", coupling_preset_names()},
       {"coupling.drag", model_names(drag_laws())},
       {"coupling.voidage", model_names(voidage_corrections())},
@@ -74,6 +75,7 @@ TEST(ModelRegistries, EveryTableHoldsEachEnumeratorOnce) {
   expect_complete(flat_wall_dampings(), "flat_wall_dampings");
   expect_complete(wall_conditions(), "wall_conditions");
   expect_complete(pressure_methods(), "pressure_methods");
+  expect_complete(gas_spreads(), "gas_spreads");
   expect_complete(drag_laws(), "drag_laws");
   expect_complete(log_bases(), "log_bases");
   expect_complete(voidage_corrections(), "voidage_corrections");
