@@ -1,5 +1,7 @@
 // rodbed bench: time DEM steps (no gas) on a packed bed, either read from a checkpoint (--from)
 // or poured first (not timed).
+#include <sys/resource.h>
+
 #include <chrono>
 #include <ctime>
 #include <iostream>
@@ -33,6 +35,35 @@ namespace {
 // OpenFOAM v1912 DPMFoam on the same bed (spheres), particle-steps/s per DEM sub-step
 // (BENCHMARKS.md, peer figures): what the coupled figure is compared with.
 constexpr double kDpmFoamParticleStepsPerSecond = 2.4e5;
+
+// What each process holds and exchanges (collective): its gas cells, a cut grid's ghost points
+// per refresh and neighbours, and its peak memory (the largest and the sum over processes).
+nlohmann::json process_footprint(const GasSolver& gas, const Communicator& comm) {
+  const GasHalo* halo = gas.halo();
+  const auto points = [&](GasLattice l) {
+    return halo != nullptr ? static_cast<double>(halo->ghost_points(l)) : 0.0;
+  };
+  const double ghost_cells = points(GasLattice::cells);
+  const double ghost_faces =
+      points(GasLattice::x_faces) + points(GasLattice::y_faces) + points(GasLattice::z_faces);
+  const double peers = halo != nullptr ? static_cast<double>(halo->peers().size()) : 0.0;
+  const auto owned = static_cast<double>(gas.fields().grid.owned.count());
+  const auto stored = static_cast<double>(gas.fields().grid.cells());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto rss = static_cast<double>(usage.ru_maxrss);  // KiB on Linux
+  const int n = comm.size();
+  return {{"gas_cut", gas.cut()},
+          {"gas_cells_owned_per_process_max", comm.max(owned)},
+          {"gas_cells_stored_per_process_max", comm.max(stored)},
+          {"gas_ghost_cells_per_process_mean", comm.sum(ghost_cells) / n},
+          {"gas_ghost_cells_per_process_max", comm.max(ghost_cells)},
+          {"gas_ghost_faces_per_process_mean", comm.sum(ghost_faces) / n},
+          {"gas_ghost_faces_per_process_max", comm.max(ghost_faces)},
+          {"gas_neighbours_per_process_max", comm.max(peers)},
+          {"peak_rss_kib_per_process_max", comm.max(rss)},
+          {"peak_rss_kib_total", comm.sum(rss)}};
+}
 
 // Whole coupled steps (void fraction, rod forces, one gas step, the DEM sub-steps) on the bed,
 // with the gas state of the checkpoint (a run's: a bubbling bed goes on bubbling) or, from a
@@ -93,6 +124,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
                      {"ratio_to_dpmfoam", psps / kDpmFoamParticleStepsPerSecond},
                      {"inlet_velocity_m_per_s", c.gas.inlet_velocity}};
     j.update(timing.json(wall));
+    j.update(process_footprint(gas, comm));
     std::cout << j.dump() << "\n";
   }
   return kExitOk;
@@ -179,7 +211,8 @@ int cmd_bench(const CommonOptions& common, const BenchOptions& opts) {
   dem.set_spatial_order(!opts.no_reorder);
   const Communicator comm = Communicator::world();
   if (comm.size() > 1) {
-    spread_bed(c, dem, comm);
+    spread_bed(c, dem, comm, nullptr,
+               opts.coupled ? run_cost_weights(c, comm.size()) : kDemCostWeights);
     say(fmt::format("bench: {} processes, {} to {} rods each, {} ghosts on the busiest",
                     comm.size(), static_cast<std::size_t>(comm.min(double(ps.n_owned))),
                     static_cast<std::size_t>(comm.max(double(ps.n_owned))),

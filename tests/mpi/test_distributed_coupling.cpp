@@ -59,7 +59,9 @@ CoupledBed coupled_bed(const Case& c, const Communicator& comm, Layout layout) {
   CoupledBed b;
   b.dem = std::make_unique<DemSystem>(c);
   (void)load_state(kPacked, c, *b.dem, nullptr);
-  if (layout != Layout::one_process) spread_bed(c, *b.dem, comm);
+  if (layout != Layout::one_process)
+    spread_bed(c, *b.dem, comm, nullptr,
+               layout == Layout::gas_cut ? kCutGasCostWeights : kDemCostWeights);
   GasSettings gas = GasSettings::from_case(c);
   if (layout == Layout::gas_cut) {
     const Decomposition& d = b.dem->halo().decomposition();
@@ -179,7 +181,7 @@ TEST(DistributedCoupling, ResavesACoupledStateUnchanged) {
   const GasSettings s = GasSettings::from_case(c);
   GasFields saved{Grid(s.cells, s.domain)};
   const SavedState st = load_state(from, c, dem, &saved);
-  spread_bed(c, dem, comm, &st.cut);
+  spread_bed(c, dem, comm, &st.cut, run_cost_weights(c, comm.size()));
   const std::unique_ptr<GasSolver> gas = make_gas(c, dem, &saved);
   EXPECT_EQ(gas->cut(), std::string(spread) == "cut" && comm.size() > 1);
   GasFields buffer;

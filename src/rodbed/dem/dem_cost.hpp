@@ -22,4 +22,10 @@ namespace rodbed {
 // DEM.
 inline constexpr CostWeights kDemCostWeights{1.0, 0.75, 0.0};
 
+// A run whose gas grid is cut along the blocks steps the DEM and then the gas, each phase ending
+// in an exchange, so each must be balanced on its own, not their sum: the DEM's weights, and
+// blocks that are columns of the whole height where the grid allows (a bed dense below and
+// empty above then gives every column its share of the rods and of the cells).
+inline constexpr CostWeights kCutGasCostWeights{1.0, 0.75, 0.0, true};
+
 }  // namespace rodbed

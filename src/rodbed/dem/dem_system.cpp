@@ -154,9 +154,11 @@ void DemSystem::distribute(const Decomposition& d, const Communicator& comm) {
 // sums over processes are exact in any order); the cut is a bisection of the grid's cell costs
 // (parallel/decomposition.hpp), the same on every process.
 void DemSystem::recut_if_unbalanced() {
-  const double w_rod = kDemCostWeights.rod, w_contact = kDemCostWeights.contact;
+  const double w_rod = cost_weights_.rod, w_contact = cost_weights_.contact;
+  const double w_cell = cost_weights_.cell;
   const double mine = w_rod * static_cast<double>(ps_.n_owned) +
-                      w_contact * static_cast<double>(last_.contacts_particle);
+                      w_contact * static_cast<double>(last_.contacts_particle) +
+                      w_cell * static_cast<double>(halo_.decomposition().owned_cells().count());
   const double mean = comm_.sum(mine) / comm_.size();
   imbalance_ = mean > 0 ? comm_.max(mine) / mean : 1.0;
   if (imbalance_ <= rebalance_above_) return;
@@ -175,8 +177,9 @@ void DemSystem::recut_if_unbalanced() {
       cost[grid.nearest_cell(ps_.position[list_.order[list_.partner[k]]])] += 0.5 * w_contact;
     }
   comm_.sum_in_place(cost);
-  Decomposition fresh =
-      Decomposition::bisection(lo, hi, n, d.ghost_width(), comm_.size(), comm_.rank(), cost);
+  for (double& c : cost) c += w_cell;  // once, after the sum over the processes
+  Decomposition fresh = Decomposition::bisection(lo, hi, n, d.ghost_width(), comm_.size(),
+                                                 comm_.rank(), cost, cost_weights_.columns_first);
   // Where whole cells cannot balance better (a bed filling few cells), the present cut stays:
   // a re-cut must lower the imbalance both cuts give this cost by more than 1 %.
   if (Decomposition::imbalance(fresh.block_costs(cost)) >=

@@ -18,6 +18,8 @@
 // loading a state keep the store as it is.
 #pragma once
 
+#include "rodbed/dem/dem_cost.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -72,6 +74,9 @@ class DemSystem {
   // many times the bed was cut afresh because it exceeded DemSettings::rebalance_above.
   [[nodiscard]] double imbalance() const { return imbalance_; }
   [[nodiscard]] std::size_t recuts() const { return recuts_; }
+  // What the re-cuts balance (dem/dem_cost.hpp): the DEM's work, or with a cut gas grid the
+  // gas cells' too.
+  void set_cost_weights(const CostWeights& w) { cost_weights_ = w; }
   // The reach of a contact beyond a block: the longest rod (tip to tip) plus the skin.
   [[nodiscard]] double ghost_width() const;
   // Whole-bed views for saving on the root (collective): every process's owned rods, in ID
@@ -160,6 +165,7 @@ class DemSystem {
   bool distributed_ = false;                    // more than one process
   bool needs_distributed_build_ = false;        // rods placed since the last build
   double rebalance_above_ = 1.1;
+  CostWeights cost_weights_ = kDemCostWeights;
   double imbalance_ = 1;
   std::size_t recuts_ = 0;
   // At a rebuild: measures the imbalance and, above rebalance_above_, cuts the bed afresh.

@@ -22,8 +22,8 @@ constexpr double kSameExtent = 1e-9;
 class Bisector {
  public:
   Bisector(const CellGrid& grid, std::span<const double> cost, BisectionCapacity& capacity,
-           CutTree& tree)
-      : grid_(grid), cost_(cost), capacity_(capacity), tree_(tree) {}
+           CutTree& tree, bool columns_first)
+      : grid_(grid), cost_(cost), capacity_(capacity), tree_(tree), columns_first_(columns_first) {}
 
   // Builds the subtree that gives `box` to ranks [first, first + ranks); returns its node.
   int build(const CellBlock& box, int first, int ranks) {
@@ -96,6 +96,7 @@ class Bisector {
     }
     std::array<int, 3> order{0, 1, 2};
     std::stable_sort(order.begin(), order.end(), [&](int p, int q) {
+      if (columns_first_ && (p == 2) != (q == 2)) return q == 2;  // z after x and y
       return extent[static_cast<std::size_t>(p)] >
              extent[static_cast<std::size_t>(q)] * (1 + kSameExtent);
     });
@@ -136,18 +137,20 @@ class Bisector {
   std::span<const double> cost_;
   BisectionCapacity& capacity_;
   CutTree& tree_;
+  bool columns_first_ = false;
 };
 
 }  // namespace
 
 CutTree bisect_by_cost(const CellGrid& grid, double ghost_width, int ranks,
-                       std::span<const double> cell_cost) {
+                       std::span<const double> cell_cost, bool columns_first) {
   BisectionCapacity capacity(grid, ghost_width);
   if (!capacity.fits(capacity.units(grid.cells), ranks))
     throw InputError("(command line)", "ranks", capacity.refusal(ranks));
   CutTree tree;
   tree.blocks.resize(static_cast<std::size_t>(ranks));
-  Bisector(grid, cell_cost, capacity, tree).build(CellBlock{{0, 0, 0}, grid.cells}, 0, ranks);
+  Bisector(grid, cell_cost, capacity, tree, columns_first)
+      .build(CellBlock{{0, 0, 0}, grid.cells}, 0, ranks);
   return tree;
 }
 

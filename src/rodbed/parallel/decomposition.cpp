@@ -90,11 +90,13 @@ Decomposition Decomposition::whole(const Vec3& domain_lo, const Vec3& domain_hi,
 
 Decomposition Decomposition::bisection(const Vec3& domain_lo, const Vec3& domain_hi,
                                        const std::array<int, 3>& cells, double ghost_width,
-                                       int ranks, int rank, std::span<const double> cell_cost) {
+                                       int ranks, int rank, std::span<const double> cell_cost,
+                                       bool columns_first) {
   const CellGrid grid = checked_grid(domain_lo, domain_hi, cells, ghost_width);
   check_ranks(ranks, rank);
   check_costs(grid, cell_cost);
-  return assemble(grid, ghost_width, bisect_by_cost(grid, ghost_width, ranks, cell_cost), rank);
+  return assemble(grid, ghost_width,
+                  bisect_by_cost(grid, ghost_width, ranks, cell_cost, columns_first), rank);
 }
 
 Decomposition Decomposition::slabs(const Vec3& domain_lo, const Vec3& domain_hi,

@@ -18,9 +18,14 @@
 
 namespace rodbed {
 
-// Cost weights of a cell's content for balancing (cost units per DEM step).
+// Cost weights of a cell's content for balancing (cost units per DEM step), and how the cuts
+// run: columns_first cuts across x and y before z, so that every block is a column of the whole
+// height where the grid allows, and a layered bed (dense below, freeboard above) gives each block
+// its share of the rods and of the gas cells alike (a run whose gas grid is cut along the blocks
+// steps both, one after the other).
 struct CostWeights {
   double rod = 1, contact = 1, cell = 0;
+  bool columns_first = false;
 };
 
 class Decomposition {
@@ -36,7 +41,8 @@ class Decomposition {
   // ghost width thick, and for costs of the wrong count, negative or not finite.
   static Decomposition bisection(const Vec3& domain_lo, const Vec3& domain_hi,
                                  const std::array<int, 3>& cells, double ghost_width, int ranks,
-                                 int rank, std::span<const double> cell_cost);
+                                 int rank, std::span<const double> cell_cost,
+                                 bool columns_first = false);
   // Equal slabs along z (the naive cut), each at least the ghost width thick.
   static Decomposition slabs(const Vec3& domain_lo, const Vec3& domain_hi,
                              const std::array<int, 3>& cells, double ghost_width, int ranks,

@@ -37,7 +37,7 @@ BedCost cell_cost_of_rods(const Case& c, const ParticleStore& ps,
 }
 
 Decomposition partition_bed(const Case& c, const DemSystem& dem, const Communicator& comm,
-                            const NeighbourReference* saved) {
+                            const NeighbourReference* saved, const CostWeights& weights) {
   const Vec3 lo = Vec3::Zero();
   if (saved != nullptr && saved->ranks == comm.size() && comm.size() > 1) {
     std::vector<CellBlock> blocks(static_cast<std::size_t>(saved->ranks));
@@ -49,11 +49,12 @@ Decomposition partition_bed(const Case& c, const DemSystem& dem, const Communica
     return Decomposition::from_cell_blocks(lo, c.domain, c.gas.cells, dem.ghost_width(),
                                            std::move(blocks), comm.rank());
   }
-  BedCost bed =
-      cell_cost_of_rods(c, dem.particles(), dem.export_contacts(), "(the bed)", kDemCostWeights);
+  BedCost bed = cell_cost_of_rods(c, dem.particles(), dem.export_contacts(), "(the bed)",
+                                  {weights.rod, weights.contact, 0.0});
   if (dem.distributed()) comm.sum_in_place(bed.cell_cost);
+  for (double& cost : bed.cell_cost) cost += weights.cell;  // once, not once per process
   return Decomposition::bisection(lo, c.domain, c.gas.cells, dem.ghost_width(), comm.size(),
-                                  comm.rank(), bed.cell_cost);
+                                  comm.rank(), bed.cell_cost, weights.columns_first);
 }
 
 }  // namespace rodbed

@@ -44,6 +44,7 @@ struct BedCost {
 // order). Throws InputError when the grid cannot be cut into that many blocks.
 [[nodiscard]] Decomposition partition_bed(const Case& c, const DemSystem& dem,
                                           const Communicator& comm,
-                                          const NeighbourReference* saved = nullptr);
+                                          const NeighbourReference* saved = nullptr,
+                                          const CostWeights& weights = kDemCostWeights);
 
 }  // namespace rodbed

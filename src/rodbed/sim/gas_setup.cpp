@@ -16,9 +16,17 @@ bool cut_over_processes(const GasSettings& s) {
 
 }  // namespace
 
+bool gas_cut_over_processes(const Case& c, int processes) {
+  return c.gas.enabled && processes > 1 && cut_over_processes(GasSettings::from_case(c));
+}
+
+CostWeights run_cost_weights(const Case& c, int processes) {
+  return gas_cut_over_processes(c, processes) ? kCutGasCostWeights : kDemCostWeights;
+}
+
 std::unique_ptr<GasSolver> make_gas(const Case& c, const DemSystem& dem, const GasFields* saved) {
   const GasSettings settings = GasSettings::from_case(c);
-  if (!dem.distributed() || dem.communicator().size() == 1 || !cut_over_processes(settings)) {
+  if (!dem.distributed() || !gas_cut_over_processes(c, dem.communicator().size())) {
     auto gas = std::make_unique<GasSolver>(settings);
     if (saved != nullptr) gas->fields() = *saved;
     return gas;

@@ -13,6 +13,11 @@
 
 namespace rodbed {
 
+// Whether a run of case C over PROCESSES processes cuts its gas grid (gas.over_processes).
+[[nodiscard]] bool gas_cut_over_processes(const Case& c, int processes);
+// What the cut of such a run balances: the DEM's work, and the gas cells' where the grid is cut.
+[[nodiscard]] CostWeights run_cost_weights(const Case& c, int processes);
+
 // SAVED: a continued run's gas state over the whole grid (voidage_old included), taken exactly;
 // null for a fresh start.
 [[nodiscard]] std::unique_ptr<GasSolver> make_gas(const Case& c, const DemSystem& dem,

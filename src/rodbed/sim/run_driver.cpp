@@ -111,7 +111,7 @@ nlohmann::json run_simulation(const Case& c, const RunConfig& config,
     saved.emplace(Grid(s.cells, s.domain));
   }
   const Start start = load_start(c, config, dem, saved ? &*saved : nullptr, stop_requested);
-  spread_bed(c, dem, comm, &start.cut);
+  spread_bed(c, dem, comm, &start.cut, run_cost_weights(c, comm.size()));
   const bool continuing = start.continuing;
   std::unique_ptr<GasSolver> gas;
   if (c.gas.enabled) gas = make_gas(c, dem, continuing ? &*saved : nullptr);

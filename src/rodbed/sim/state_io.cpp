@@ -51,9 +51,10 @@ SavedState load_state(const std::string& path, const Case& c, DemSystem& dem, Ga
 }
 
 void spread_bed(const Case& c, DemSystem& dem, const Communicator& comm,
-                const NeighbourReference* saved) {
+                const NeighbourReference* saved, const CostWeights& weights) {
   if (comm.size() == 1) return;
-  dem.distribute(partition_bed(c, dem, comm, saved), comm);
+  dem.set_cost_weights(weights);
+  dem.distribute(partition_bed(c, dem, comm, saved, weights), comm);
 }
 
 }  // namespace rodbed

@@ -36,7 +36,9 @@ SavedState load_state(const std::string& path, const Case& c, DemSystem& dem, Ga
 // Spreads DEM's bed (the whole bed, the same on every process, as load_state leaves it) over
 // the processes of COMM (partition_bed, sim/bed_cost.hpp); the saved run's cut when SAVED has
 // one for this process count. Nothing happens in one process.
+// WEIGHTS: what the cut balances, here and at the re-cuts of the running bed.
 void spread_bed(const Case& c, DemSystem& dem, const Communicator& comm,
-                const NeighbourReference* saved = nullptr);
+                const NeighbourReference* saved = nullptr,
+                const CostWeights& weights = kDemCostWeights);
 
 }  // namespace rodbed

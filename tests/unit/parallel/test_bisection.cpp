@@ -298,6 +298,29 @@ TEST(Bisection, ABubblingBedIsCutAcrossItsHeight) {
   EXPECT_LE(Decomposition::imbalance(d.block_costs(cost)), 1.05);
 }
 
+// With the gas grid cut along the blocks the rods and the cells must both be balanced: cutting
+// columns first gives every block the whole height, so a bed that fills its lower part (here
+// 0.8 of the height, which on its own is cut across its height) gives each block its share of
+// both, where the plain bisection gives one block all the freeboard's cells.
+TEST(Bisection, ColumnsFirstBalanceTheRodsAndTheCellsOfALayeredBed) {
+  const auto cost = settled_bed(0.8);
+  const std::vector<double> cells(cost.size(), 1.0);
+  for (const int ranks : {2, 4, 6}) {
+    const auto d =
+        Decomposition::bisection(Vec3::Zero(), kBedHi, kBedCells, kBedGhost, ranks, 0, cost, true);
+    for (const CellBlock& b : d.cell_blocks()) {
+      EXPECT_EQ(b.lo[2], 0) << ranks << " ranks";
+      EXPECT_EQ(b.hi[2], 120) << ranks << " ranks";
+    }
+    // within one column of 3 x 120 cells of its share
+    EXPECT_LE(Decomposition::imbalance(d.block_costs(cells)), 1.0 + ranks / 12.0) << ranks;
+    EXPECT_LE(Decomposition::imbalance(d.block_costs(cost)), 1.0 + ranks / 12.0 + 0.05) << ranks;
+  }
+  const auto plain =
+      Decomposition::bisection(Vec3::Zero(), kBedHi, kBedCells, kBedGhost, 2, 0, cost);
+  EXPECT_GT(Decomposition::imbalance(plain.block_costs(cells)), 1.05);
+}
+
 void expect_refused(int ranks, const std::array<int, 3>& cells, const Vec3& hi, double ghost,
                     const std::string& says) {
   const std::vector<double> cost(static_cast<std::size_t>(cells[0] * cells[1] * cells[2]), 1.0);
