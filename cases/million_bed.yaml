@@ -9,7 +9,11 @@
 #     31 4 0 runs/million_bed_packed.h5 1
 # The gas grid keeps the small bed's cell size (8.3 x 4.7 x 8.3 mm). It is a case for
 # `rodbed decompose` and `rodbed bench`: one core steps its DEM at about 2.6e6 rod-steps/s
-# (0.38 s per DEM step, 21 hours per simulated second), and the gas is not distributed.
+# (0.38 s per DEM step, 21 hours per simulated second). Under mpirun its gas grid is cut along
+# the blocks (gas.over_processes = auto: the direct solver does not take a grid this wide).
+# For the coupled benchmark it was settled for 200 steps:
+#   build/release/bench/tile_packed_bed cases/million_bed.yaml cases/packed/small_bed_seed1.h5 \
+#     31 4 200 runs/million_bed_200.h5 1
 # Units are SI. Every key is documented in docs/case-file.md.
 name: million_bed
 seed: 1

@@ -17,6 +17,7 @@
 #include "rodbed/io/checkpoint.hpp"
 #include "rodbed/parallel/decomposition.hpp"
 #include "rodbed/sim/bed_cost.hpp"
+#include "rodbed/sim/gas_setup.hpp"
 #include "run_setup.hpp"
 
 namespace rodbed::app {
@@ -34,16 +35,24 @@ nlohmann::json to_json(const PartitionStats& s) {
           {"bytes_per_step_per_rank_mean", s.bytes_mean},
           {"bytes_per_step_per_rank_max", s.bytes_max},
           {"messages_per_step_per_rank_mean", s.messages_mean},
-          {"messages_per_step_per_rank_max", s.messages_max}};
+          {"messages_per_step_per_rank_max", s.messages_max},
+          {"gas_cells_per_rank_min", s.gas_cells_min},
+          {"gas_cells_per_rank_max", s.gas_cells_max},
+          {"gas_ghost_layers", s.gas_ghost_layers},
+          {"gas_ghost_cells_per_rank_mean", s.gas_ghost_cells_mean},
+          {"gas_ghost_cells_per_rank_max", s.gas_ghost_cells_max},
+          {"gas_ghost_faces_per_rank_mean", s.gas_ghost_faces_mean},
+          {"gas_ghost_faces_per_rank_max", s.gas_ghost_faces_max}};
 }
 
 std::string table_row(int ranks, const std::string& cut, const PartitionStats& s) {
   return fmt::format(
       "{:>6}  {:<9}  {:>9.3f}  {:>7} {:>7}  {:>8.1f} {:>7}  {:>6.1f} {:>4}  {:>8.1f} {:>8.1f}  "
-      "{:>6.1f} {:>4.0f}\n",
+      "{:>6.1f} {:>4.0f}  {:>7} {:>7}  {:>8.1f} {:>7}\n",
       ranks, cut, s.imbalance, s.rods_min, s.rods_max, s.ghosts_mean, s.ghosts_max,
       s.neighbours_mean, s.neighbours_max, 1e-3 * s.bytes_mean, 1e-3 * s.bytes_max, s.messages_mean,
-      s.messages_max);
+      s.messages_max, s.gas_cells_min, s.gas_cells_max, s.gas_ghost_cells_mean,
+      s.gas_ghost_cells_max);
 }
 
 }  // namespace
@@ -72,8 +81,9 @@ int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts) {
       "{} rods, {} rod-rod contacts; gas grid {} x {} x {}; ghost width {:.2f} mm (longest rod "
       "{:.2f} mm + skin {:.2f} mm)\n"
       "cost per DEM step: rod {}, contact {}, cell {}\n{}\n"
-      "{:>6}  {:<9}  {:>9}  {:>15}  {:>16}  {:>11}  {:>17}  {:>11}\n"
-      "{:>6}  {:<9}  {:>9}  {:>7} {:>7}  {:>8} {:>7}  {:>6} {:>4}  {:>8} {:>8}  {:>6} {:>4}\n",
+      "{:>6}  {:<9}  {:>9}  {:>15}  {:>16}  {:>11}  {:>17}  {:>11}  {:>15}  {:>16}\n"
+      "{:>6}  {:<9}  {:>9}  {:>7} {:>7}  {:>8} {:>7}  {:>6} {:>4}  {:>8} {:>8}  {:>6} {:>4}  "
+      "{:>7} {:>7}  {:>8} {:>7}\n",
       c.name, common.case_file, opts.from, bed.rods, bed.contacts, cells[0], cells[1], cells[2],
       1e3 * ghost_width, 1e3 * longest, 1e3 * c.neighbour.skin, kDemCostWeights.rod,
       kDemCostWeights.contact, kDemCostWeights.cell,
@@ -82,8 +92,8 @@ int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts) {
                           opts.cut_from, old_bed.rods, old_bed.contacts)
             : std::string(),
       "", "", "", "rods/rank", "ghost rods/rank", "neighbours", "kB/step/rank", "msgs/step",
-      "ranks", "cut", "imbalance", "min", "max", "mean", "max", "mean", "max", "mean", "max",
-      "mean", "max");
+      "gas cells/rank", "gas ghost cells", "ranks", "cut", "imbalance", "min", "max", "mean", "max",
+      "mean", "max", "mean", "max", "mean", "max", "min", "max", "mean", "max");
 
   nlohmann::json out{{"case", c.name},
                      {"state", opts.from},
@@ -113,11 +123,15 @@ int cmd_decompose(const CommonOptions& common, const DecomposeOptions& opts) {
                                 : stale              ? "re-cut"
                                                      : cut;
       try {
+        // as a run at this count would cut: columns first where its gas grid is cut
+        const bool columns = run_cost_weights(c, ranks).columns_first;
         const Decomposition d =
-            cut == "slabs" ? Decomposition::slabs(lo, hi, cells, ghost_width, ranks, 0)
-            : cut == "bisection"
-                ? Decomposition::bisection(lo, hi, cells, ghost_width, ranks, 0, bed.cell_cost)
-                : Decomposition::bisection(lo, hi, cells, ghost_width, ranks, 0, old_bed.cell_cost);
+            cut == "slabs"       ? Decomposition::slabs(lo, hi, cells, ghost_width, ranks, 0)
+            : cut == "bisection" ? Decomposition::bisection(lo, hi, cells, ghost_width, ranks, 0,
+                                                            bed.cell_cost, columns)
+                                 : Decomposition::bisection(lo, hi, cells, ghost_width, ranks, 0,
+                                                            old_bed.cell_cost, columns);
+        if (columns && cut != "slabs") entry["columns_first"] = true;
         const PartitionStats s = partition_stats(d, centres, bed.cell_cost);
         std::cout << table_row(ranks, label, s);
         entry[cut] = to_json(s);

@@ -4,6 +4,9 @@
 #include <numeric>
 #include <vector>
 
+#include "rodbed/cfd/gas_halo.hpp"
+#include "rodbed/cfd/grid.hpp"
+
 namespace rodbed::app {
 namespace {
 
@@ -14,6 +17,35 @@ double mean(const std::vector<long long>& v) {
 
 long long largest(const std::vector<long long>& v) {
   return *std::max_element(v.begin(), v.end());
+}
+
+long long points(const LatticeBox& b) {
+  return b.empty() ? 0
+                   : static_cast<long long>(b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) *
+                         (b.hi[2] - b.lo[2]);
+}
+
+// The gas cells each block owns and the ghost points it holds around them.
+void add_gas_stats(const Decomposition& d, PartitionStats& s) {
+  const auto ranks = static_cast<std::size_t>(d.ranks());
+  const int layers = gas_ghost_layers(d);
+  std::vector<long long> owned(ranks), ghost_cells(ranks), ghost_faces(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    const CellBlock& block = d.cell_blocks()[r];
+    const CellBlock stored = Grid::ghosted_block(block, d.grid_cells(), layers);
+    owned[r] = block.count();
+    ghost_cells[r] = stored.count() - block.count();
+    for (const GasLattice l : {GasLattice::x_faces, GasLattice::y_faces, GasLattice::z_faces})
+      ghost_faces[r] +=
+          points(stored_points(stored, l)) - points(owned_points(block, d.grid_cells(), l));
+  }
+  s.gas_ghost_layers = layers;
+  s.gas_cells_min = *std::min_element(owned.begin(), owned.end());
+  s.gas_cells_max = largest(owned);
+  s.gas_ghost_cells_mean = mean(ghost_cells);
+  s.gas_ghost_cells_max = largest(ghost_cells);
+  s.gas_ghost_faces_mean = mean(ghost_faces);
+  s.gas_ghost_faces_max = largest(ghost_faces);
 }
 
 }  // namespace
@@ -47,6 +79,7 @@ PartitionStats partition_stats(const Decomposition& d, std::span<const Vec3> cen
   s.bytes_max = bytes_per_ghost * static_cast<double>(s.ghosts_max);
   s.messages_mean = kMessagesPerNeighbour * s.neighbours_mean;
   s.messages_max = kMessagesPerNeighbour * static_cast<double>(s.neighbours_max);
+  add_gas_stats(d, s);
   return s;
 }
 

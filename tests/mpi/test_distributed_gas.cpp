@@ -127,6 +127,21 @@ TEST(DistributedGas, BedStepsEqualOneProcess) {
        {std::pair{"bisection", bisected(s, comm)}, std::pair{"crosswise", crosswise(s, comm)}}) {
     GasSolver gas(s, cut, comm, 1);
     EXPECT_EQ(gas.cut(), comm.size() > 1);
+    if (gas.cut()) {  // every stored point not owned here is received once from its owner
+      const Grid& g = gas.fields().grid;
+      EXPECT_EQ(static_cast<long long>(gas.halo()->ghost_points(GasLattice::cells)),
+                g.stored.count() - g.owned.count())
+          << name;
+      for (const GasLattice l : {GasLattice::x_faces, GasLattice::y_faces, GasLattice::z_faces}) {
+        const LatticeBox all = stored_points(g.stored, l), mine = owned_points(g.owned, g.n, l);
+        const auto count = [](const LatticeBox& b) {
+          return static_cast<long long>(b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) *
+                 (b.hi[2] - b.lo[2]);
+        };
+        EXPECT_EQ(static_cast<long long>(gas.halo()->ghost_points(l)), count(all) - count(mine))
+            << name;
+      }
+    }
     fill_bed(gas);
     gas.initialise_hydrostatic();
     for (int n = 0; n < 5; ++n) gas.step(1e-4);
