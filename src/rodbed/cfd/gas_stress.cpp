@@ -54,7 +54,8 @@ void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, Mome
       });
       // eps mu du_e/dx_d on the edges, for both orderings (d, e) of the pair; zero on the
       // edges at the d boundaries, which no unknown of component d uses
-      for (const auto& [d, e] : {std::pair{p, q}, std::pair{q, p}}) {
+      for (const auto& pair_order : {std::pair{p, q}, std::pair{q, p}}) {
+        const int d = pair_order.first, e = pair_order.second;  // (a lambda below captures d)
         const auto& fe = m.comp[static_cast<std::size_t>(e)];
         auto& sh = m.shear[static_cast<std::size_t>(d)][static_cast<std::size_t>(e)];
         sh.assign(staggered::count(dims), 0.0);
