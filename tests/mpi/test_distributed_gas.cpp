@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rodbed/cfd/gas_solver.hpp"
+#include "rodbed/core/error.hpp"
 #include "rodbed/parallel/communicator.hpp"
 #include "rodbed/parallel/decomposition.hpp"
 
@@ -204,6 +205,25 @@ TEST(DistributedGas, RecutKeepsTheState) {
     moved.step(1e-4);
   }
   expect_same_gas(moved.gathered_fields(), kept.gathered_fields(), kept.pressure_drop(), "re-cut");
+}
+
+// A void fraction gone bad in one process's cells stops every process at that gas step with the
+// same message (the others would otherwise wait in its next exchange).
+TEST(DistributedGas, ABadCellInOneProcessStopsEveryProcess) {
+  const Communicator comm = Communicator::world();
+  const GasSettings s = bed_gas();
+  GasSolver gas(s, crosswise(s, comm), comm, 1);
+  fill_bed(gas);
+  gas.initialise_hydrostatic();
+  gas.step(1e-4);
+  if (comm.rank() == comm.size() - 1) gas.fields().voidage[0] = -0.5;
+  try {
+    gas.step(1e-4);
+    FAIL() << "the bad cell was not found";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("void fraction -0.5"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(comm.all(true));  // every process got here
 }
 
 // Laminar duct flow of tests/unit/cfd/test_gas_duct.cpp (8 cells across the depth), marched to

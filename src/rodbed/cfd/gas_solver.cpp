@@ -595,10 +595,8 @@ PressureSolveResult GasSolver::solve_pressure(const std::vector<double>& rhs) {
   return res;
 }
 
-void GasSolver::step(double dt) {
-  Stopwatch clock;
-  if (!(dt > 0)) throw RunError("gas step must be positive");
-  const Index3 n = fields_.grid.stored_extent();
+// Every stored cell's void fraction (now and at the last step) and exchange coefficient.
+void GasSolver::check_cells(const Index3& n) const {
   for (std::size_t c = 0; c < fields_.voidage.size(); ++c) {
     const double e = fields_.voidage[c], e_old = fields_.voidage_old[c];
     const double k = fields_.exchange_coefficient[c];
@@ -613,6 +611,15 @@ void GasSolver::step(double dt) {
                       cell[0], cell[1], cell[2], e, e_old, k));
     }
   }
+}
+
+void GasSolver::step(double dt) {
+  Stopwatch clock;
+  if (!(dt > 0)) throw RunError("gas step must be positive");
+  const Index3 n = fields_.grid.stored_extent();
+  // On a cut grid a bad cell of one process stops all of them here, together (the next
+  // exchange would leave the others waiting).
+  comm_.together([&] { check_cells(n); });
   // the inlet face velocity follows the current void fraction: eps u_z = U0
   if (origin_[2] == 0) {
     const auto& cw = momentum_->comp[2];

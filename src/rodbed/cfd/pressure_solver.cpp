@@ -71,6 +71,7 @@ PressureSolver::PressureSolver(const Decomposition& decomposition, const Communi
                                double tolerance, int max_iterations, PressureMethod method)
     : cells_(decomposition.grid_cells()),
       over_processes_(decomposition.ranks() > 1),
+      comm_(decomposition.ranks() > 1 ? comm : Communicator::single()),
       tolerance_(tolerance),
       max_iterations_(max_iterations) {
   if (decomposition.ranks() != comm.size())
@@ -141,12 +142,16 @@ PressureSolver::~PressureSolver() {
 
 void PressureSolver::set_matrix(const System& system) {
   const std::size_t n = system.diag.size();
-  for (std::size_t c = 0; c < n; ++c)
-    if (!std::isfinite(system.diag[c]) || !(system.diag[c] > 0))
-      throw RunError(
-          fmt::format("gas pressure equation: non-positive or non-finite diagonal "
-                      "{} in cell {}",
-                      system.diag[c], c));
+  // Over processes, a bad cell of one process stops all of them here, before hypre's collective
+  // set-up (where the others would wait for it).
+  comm_.together([&] {
+    for (std::size_t c = 0; c < n; ++c)
+      if (!std::isfinite(system.diag[c]) || !(system.diag[c] > 0))
+        throw RunError(
+            fmt::format("gas pressure equation: non-positive or non-finite diagonal "
+                        "{} in cell {}",
+                        system.diag[c], c));
+  });
   if (direct_) {
     set_direct_matrix(system);
     return;
@@ -262,21 +267,23 @@ PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::v
   } else if (hypre_->pcg == nullptr) {
     throw RunError("gas pressure solve called before set_matrix");
   }
-  double rhs_squares = 0, x_squares = 0;
-  for (std::size_t c = 0; c < rhs.size(); ++c) {
-    if (!std::isfinite(rhs[c]) || !std::isfinite(x[c]))
+  comm_.together([&] {  // all processes stop together (see set_matrix)
+    double rhs_squares = 0, x_squares = 0;
+    for (std::size_t c = 0; c < rhs.size(); ++c) {
+      if (!std::isfinite(rhs[c]) || !std::isfinite(x[c]))
+        throw RunError(
+            fmt::format("gas pressure equation: non-finite right-hand side or initial "
+                        "pressure in cell {}",
+                        c));
+      rhs_squares += rhs[c] * rhs[c];
+      x_squares += x[c] * x[c];
+    }
+    // hypre's PCG starts from these norms; an overflowing one ends in its own error dump.
+    if (!std::isfinite(rhs_squares) || !std::isfinite(x_squares))
       throw RunError(
-          fmt::format("gas pressure equation: non-finite right-hand side or initial "
-                      "pressure in cell {}",
-                      c));
-    rhs_squares += rhs[c] * rhs[c];
-    x_squares += x[c] * x[c];
-  }
-  // hypre's PCG starts from these norms; an overflowing one ends in its own error dump.
-  if (!std::isfinite(rhs_squares) || !std::isfinite(x_squares))
-    throw RunError(
-        "gas pressure equation: the right-hand side or the pressure is too large to solve (its "
-        "norm overflows); the gas state is not physical");
+          "gas pressure equation: the right-hand side or the pressure is too large to solve (its "
+          "norm overflows); the gas state is not physical");
+  });
   PressureSolveResult result;
   if (direct_) {
     result = solve_direct(rhs, x);

@@ -73,6 +73,7 @@ class PressureSolver {
   PressureSolveResult solve_multigrid(const std::vector<double>& rhs, std::vector<double>& x);
   std::array<int, 3> cells_;
   bool over_processes_ = false;  // hypre on every process of the run, not on this one alone
+  Communicator comm_;            // the run's processes when over_processes_, else this one
   double tolerance_;
   int max_iterations_;
   bool direct_ = false;
