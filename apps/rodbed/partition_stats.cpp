@@ -19,12 +19,6 @@ long long largest(const std::vector<long long>& v) {
   return *std::max_element(v.begin(), v.end());
 }
 
-long long points(const LatticeBox& b) {
-  return b.empty() ? 0
-                   : static_cast<long long>(b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) *
-                         (b.hi[2] - b.lo[2]);
-}
-
 // The gas cells each block owns and the ghost points it holds around them.
 void add_gas_stats(const Decomposition& d, PartitionStats& s) {
   const auto ranks = static_cast<std::size_t>(d.ranks());
@@ -37,7 +31,7 @@ void add_gas_stats(const Decomposition& d, PartitionStats& s) {
     ghost_cells[r] = stored.count() - block.count();
     for (const GasLattice l : {GasLattice::x_faces, GasLattice::y_faces, GasLattice::z_faces})
       ghost_faces[r] +=
-          points(stored_points(stored, l)) - points(owned_points(block, d.grid_cells(), l));
+          stored_points(stored, l).count() - owned_points(block, d.grid_cells(), l).count();
   }
   s.gas_ghost_layers = layers;
   s.gas_cells_min = *std::min_element(owned.begin(), owned.end());

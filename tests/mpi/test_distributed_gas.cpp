@@ -135,11 +135,7 @@ TEST(DistributedGas, BedStepsEqualOneProcess) {
           << name;
       for (const GasLattice l : {GasLattice::x_faces, GasLattice::y_faces, GasLattice::z_faces}) {
         const LatticeBox all = stored_points(g.stored, l), mine = owned_points(g.owned, g.n, l);
-        const auto count = [](const LatticeBox& b) {
-          return static_cast<long long>(b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) *
-                 (b.hi[2] - b.lo[2]);
-        };
-        EXPECT_EQ(static_cast<long long>(gas.halo()->ghost_points(l)), count(all) - count(mine))
+        EXPECT_EQ(static_cast<long long>(gas.halo()->ghost_points(l)), all.count() - mine.count())
             << name;
       }
     }

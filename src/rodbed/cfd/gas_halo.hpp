@@ -26,6 +26,9 @@ enum class GasLattice { x_faces = 0, y_faces = 1, z_faces = 2, cells = 3 };
 struct LatticeBox {
   std::array<int, 3> lo{}, hi{};
   [[nodiscard]] bool empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
+  [[nodiscard]] long long count() const {
+    return empty() ? 0 : static_cast<long long>(hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+  }
 };
 // The points of LATTICE that a block of cells of a grid of N cells owns.
 [[nodiscard]] LatticeBox owned_points(const CellBlock& block, const std::array<int, 3>& n,

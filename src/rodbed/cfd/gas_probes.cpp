@@ -85,12 +85,8 @@ Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field, const
 
 Vec3 GasSolver::pressure_gradient_at(const Vec3& x) const {
   const Grid& g = fields_.grid;
-  const auto e = g.stored_extent();
-  const auto nx = static_cast<std::size_t>(e[0]), ny = static_cast<std::size_t>(e[1]);
   return cell_trilinear(g, x, [&](std::size_t ci) -> Vec3 {
-    const int i = static_cast<int>(ci % nx) + g.stored.lo[0];
-    const int j = static_cast<int>(ci / nx % ny) + g.stored.lo[1];
-    const int k = static_cast<int>(ci / (nx * ny)) + g.stored.lo[2];
+    const auto [i, j, k] = g.stored_cell(ci);
     return cell_pressure_gradient(i, j, k);
   });
 }

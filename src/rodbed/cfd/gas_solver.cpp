@@ -596,15 +596,13 @@ PressureSolveResult GasSolver::solve_pressure(const std::vector<double>& rhs) {
 }
 
 // Every stored cell's void fraction (now and at the last step) and exchange coefficient.
-void GasSolver::check_cells(const Index3& n) const {
+void GasSolver::check_cells() const {
   for (std::size_t c = 0; c < fields_.voidage.size(); ++c) {
     const double e = fields_.voidage[c], e_old = fields_.voidage_old[c];
     const double k = fields_.exchange_coefficient[c];
     if (!(e > 0 && e <= 1 + 1e-12 && e_old > 0 && e_old <= 1 + 1e-12) || !(k >= 0) ||
         !std::isfinite(k)) {
-      const auto nx = static_cast<std::size_t>(n[0]), ny = static_cast<std::size_t>(n[1]);
-      const Index3 cell = global({static_cast<int>(c % nx), static_cast<int>(c / nx % ny),
-                                  static_cast<int>(c / (nx * ny))});
+      const Index3 cell = fields_.grid.stored_cell(c);
       throw RunError(
           fmt::format("gas step: cell ({}, {}, {}) has void fraction {} (previous {}) and "
                       "exchange coefficient {}; expected 0 < eps <= 1 and K >= 0",
@@ -616,10 +614,9 @@ void GasSolver::check_cells(const Index3& n) const {
 void GasSolver::step(double dt) {
   Stopwatch clock;
   if (!(dt > 0)) throw RunError("gas step must be positive");
-  const Index3 n = fields_.grid.stored_extent();
   // On a cut grid a bad cell of one process stops all of them here, together (the next
   // exchange would leave the others waiting).
-  comm_.together([&] { check_cells(n); });
+  comm_.together([&] { check_cells(); });
   // the inlet face velocity follows the current void fraction: eps u_z = U0
   if (origin_[2] == 0) {
     const auto& cw = momentum_->comp[2];

@@ -130,7 +130,7 @@ class GasSolver {
   [[nodiscard]] double face_pressure_difference(int d, int i, int j, int k) const;
   void update_fluxes();
   void build(const Decomposition& decomposition);
-  void check_cells(const std::array<int, 3>& stored_extent) const;
+  void check_cells() const;
   [[nodiscard]] PressureSolveResult solve_pressure(const std::vector<double>& rhs);
   // Global indices of a stored lattice point.
   [[nodiscard]] std::array<int, 3> global(const std::array<int, 3>& local) const;

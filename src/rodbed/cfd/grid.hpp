@@ -67,6 +67,13 @@ struct Grid {
     return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) *
            static_cast<std::size_t>(n[2]);
   }
+  // Global (i, j, k) of the cell held at stored index c (the inverse of index()).
+  [[nodiscard]] std::array<int, 3> stored_cell(std::size_t c) const {
+    const auto nx = static_cast<std::size_t>(stored.hi[0] - stored.lo[0]);
+    const auto ny = static_cast<std::size_t>(stored.hi[1] - stored.lo[1]);
+    return {static_cast<int>(c % nx) + stored.lo[0], static_cast<int>(c / nx % ny) + stored.lo[1],
+            static_cast<int>(c / (nx * ny)) + stored.lo[2]};
+  }
   // Where global cell (i, j, k), which must be stored here, is held.
   [[nodiscard]] std::size_t index(int i, int j, int k) const {
     return linear_index(i - stored.lo[0], j - stored.lo[1], k - stored.lo[2],

@@ -14,16 +14,8 @@
 namespace rodbed {
 namespace {
 
-// Global (i, j, k) of stored cell c (cfd/grid.hpp).
-std::array<int, 3> stored_cell(const Grid& g, std::size_t c) {
-  const auto e = g.stored_extent();
-  const auto nx = static_cast<std::size_t>(e[0]), ny = static_cast<std::size_t>(e[1]);
-  return {static_cast<int>(c % nx) + g.stored.lo[0], static_cast<int>(c / nx % ny) + g.stored.lo[1],
-          static_cast<int>(c / (nx * ny)) + g.stored.lo[2]};
-}
-
 bool owned_cell(const Grid& g, std::size_t c) {
-  const auto ijk = stored_cell(g, c);
+  const auto ijk = g.stored_cell(c);
   return g.owned.contains(ijk[0], ijk[1], ijk[2]);
 }
 
@@ -170,7 +162,7 @@ Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
   Vec3 uf = Vec3::Zero();
   for (int k = 0; k < kSatellites; ++k) {
     if (sampling_ == GasSampling::cell) {
-      const auto c = stored_cell(g, voidage_.cell(i, k));
+      const auto c = g.stored_cell(voidage_.cell(i, k));
       uf += f.exchange_velocity(c[0], c[1], c[2]);
     } else {
       uf += gas_.velocity_at(voidage_.position(i, k));
@@ -317,7 +309,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
          pressure_gradient_force = Vec3::Zero();
     const auto [c0, c1] = chunk_range(cells, nt, t);
     for (std::size_t c = c0; c < c1; ++c) {
-      const auto [i, j, k] = stored_cell(g, c);
+      const auto [i, j, k] = g.stored_cell(c);
       // a cut grid's ghost cells are their owners' to count, and the outer layer has no
       // neighbours for the pressure gradient (refreshed below)
       const bool mine_here = !cut || g.owned.contains(i, j, k);
