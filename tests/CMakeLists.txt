@@ -7,7 +7,10 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Unit tests: one executable per subsystem folder under tests/unit/<subsystem>/.
 # Integration tests (short physical runs) live in tests/integration/ and are labelled.
-# Extra arguments are further test properties.
+# Extra arguments are further test properties; without them a test runs with one OpenMP
+# thread. ctest runs two tests at once on two cores, the gas and the coupler take every thread
+# there is, and a thread spinning at a barrier while the other test held the core slowed two
+# such tests from 23 s to over 900 s. The tests of thread counts set theirs themselves.
 function(rodbed_test_dir dir libs label)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)
@@ -25,7 +28,11 @@ function(rodbed_test_dir dir libs label)
     set_property(TARGET ${exe} PROPERTY CROSSCOMPILING_EMULATOR
                  ${CMAKE_COMMAND} -E env ${RODBED_SANITIZER_ENVIRONMENT})
   endif()
-  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} ${ARGN} DISCOVERY_TIMEOUT 60)
+  set(properties ${ARGN})
+  if(NOT properties)
+    set(properties ENVIRONMENT OMP_NUM_THREADS=1)
+  endif()
+  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} ${properties} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 include(GoogleTest)
