@@ -80,14 +80,17 @@ struct Grid {
                         stored.hi[0] - stored.lo[0], stored.hi[1] - stored.lo[1]);
   }
   // Cell that contains point x (clamped to the grid, so points on the boundary belong to it).
-  [[nodiscard]] std::array<int, 3> locate(const Vec3& x) const;
+  [[nodiscard]] std::array<int, 3> locate(const Vec3& x) const { return locate(x, spacing()); }
+  [[nodiscard]] std::array<int, 3> locate(const Vec3& x, const Vec3& h) const;
   // Linear index of the cell a point's volume is counted in: the cell that contains it, or the
   // nearest one for a point outside the box (clamped into the box first, so that a point far
   // outside cannot overflow the integer cell index; docs/model.md section 6).
   // Where the grid is cut, the nearest stored cell: the ghost layer must be wide enough that a
   // point of an owned rod never needs this.
-  [[nodiscard]] std::size_t nearest_cell(const Vec3& x) const {
-    auto c = locate(x.cwiseMax(Vec3::Zero()).cwiseMin(length));
+  [[nodiscard]] std::size_t nearest_cell(const Vec3& x) const { return nearest_cell(x, spacing()); }
+  // The same, with spacing() H computed once by a caller that locates many points.
+  [[nodiscard]] std::size_t nearest_cell(const Vec3& x, const Vec3& h) const {
+    auto c = locate(x.cwiseMax(Vec3::Zero()).cwiseMin(length), h);
     for (std::size_t d = 0; d < 3; ++d) c[d] = std::clamp(c[d], stored.lo[d], stored.hi[d] - 1);
     return index(c[0], c[1], c[2]);
   }
@@ -97,9 +100,8 @@ struct Grid {
   }
 };
 
-inline std::array<int, 3> Grid::locate(const Vec3& x) const {
+inline std::array<int, 3> Grid::locate(const Vec3& x, const Vec3& h) const {
   std::array<int, 3> c{};
-  const Vec3 h = spacing();
   for (int d = 0; d < 3; ++d) {
     int v = static_cast<int>(x[d] / h[d]);
     if (x[d] < 0) v = 0;

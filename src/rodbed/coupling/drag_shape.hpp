@@ -3,6 +3,8 @@
 // volume-equivalent sphere: length d_e, area A_e = pi d_e^2 / 4.
 #pragma once
 
+#include <cmath>
+
 #include "rodbed/core/constants.hpp"
 #include "rodbed/shape/spherocylinder.hpp"
 
@@ -16,6 +18,12 @@ struct DragShape {
   double equivalent_diameter = 0;  // d_e (m)
   double equivalent_area = 0;      // A_e = pi d_e^2 / 4 (m^2)
   double sphericity = 0;           // phi = pi d_e^2 / A_p
+  // Hoelzer-Sommerfeld's terms of phi alone (drag_hoelzer_sommerfeld.cpp), computed here once:
+  // two powers and a logarithm per rod and gas step were a third of the drag's cost.
+  double sqrt_sphericity = 0;     // phi^(1/2)
+  double sphericity_pow_3_4 = 0;  // phi^(3/4)
+  double newton_term_ln = 0;      // 0.42 10^(0.4 (-ln phi)^0.2)
+  double newton_term_log10 = 0;   // 0.42 10^(0.4 (-log10 phi)^0.2)
 
   static DragShape of(const Spherocylinder& s) {
     DragShape d;
@@ -29,6 +37,10 @@ struct DragShape {
     // (-ln phi)^0.2 in Hoelzer-Sommerfeld has an infinite slope at phi = 1: a sphere whose
     // computed phi is 1 - 1e-16 would get a Newton term 0.08 % off. Snap round-off to 1.
     if (d.sphericity > 1.0 - 1e-12) d.sphericity = 1.0;
+    d.sqrt_sphericity = std::sqrt(d.sphericity);
+    d.sphericity_pow_3_4 = std::pow(d.sphericity, 0.75);
+    d.newton_term_ln = 0.42 * std::pow(10.0, 0.4 * std::pow(-std::log(d.sphericity), 0.2));
+    d.newton_term_log10 = 0.42 * std::pow(10.0, 0.4 * std::pow(-std::log10(d.sphericity), 0.2));
     return d;
   }
   static DragShape of_rod(double radius, double shaft_length) {

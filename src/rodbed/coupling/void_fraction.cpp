@@ -28,6 +28,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   solids_.resize(cells);
   momentum_.resize(cells);
   const double vc = g.cell_volume();
+  const Vec3 h = g.spacing();
   // Each thread deposits a contiguous range of rods into its own cell sums; the sums are then
   // added in thread order (deterministic; one thread adds in rod order, as a serial loop does).
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
@@ -48,7 +49,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       for (int k = 0; k < kSatellites; ++k) {
         const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
         const Vec3 x = ps.position[i] + r;
-        const std::size_t ci = g.nearest_cell(x);
+        const std::size_t ci = g.nearest_cell(x, h);
         pos_[slot(i, k)] = x;
         cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
         mine.solids[ci] += share;
