@@ -30,15 +30,20 @@ ModelTable<GasSpread> gas_spreads() {
 }
 
 ModelTable<PressureMethod> pressure_methods() {
-  static constexpr std::array<ModelEntry<PressureMethod>, 3> table{{
+  static constexpr std::array<ModelEntry<PressureMethod>, 4> table{{
       {"auto", PressureMethod::automatic,
        "direct when the band b, the product of the two smaller cell counts, is at most 96 (its "
        "factor costs b^2 / 2 multiply-adds per cell: 12 x 3 x 120 cells give b = 36, "
-       "24 x 6 x 240 give b = 144), else multigrid"},
+       "24 x 6 x 240 give b = 144), else threaded_multigrid in one process and multigrid "
+       "over processes"},
       {"direct", PressureMethod::direct,
        "banded Cholesky, exact to round-off, the cheapest on small grids"},
       {"multigrid", PressureMethod::multigrid,
-       "hypre PCG with PFMG, to gas.solver_tolerance, the cheapest on large grids"},
+       "hypre PCG with PFMG, to gas.solver_tolerance; serial within a process, it is the one "
+       "taken when the gas grid is cut over processes"},
+      {"threaded_multigrid", PressureMethod::threaded_multigrid,
+       "PCG with a geometric multigrid V-cycle over the run's threads, to gas.solver_tolerance; "
+       "one process only"},
   }};
   return table;
 }

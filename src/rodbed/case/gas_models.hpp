@@ -11,7 +11,7 @@ namespace rodbed {
 enum class WallCondition { no_slip, free_slip };
 // automatic: direct when the band (the product of the two smaller cell counts) is at most
 // kDirectBandLimit and the factor fits in kDirectBytesLimit (cfd/pressure_solver.hpp).
-enum class PressureMethod { automatic, direct, multigrid };
+enum class PressureMethod { automatic, direct, multigrid, threaded_multigrid };
 
 // How the gas is spread over the processes of a run under mpirun (docs/parallel.md).
 enum class GasSpread { automatic, cut, whole };

@@ -82,8 +82,19 @@ PressureSolver::PressureSolver(const Decomposition& decomposition, const Communi
     throw InputError("", "gas.pressure_solver",
                      "'direct' factors the whole grid in one process; use 'multigrid' (or "
                      "'auto') when the run is spread over processes");
+  if (decomposition.ranks() > 1 && method == PressureMethod::threaded_multigrid)
+    throw InputError("", "gas.pressure_solver",
+                     "'threaded_multigrid' solves the whole grid in one process; use 'multigrid' "
+                     "(or 'auto') when the run is spread over processes");
   direct_ = method == PressureMethod::direct || (method == PressureMethod::automatic &&
                                                  decomposition.ranks() == 1 && direct_takes(cells));
+  // In one process the threaded V-cycle: its two correctors were 1.3x (1 thread) and 1.9x (2
+  // threads) faster than hypre's serial PFMG on 24 x 6 x 240 cells (BENCHMARKS.md).
+  if (method == PressureMethod::threaded_multigrid ||
+      (method == PressureMethod::automatic && !direct_ && decomposition.ranks() == 1)) {
+    threaded_ = std::make_unique<ThreadedMultigrid>(cells);
+    return;
+  }
   if (direct_) {
     direct_state_ = std::make_unique<Direct>();
     auto& d = *direct_state_;
@@ -129,7 +140,7 @@ PressureSolver::PressureSolver(const Decomposition& decomposition, const Communi
 }
 
 PressureSolver::~PressureSolver() {
-  if (!hypre_) return;
+  if (!hypre_) return;  // direct or threaded
   auto& h = *hypre_;
   if (h.pcg != nullptr) HYPRE_StructPCGDestroy(h.pcg);
   if (h.pfmg != nullptr) HYPRE_StructPFMGDestroy(h.pfmg);
@@ -154,6 +165,11 @@ void PressureSolver::set_matrix(const System& system) {
   });
   if (direct_) {
     set_direct_matrix(system);
+    return;
+  }
+  if (threaded_) {
+    threaded_->set_matrix(system.diag, system.off);
+    threaded_ready_ = true;
     return;
   }
   auto& h = *hypre_;
@@ -264,7 +280,7 @@ PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::v
   if (direct_) {
     if (direct_state_->factor.size() == 0)
       throw RunError("gas pressure solve called before set_matrix");
-  } else if (hypre_->pcg == nullptr) {
+  } else if (threaded_ ? !threaded_ready_ : hypre_->pcg == nullptr) {
     throw RunError("gas pressure solve called before set_matrix");
   }
   comm_.together([&] {  // all processes stop together (see set_matrix)
@@ -287,6 +303,10 @@ PressureSolveResult PressureSolver::solve(const std::vector<double>& rhs, std::v
   PressureSolveResult result;
   if (direct_) {
     result = solve_direct(rhs, x);
+  } else if (threaded_) {
+    const MultigridResult r = threaded_->solve(rhs, x, tolerance_, max_iterations_);
+    result.iterations = r.iterations;
+    result.relative_residual = r.relative_residual;
   } else {
     result = solve_multigrid(rhs, x);
   }

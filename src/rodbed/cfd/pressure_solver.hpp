@@ -1,7 +1,9 @@
 // The pressure equation of the PISO corrector: a symmetric 7-point system on the cell-centred
-// grid, solved either directly (a banded Cholesky factor, exact to round-off: the cheapest on
-// grids as small as the paper's) or with hypre's structured interface (PCG preconditioned by
-// PFMG multigrid: the cheapest on large grids). The caller fills the coefficients.
+// grid, solved directly (a banded Cholesky factor, exact to round-off: the cheapest on grids as
+// small as the paper's), by PCG with a geometric multigrid V-cycle over the run's threads
+// (threaded_multigrid.hpp: larger grids in one process), or with hypre's structured interface
+// (PCG preconditioned by PFMG multigrid: a grid cut over processes). The caller fills the
+// coefficients.
 #pragma once
 
 #include <array>
@@ -13,6 +15,7 @@
 
 #include "rodbed/case/gas_models.hpp"
 #include "rodbed/cfd/banded_cholesky.hpp"
+#include "rodbed/cfd/threaded_multigrid.hpp"
 
 namespace rodbed {
 
@@ -54,6 +57,7 @@ class PressureSolver {
   PressureSolveResult solve(const std::vector<double>& rhs, std::vector<double>& x);
 
   bool direct() const { return direct_; }
+  bool threaded() const { return threaded_ != nullptr; }
   // Band of the direct solver's factor for these cells: the product of the two smaller extents
   // (the largest is ordered slowest). The factor costs b^2 / 2 multiply-adds per cell. Per gas
   // step (two correctors) the direct solve was 5x faster than the multigrid at b = 36 (12 x 3 x
@@ -78,6 +82,8 @@ class PressureSolver {
   int max_iterations_;
   bool direct_ = false;
   std::unique_ptr<Hypre> hypre_;
+  std::unique_ptr<ThreadedMultigrid> threaded_;
+  bool threaded_ready_ = false;
   std::unique_ptr<Direct> direct_state_;
 };
 

@@ -10,7 +10,7 @@ namespace {
 bool cut_over_processes(const GasSettings& s) {
   if (s.spread != GasSpread::automatic) return s.spread == GasSpread::cut;
   if (s.pressure_method != PressureMethod::automatic)
-    return s.pressure_method != PressureMethod::direct;
+    return s.pressure_method == PressureMethod::multigrid;
   return !PressureSolver::direct_takes(s.cells);
 }
 

@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include <omp.h>
+
 #include "rodbed/cfd/banded_cholesky.hpp"
 #include "rodbed/cfd/pressure_solver.hpp"
 #include "rodbed/core/error.hpp"
@@ -134,10 +136,13 @@ TEST_P(PressureSolvers, DirectAndMultigridSolveTheSameSystem) {
   const std::array<int, 3> cells = GetParam();
   const double tolerance = 1e-10;
   PressureSolver direct(cells, tolerance, 500, PressureMethod::direct);
-  PressureSolver multigrid(cells, tolerance, 500, PressureMethod::multigrid);
+  PressureSolver hypre_multigrid(cells, tolerance, 500, PressureMethod::multigrid);
+  PressureSolver threaded_multigrid(cells, tolerance, 500, PressureMethod::threaded_multigrid);
   ASSERT_TRUE(direct.direct());
-  ASSERT_FALSE(multigrid.direct());
-  for (unsigned seed = 1; seed <= 3; ++seed) {  // new coefficients every time, as every step
+  ASSERT_FALSE(hypre_multigrid.direct());
+  for (unsigned seed = 1; seed <= 6; ++seed) {  // new coefficients every time, as every step
+    // hypre's PFMG, then the threaded V-cycle (threaded_multigrid.hpp)
+    PressureSolver& multigrid = seed <= 3 ? hypre_multigrid : threaded_multigrid;
     const PressureSolver::System s = random_pressure_system(cells, seed);
     direct.set_matrix(s);
     multigrid.set_matrix(s);
@@ -165,12 +170,45 @@ INSTANTIATE_TEST_SUITE_P(LargestExtentOnEachAxis, PressureSolvers,
                          ::testing::Values(std::array<int, 3>{6, 3, 40},
                                            std::array<int, 3>{40, 3, 6},
                                            std::array<int, 3>{5, 30, 4},
-                                           std::array<int, 3>{1, 1, 25}));
+                                           std::array<int, 3>{1, 1, 25},
+                                           // four levels of the threaded V-cycle, odd extents
+                                           std::array<int, 3>{24, 5, 41}));
 
-TEST(PressureSolver, AutomaticChoiceIsDirectOnThePapersGridAndMultigridOnLargeOnes) {
+// The threaded V-cycle's sums run in a fixed order: one thread and two give the same bits.
+TEST(PressureSolver, ThreadedMultigridGivesTheSameBitsOnOneAndTwoThreads) {
+  const std::array<int, 3> cells{24, 6, 60};
+  const PressureSolver::System s = random_pressure_system(cells, 9);
+  std::vector<std::vector<double>> solutions;
+  const int before = omp_get_max_threads();
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    PressureSolver solver(cells, 1e-10, 500, PressureMethod::threaded_multigrid);
+    solver.set_matrix(s);
+    std::vector<double> x(s.rhs.size(), 0.0);
+    const PressureSolveResult r = solver.solve(s.rhs, x);
+    EXPECT_GE(r.iterations, 1);
+    solutions.push_back(x);
+  }
+  omp_set_num_threads(before);
+  for (std::size_t c = 0; c < solutions[0].size(); ++c)
+    ASSERT_EQ(solutions[0][c], solutions[1][c]) << c;
+}
+
+TEST(PressureSolver, ThreadedMultigridStopsAtItsIterationLimitWithAnError) {
+  const std::array<int, 3> cells{24, 6, 60};
+  PressureSolver solver(cells, 1e-12, 2, PressureMethod::threaded_multigrid);
+  const PressureSolver::System s = random_pressure_system(cells, 4);
+  solver.set_matrix(s);
+  std::vector<double> x(s.rhs.size(), 0.0);
+  EXPECT_THROW(solver.solve(s.rhs, x), RunError);
+}
+
+TEST(PressureSolver, AutomaticChoiceIsDirectOnThePapersGridAndThreadedMultigridOnLargeOnes) {
   EXPECT_TRUE(PressureSolver({12, 3, 120}, 1e-10, 500).direct());
   EXPECT_TRUE(PressureSolver({24, 3, 240}, 1e-10, 500).direct());    // band 72
   EXPECT_FALSE(PressureSolver({24, 6, 240}, 1e-10, 500).direct());   // band 144
+  EXPECT_TRUE(PressureSolver({24, 6, 240}, 1e-10, 500).threaded());  // in one process
+  EXPECT_FALSE(PressureSolver({12, 3, 120}, 1e-10, 500).threaded());
   EXPECT_FALSE(PressureSolver({384, 3, 120}, 1e-10, 500).direct());  // band 360
   // The band is the product of the two smaller extents, whichever axes they lie on.
   EXPECT_EQ(PressureSolver::direct_band({12, 3, 120}), 36u);

@@ -1,0 +1,67 @@
+// PCG preconditioned by a geometric multigrid V-cycle, over OpenMP threads, for the pressure
+// equation of one process (pressure_solver.hpp's System, x fastest). hypre's PFMG, which the
+// run uses over processes, is serial within a process: on the 24 x 6 x 240 grid it was 70-84 %
+// of the gas step, and the gas could not use a second thread (BENCHMARKS.md).
+//
+// Coarse levels aggregate 2 x 2 x 2 cells (1 along an axis of one cell) with the Galerkin
+// operator of piecewise-constant interpolation, A_c = P^T A P, itself a 7-point operator (a
+// sum of the fine couplings across each coarse face; couplings inside an aggregate cancel from
+// its diagonal). The smoother is red-black Gauss-Seidel, red then black before the coarse
+// correction and black then red after it, so that the V-cycle is a symmetric positive-definite
+// preconditioner (Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., sections 9.2 and
+// 13.4); the coarsest level is solved by a banded Cholesky factor. Every sum runs in a fixed
+// order (dot products by z-plane, then the planes in order), so the bits do not depend on the
+// thread count.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "rodbed/cfd/banded_cholesky.hpp"
+
+namespace rodbed {
+
+struct MultigridResult {
+  int iterations = 0;
+  double relative_residual = 0;  // ||b - A x|| / ||b||
+};
+
+class ThreadedMultigrid {
+ public:
+  // Cells of the grid, x fastest. diag and off as PressureSolver::System: diag[c] x_c -
+  // sum_dir off[dir][c] x_nb, dir in the order -x, +x, -y, +y, -z, +z.
+  explicit ThreadedMultigrid(std::array<int, 3> cells);
+  void set_matrix(const std::vector<double>& diag, const std::array<std::vector<double>, 6>& off);
+  // PCG from x until ||b - A x|| <= tolerance ||b|| or max_iterations.
+  MultigridResult solve(const std::vector<double>& b, std::vector<double>& x, double tolerance,
+                        int max_iterations);
+  [[nodiscard]] std::size_t levels() const { return levels_.size(); }
+
+ private:
+  struct Level {
+    std::array<int, 3> n{};
+    std::array<int, 3> ratio{1, 1, 1};  // aggregation to the next level, per axis
+    std::vector<double> diag, inverse_diag;
+    std::array<std::vector<double>, 6> off;
+    std::vector<double> x, b, r;
+    [[nodiscard]] std::size_t cells() const {
+      return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) *
+             static_cast<std::size_t>(n[2]);
+    }
+  };
+  void coarsen(std::size_t level);
+  void smooth(Level& l, int colour) const;
+  void residual(const Level& l, const std::vector<double>& x, const std::vector<double>& b,
+                std::vector<double>& r) const;
+  void vcycle(std::size_t level);
+  void apply(const Level& l, const std::vector<double>& x, std::vector<double>& y) const;
+  double dot(const std::vector<double>& a, const std::vector<double>& b, const Level& l);
+
+  std::vector<Level> levels_;
+  BandedCholesky coarsest_;
+  std::vector<double> coarse_work_;
+  std::vector<double> r_, z_, p_, q_, plane_sums_;
+};
+
+}  // namespace rodbed
