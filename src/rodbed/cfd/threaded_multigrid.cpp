@@ -62,7 +62,10 @@ void ThreadedMultigrid::set_matrix(const std::vector<double>& diag,
   for (std::size_t l = 0; l + 1 < levels_.size(); ++l) coarsen(l);
   for (Level& l : levels_) {
     l.inverse_diag.resize(l.cells());
-    for (std::size_t q = 0; q < l.cells(); ++q) l.inverse_diag[q] = 1.0 / l.diag[q];
+    const auto cells = static_cast<long long>(l.cells());
+#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
+    for (long long q = 0; q < cells; ++q)
+      l.inverse_diag[static_cast<std::size_t>(q)] = 1.0 / l.diag[static_cast<std::size_t>(q)];
   }
   // The coarsest level, factored (z slowest, band nx ny).
   const Level& c = levels_.back();
@@ -166,6 +169,23 @@ void ThreadedMultigrid::smooth(Level& l, int colour) const {
   }
 }
 
+// The first red sweep from x = 0: red cells b / diag, black cells 0 (one pass, no fill).
+void ThreadedMultigrid::smooth_from_zero(Level& l) const {
+  const std::array<int, 3> n = l.n;
+  const auto planes = static_cast<long long>(n[2]);
+#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
+  for (long long kk = 0; kk < planes; ++kk) {
+    const int k = static_cast<int>(kk);
+    for (int j = 0; j < n[1]; ++j) {
+      const std::size_t row = at(n, 0, j, k);
+      double* x = l.x.data() + row;
+      const double* b = l.b.data() + row;
+      const double* inv = l.inverse_diag.data() + row;
+      for (int i = 0; i < n[0]; ++i) x[i] = ((i + j + k) & 1) == 0 ? b[i] * inv[i] : 0.0;
+    }
+  }
+}
+
 void ThreadedMultigrid::apply(const Level& l, const std::vector<double>& xv,
                               std::vector<double>& y) const {
   const std::array<int, 3> n = l.n;
@@ -210,8 +230,7 @@ void ThreadedMultigrid::vcycle(std::size_t level) {
     coarsest_.solve(l.x);
     return;
   }
-  std::fill(l.x.begin(), l.x.end(), 0.0);
-  smooth(l, 0);
+  smooth_from_zero(l);
   smooth(l, 1);
   residual(l, l.x, l.b, l.r);
   Level& c = levels_[level + 1];
@@ -281,10 +300,14 @@ MultigridResult ThreadedMultigrid::solve(const std::vector<double>& b, std::vect
   result.relative_residual = r_norm / b_norm;
   if (result.relative_residual <= tolerance) return result;
   // z = M^-1 r: the V-cycle on the fine level's b
+  // z = M^-1 r: the V-cycle with r as the fine level's b and z as its x (swapped in, not
+  // copied)
   auto precondition = [&]() {
-    fine.b = r_;
+    std::swap(fine.b, r_);
+    std::swap(fine.x, z_);
     vcycle(0);
-    z_ = fine.x;
+    std::swap(fine.b, r_);
+    std::swap(fine.x, z_);
   };
   precondition();
   p_ = z_;

@@ -52,6 +52,7 @@ class ThreadedMultigrid {
   };
   void coarsen(std::size_t level);
   void smooth(Level& l, int colour) const;
+  void smooth_from_zero(Level& l) const;
   void residual(const Level& l, const std::vector<double>& x, const std::vector<double>& b,
                 std::vector<double>& r) const;
   void vcycle(std::size_t level);
