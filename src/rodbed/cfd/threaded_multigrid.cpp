@@ -25,6 +25,18 @@ std::size_t at(const std::array<int, 3>& n, int i, int j, int k) {
               static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(k));
 }
 
+// f(i, j, k) for every cell of an n grid, its z-planes over threads.
+template <class F>
+void for_each_cell(const std::array<int, 3>& n, bool threaded, F&& f) {
+  const auto planes = static_cast<long long>(n[2]);
+#pragma omp parallel for schedule(static) if (threaded)
+  for (long long kk = 0; kk < planes; ++kk) {
+    const int k = static_cast<int>(kk);
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) f(i, j, k);
+  }
+}
+
 }  // namespace
 
 ThreadedMultigrid::ThreadedMultigrid(std::array<int, 3> cells) {
@@ -90,126 +102,110 @@ void ThreadedMultigrid::coarsen(std::size_t level) {
   Level& c = levels_[level + 1];
   std::fill(c.diag.begin(), c.diag.end(), 0.0);
   for (auto& o : c.off) std::fill(o.begin(), o.end(), 0.0);
-  const auto planes = static_cast<long long>(c.n[2]);
-#pragma omp parallel for schedule(static) if (c.cells() >= kThreadedCells)
+  for_each_cell(c.n, c.cells() >= kThreadedCells, [&](int ic, int jc, int kc) {
+    const std::size_t q = at(c.n, ic, jc, kc);
+    const std::array<int, 3> lo{ic * f.ratio[0], jc * f.ratio[1], kc * f.ratio[2]};
+    const std::array<int, 3> hi{std::min(lo[0] + f.ratio[0], f.n[0]),
+                                std::min(lo[1] + f.ratio[1], f.n[1]),
+                                std::min(lo[2] + f.ratio[2], f.n[2])};
+    double diag = 0;
+    std::array<double, 6> off{};
+    for (int k = lo[2]; k < hi[2]; ++k)
+      for (int j = lo[1]; j < hi[1]; ++j)
+        for (int i = lo[0]; i < hi[0]; ++i) {
+          const std::size_t p = at(f.n, i, j, k);
+          diag += f.diag[p];
+          const std::array<int, 3> ijk{i, j, k};
+          for (std::size_t d = 0; d < 3; ++d) {
+            // -d neighbour: inside the aggregate when not at its low edge
+            const double lower = f.off[2 * d][p], upper = f.off[2 * d + 1][p];
+            if (ijk[d] > lo[d])
+              diag -= lower;
+            else
+              off[2 * d] += lower;
+            if (ijk[d] + 1 < hi[d])
+              diag -= upper;
+            else
+              off[2 * d + 1] += upper;
+          }
+        }
+    c.diag[q] = diag;
+    for (std::size_t dir = 0; dir < 6; ++dir) c.off[dir][q] = off[dir];
+  });
+}
+
+namespace {
+
+// Row (j, k) of a level: the coefficients of its cells and the rows next to it along y and z
+// (the row itself where there is none: its coefficient is zero there, so any finite value
+// serves).
+struct Row {
+  const double* x;
+  const double *south, *north, *below, *above;
+  std::array<const double*, 6> off;
+  int nx;
+  Row(const double* x_row, const std::array<std::vector<double>, 6>& coefficients,
+      const std::array<int, 3>& n, int j, int k, std::size_t row)
+      : x(x_row), nx(n[0]) {
+    const std::size_t sy = static_cast<std::size_t>(n[0]), sz = sy * static_cast<std::size_t>(n[1]);
+    south = j > 0 ? x - sy : x;
+    north = j + 1 < n[1] ? x + sy : x;
+    below = k > 0 ? x - sz : x;
+    above = k + 1 < n[2] ? x + sz : x;
+    for (std::size_t dir = 0; dir < 6; ++dir) off[dir] = coefficients[dir].data() + row;
+  }
+  // sum over the neighbours of cell i of off * x
+  [[nodiscard]] double neighbour_sum(int i) const {
+    const double west = i > 0 ? x[i - 1] : 0.0, east = i + 1 < nx ? x[i + 1] : 0.0;
+    return off[0][i] * west + off[1][i] * east + off[2][i] * south[i] + off[3][i] * north[i] +
+           off[4][i] * below[i] + off[5][i] * above[i];
+  }
+};
+
+// f(j, k, row) for every row of a level, its z-planes over threads.
+template <class F>
+void for_each_row(const std::array<int, 3>& n, bool threaded, F&& f) {
+  const auto planes = static_cast<long long>(n[2]);
+#pragma omp parallel for schedule(static) if (threaded)
   for (long long kk = 0; kk < planes; ++kk) {
-    const int kc = static_cast<int>(kk);
-    for (int jc = 0; jc < c.n[1]; ++jc)
-      for (int ic = 0; ic < c.n[0]; ++ic) {
-        const std::size_t q = at(c.n, ic, jc, kc);
-        const std::array<int, 3> lo{ic * f.ratio[0], jc * f.ratio[1], kc * f.ratio[2]};
-        const std::array<int, 3> hi{std::min(lo[0] + f.ratio[0], f.n[0]),
-                                    std::min(lo[1] + f.ratio[1], f.n[1]),
-                                    std::min(lo[2] + f.ratio[2], f.n[2])};
-        double diag = 0;
-        std::array<double, 6> off{};
-        for (int k = lo[2]; k < hi[2]; ++k)
-          for (int j = lo[1]; j < hi[1]; ++j)
-            for (int i = lo[0]; i < hi[0]; ++i) {
-              const std::size_t p = at(f.n, i, j, k);
-              diag += f.diag[p];
-              const std::array<int, 3> ijk{i, j, k};
-              for (std::size_t d = 0; d < 3; ++d) {
-                // -d neighbour: inside the aggregate when not at its low edge
-                const double lower = f.off[2 * d][p], upper = f.off[2 * d + 1][p];
-                if (ijk[d] > lo[d])
-                  diag -= lower;
-                else
-                  off[2 * d] += lower;
-                if (ijk[d] + 1 < hi[d])
-                  diag -= upper;
-                else
-                  off[2 * d + 1] += upper;
-              }
-            }
-        c.diag[q] = diag;
-        for (std::size_t dir = 0; dir < 6; ++dir) c.off[dir][q] = off[dir];
-      }
+    const int k = static_cast<int>(kk);
+    for (int j = 0; j < n[1]; ++j) f(j, k, at(n, 0, j, k));
   }
 }
 
-// The rows of cells next to row (j, k) along y and z, and the row itself where there is none
-// (its coefficient is zero there, so any finite value serves).
-struct RowNeighbours {
-  const double *south, *north, *below, *above;
-  RowNeighbours(const double* row, const std::array<int, 3>& n, int j, int k) {
-    const std::size_t sy = static_cast<std::size_t>(n[0]), sz = sy * static_cast<std::size_t>(n[1]);
-    south = j > 0 ? row - sy : row;
-    north = j + 1 < n[1] ? row + sy : row;
-    below = k > 0 ? row - sz : row;
-    above = k + 1 < n[2] ? row + sz : row;
-  }
-};
+}  // namespace
 
 // One colour of Gauss-Seidel: cells with (i + j + k) % 2 == colour, each from its neighbours
 // of the other colour only, so any order gives the same bits.
 void ThreadedMultigrid::smooth(Level& l, int colour) const {
-  const std::array<int, 3> n = l.n;
-  const auto planes = static_cast<long long>(n[2]);
-  const int nx = n[0];
-#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
-  for (long long kk = 0; kk < planes; ++kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = 0; j < n[1]; ++j) {
-      const std::size_t row = at(n, 0, j, k);
-      double* x = l.x.data() + row;
-      const RowNeighbours nb(x, n, j, k);
-      const double* b = l.b.data() + row;
-      const double* inv = l.inverse_diag.data() + row;
-      const double *w = l.off[0].data() + row, *e = l.off[1].data() + row,
-                   *s = l.off[2].data() + row, *no = l.off[3].data() + row,
-                   *lo = l.off[4].data() + row, *up = l.off[5].data() + row;
-      for (int i = (j + k + colour) & 1; i < nx; i += 2) {
-        const double west = i > 0 ? x[i - 1] : 0.0, east = i + 1 < nx ? x[i + 1] : 0.0;
-        x[i] = (b[i] + w[i] * west + e[i] * east + s[i] * nb.south[i] + no[i] * nb.north[i] +
-                lo[i] * nb.below[i] + up[i] * nb.above[i]) *
-               inv[i];
-      }
-    }
-  }
+  for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
+    double* x = l.x.data() + row;
+    const Row r(x, l.off, l.n, j, k, row);
+    const double* b = l.b.data() + row;
+    const double* inv = l.inverse_diag.data() + row;
+    for (int i = (j + k + colour) & 1; i < l.n[0]; i += 2)
+      x[i] = (b[i] + r.neighbour_sum(i)) * inv[i];
+  });
 }
 
 // The first red sweep from x = 0: red cells b / diag, black cells 0 (one pass, no fill).
 void ThreadedMultigrid::smooth_from_zero(Level& l) const {
-  const std::array<int, 3> n = l.n;
-  const auto planes = static_cast<long long>(n[2]);
-#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
-  for (long long kk = 0; kk < planes; ++kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = 0; j < n[1]; ++j) {
-      const std::size_t row = at(n, 0, j, k);
-      double* x = l.x.data() + row;
-      const double* b = l.b.data() + row;
-      const double* inv = l.inverse_diag.data() + row;
-      for (int i = 0; i < n[0]; ++i) x[i] = ((i + j + k) & 1) == 0 ? b[i] * inv[i] : 0.0;
-    }
-  }
+  for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
+    double* x = l.x.data() + row;
+    const double* b = l.b.data() + row;
+    const double* inv = l.inverse_diag.data() + row;
+    for (int i = 0; i < l.n[0]; ++i) x[i] = ((i + j + k) & 1) == 0 ? b[i] * inv[i] : 0.0;
+  });
 }
 
 void ThreadedMultigrid::apply(const Level& l, const std::vector<double>& xv,
                               std::vector<double>& y) const {
-  const std::array<int, 3> n = l.n;
-  const auto planes = static_cast<long long>(n[2]);
-  const int nx = n[0];
-#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
-  for (long long kk = 0; kk < planes; ++kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = 0; j < n[1]; ++j) {
-      const std::size_t row = at(n, 0, j, k);
-      const double* x = xv.data() + row;
-      const RowNeighbours nb(x, n, j, k);
-      const double* d = l.diag.data() + row;
-      const double *w = l.off[0].data() + row, *e = l.off[1].data() + row,
-                   *s = l.off[2].data() + row, *no = l.off[3].data() + row,
-                   *lo = l.off[4].data() + row, *up = l.off[5].data() + row;
-      double* out = y.data() + row;
-      for (int i = 0; i < nx; ++i) {
-        const double west = i > 0 ? x[i - 1] : 0.0, east = i + 1 < nx ? x[i + 1] : 0.0;
-        out[i] = d[i] * x[i] - (w[i] * west + e[i] * east + s[i] * nb.south[i] +
-                                no[i] * nb.north[i] + lo[i] * nb.below[i] + up[i] * nb.above[i]);
-      }
-    }
-  }
+  for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
+    const Row r(xv.data() + row, l.off, l.n, j, k, row);
+    const double* d = l.diag.data() + row;
+    double* out = y.data() + row;
+    for (int i = 0; i < l.n[0]; ++i) out[i] = d[i] * r.x[i] - r.neighbour_sum(i);
+  });
 }
 
 void ThreadedMultigrid::residual(const Level& l, const std::vector<double>& x,
@@ -235,31 +231,20 @@ void ThreadedMultigrid::vcycle(std::size_t level) {
   residual(l, l.x, l.b, l.r);
   Level& c = levels_[level + 1];
   // b_c = P^T r: the sum over each aggregate
-  const auto planes = static_cast<long long>(c.n[2]);
-#pragma omp parallel for schedule(static) if (c.cells() >= kThreadedCells)
-  for (long long kk = 0; kk < planes; ++kk) {
-    const int kc = static_cast<int>(kk);
-    for (int jc = 0; jc < c.n[1]; ++jc)
-      for (int ic = 0; ic < c.n[0]; ++ic) {
-        double s = 0;
-        for (int k = kc * l.ratio[2]; k < std::min((kc + 1) * l.ratio[2], l.n[2]); ++k)
-          for (int j = jc * l.ratio[1]; j < std::min((jc + 1) * l.ratio[1], l.n[1]); ++j)
-            for (int i = ic * l.ratio[0]; i < std::min((ic + 1) * l.ratio[0], l.n[0]); ++i)
-              s += l.r[at(l.n, i, j, k)];
-        c.b[at(c.n, ic, jc, kc)] = s;
-      }
-  }
+  for_each_cell(c.n, c.cells() >= kThreadedCells, [&](int ic, int jc, int kc) {
+    double s = 0;
+    for (int k = kc * l.ratio[2]; k < std::min((kc + 1) * l.ratio[2], l.n[2]); ++k)
+      for (int j = jc * l.ratio[1]; j < std::min((jc + 1) * l.ratio[1], l.n[1]); ++j)
+        for (int i = ic * l.ratio[0]; i < std::min((ic + 1) * l.ratio[0], l.n[0]); ++i)
+          s += l.r[at(l.n, i, j, k)];
+    c.b[at(c.n, ic, jc, kc)] = s;
+  });
   vcycle(level + 1);
   // x += P x_c
-  const auto fine_planes = static_cast<long long>(l.n[2]);
-#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
-  for (long long kk = 0; kk < fine_planes; ++kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = 0; j < l.n[1]; ++j)
-      for (int i = 0; i < l.n[0]; ++i)
-        l.x[at(l.n, i, j, k)] +=
-            kCorrectionWeight * c.x[at(c.n, i / l.ratio[0], j / l.ratio[1], k / l.ratio[2])];
-  }
+  for_each_cell(l.n, l.cells() >= kThreadedCells, [&](int i, int j, int k) {
+    l.x[at(l.n, i, j, k)] +=
+        kCorrectionWeight * c.x[at(c.n, i / l.ratio[0], j / l.ratio[1], k / l.ratio[2])];
+  });
   smooth(l, 1);
   smooth(l, 0);
 }
