@@ -12,6 +12,7 @@
 #include "rodbed/cfd/gas_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -46,8 +47,11 @@ inline double neighbour_sum(const FaceSystem& c, const std::vector<double>& u, s
   for (std::size_t e = 0; e < 3; ++e) {
     const double am = c.a[2 * e][fi];
     const double ap = c.a[2 * e + 1][fi];
-    if (am != 0.0) sum += am * u[fi - c.stride[e]];
-    if (ap != 0.0) sum += ap * u[fi + c.stride[e]];
+    // A zero coefficient (a boundary: the neighbour may not exist) adds 0 * u[fi], which
+    // leaves the sum as it is; selecting the index rather than branching lets the loop run
+    // without jumps.
+    sum += am * u[am != 0.0 ? fi - c.stride[e] : fi];
+    sum += ap * u[ap != 0.0 ? fi + c.stride[e] : fi];
   }
   return sum;
 }
@@ -430,14 +434,41 @@ void GasSolver::solve_predictor() {
              static_cast<std::size_t>(r / c.dims[1]) * c.stride[2];
     };
     auto& row_squares = row_squares_;
-    row_squares.assign(static_cast<std::size_t>(rows), 0.0);
-    // Sum over the unknowns of value(fi)^2, by lattice rows over threads, rows added in order.
-    const auto sum_of_squares = [&](const auto& value) {
+    row_squares.assign(2 * static_cast<std::size_t>(rows), 0.0);
+    // Sums over the unknowns of first(fi)^2 and second(fi)^2, by lattice rows over threads, rows
+    // added in order (SECOND is evaluated after FIRST for each unknown).
+    const auto sums_of_squares = [&](const auto& first, const auto& second) {
+#pragma omp parallel for schedule(static)
+      for (int r = 0; r < rows; ++r) {
+        double squares_1 = 0, squares_2 = 0;
+        const std::size_t f0 = row_start(r);
+        for (std::size_t fi = f0; fi < f0 + static_cast<std::size_t>(nx); ++fi) {
+          if (!c.solved[fi]) continue;
+          const double v1 = first(fi);
+          squares_1 += v1 * v1;
+          const double v2 = second(fi);
+          squares_2 += v2 * v2;
+        }
+        row_squares[2 * static_cast<std::size_t>(r)] = squares_1;
+        row_squares[2 * static_cast<std::size_t>(r) + 1] = squares_2;
+      }
+      std::array<double, 2> total{0, 0};
+      for (std::size_t q = 0; q < row_squares.size(); ++q) total[q % 2] += row_squares[q];
+      if (halo_) total = {comm_.sum(total[0]), comm_.sum(total[1])};
+      return total;
+    };
+    // The same for the unknowns of one parity of i + j + k (global indices).
+    const int origin_parity = origin_[0] + origin_[1] + origin_[2];
+    const auto first_of_parity = [&](int parity, int r) {
+      return (parity + origin_parity + r % c.dims[1] + r / c.dims[1]) % 2;
+    };
+    const auto sum_of_squares = [&](const auto& value, int parity) {
 #pragma omp parallel for schedule(static)
       for (int r = 0; r < rows; ++r) {
         double squares = 0;
         const std::size_t f0 = row_start(r);
-        for (std::size_t fi = f0; fi < f0 + static_cast<std::size_t>(nx); ++fi) {
+        for (int i = first_of_parity(parity, r); i < nx; i += 2) {
+          const std::size_t fi = f0 + static_cast<std::size_t>(i);
           if (!c.solved[fi]) continue;
           const double v = value(fi);
           squares += v * v;
@@ -445,36 +476,43 @@ void GasSolver::solve_predictor() {
         row_squares[static_cast<std::size_t>(r)] = squares;
       }
       double total = 0;
-      for (const double v : row_squares) total += v;
+      for (int r = 0; r < rows; ++r) total += row_squares[static_cast<std::size_t>(r)];
       return halo_ ? comm_.sum(total) : total;
     };
-    // right-hand side with the old pressure (kept in hat_ as scratch)
+    // right-hand side with the old pressure (kept in hat_ as scratch), its norm and the first
+    // residual in one pass
     auto& rhs = hat_[ud(d)];
-    const double rhs_norm = std::sqrt(sum_of_squares([&](std::size_t fi) {
-      rhs[fi] =
-          c.b[fi] - c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
-      return rhs[fi];
-    }));
-    const auto residual = [&]() {
-      const double r2 = sum_of_squares(
-          [&](std::size_t fi) { return rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi]; });
+    const auto residual_at = [&](std::size_t fi) {
+      return rhs[fi] + neighbour_sum(c, u, fi) - c.ap[fi] * u[fi];
+    };
+    const auto relative = [](double r2, double rhs_norm) {
       return rhs_norm > 0 ? std::sqrt(r2) / rhs_norm : std::sqrt(r2);
     };
-    const int origin_parity = origin_[0] + origin_[1] + origin_[2];
+    const std::array<double, 2> first_sums = sums_of_squares(
+        [&](std::size_t fi) {
+          rhs[fi] = c.b[fi] -
+                    c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
+          return rhs[fi];
+        },
+        residual_at);
+    const double rhs_norm = std::sqrt(first_sums[0]);
+    // After a sweep's second half the unknowns of parity 1 solve their equations from their
+    // parity-0 neighbours, which it left unchanged: their residuals are rounding (1e-16
+    // relative), far below any tolerance, so only parity 0 is summed (half a pass).
+    const auto residual = [&]() { return relative(sum_of_squares(residual_at, 0), rhs_norm); };
     const GasLattice lattice = static_cast<GasLattice>(d);
     const auto half_sweep = [&](int parity) {
 #pragma omp parallel for schedule(static)
       for (int r = 0; r < rows; ++r) {
-        const int first = (parity + origin_parity + r % c.dims[1] + r / c.dims[1]) % 2;
         const std::size_t f0 = row_start(r);
-        for (int i = first; i < nx; i += 2) {
+        for (int i = first_of_parity(parity, r); i < nx; i += 2) {
           const std::size_t fi = f0 + static_cast<std::size_t>(i);
           if (c.solved[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
         }
       }
       if (halo_) halo_->refresh(HaloField{lattice, u});
     };
-    double rel = residual();
+    double rel = relative(first_sums[1], rhs_norm);
     int sweeps = 0;
     while (rel > settings_.momentum_tolerance && sweeps < settings_.momentum_max_sweeps) {
       for (int twice = 0; twice < 2; ++twice) {
@@ -505,12 +543,12 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
       const auto fi = static_cast<std::size_t>(ff);
       if (!c.solved[fi]) continue;
       hat[fi] = (c.b[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
-      r[fi] = c.eps[fi] * vol / c.ap[fi];
+      if (new_matrix) r[fi] = c.eps[fi] * vol / c.ap[fi];  // a_P is the step's: r is too
     }
   }
   // the upper faces of the owned cells at a cut are the neighbour's
   refresh_faces({&hat_[0], &hat_[1], &hat_[2]});
-  refresh_faces({&r_[0], &r_[1], &r_[2]});
+  if (new_matrix) refresh_faces({&r_[0], &r_[1], &r_[2]});
   // Continuity of cell c: sum of outward eps u A + V (eps - eps_old) / dt = 0. The matrix
   // (eps^2 A V / (a_P h) per face) is the same for every corrector of a step.
   auto& sys = pressure_system_;

@@ -159,13 +159,14 @@ void Coupler::exchange() {
 Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
   const GasFields& f = gas_.fields();
   const Grid& g = f.grid;
+  const ParticleStore& ps = dem_.particles();
   Vec3 uf = Vec3::Zero();
   for (int k = 0; k < kSatellites; ++k) {
     if (sampling_ == GasSampling::cell) {
       const auto c = g.stored_cell(voidage_.cell(i, k));
       uf += f.exchange_velocity(c[0], c[1], c[2]);
     } else {
-      uf += gas_.velocity_at(voidage_.position(i, k));
+      uf += gas_.velocity_at(voidage_.satellite_position(ps, i, k));
     }
   }
   return uf / kSatellites;
@@ -216,8 +217,8 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
           uf += cell_velocity[c];
           eps += f.voidage[c];
         } else {
-          uf += gas_.velocity_at(voidage_.position(i, k));
-          eps += gas_.voidage_at(voidage_.position(i, k));
+          uf += gas_.velocity_at(voidage_.satellite_position(ps, i, k));
+          eps += gas_.voidage_at(voidage_.satellite_position(ps, i, k));
         }
       }
       uf /= kSatellites;
@@ -234,12 +235,30 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
             resistance_[sh], shape.axial_inertia, shape.transverse_inertia, gas_dt_,
             model_.gas_density, model_.gas_viscosity);
       }
+      // The reaction with the satellites' weights, summed in a register over each run of
+      // satellites in one cell and stored once per run: the additions of one per satellite,
+      // in the same order (the same bits), without a chain of stores and reloads of one cell.
+      std::uint32_t run_cell = voidage_.cell(i, 0);
+      Vec3 run_drag = mine.drag[run_cell], run_lift = mine.lift[run_cell];
+      double run_beta = mine.beta[run_cell];
       for (int k = 0; k < kSatellites; ++k) {
         const std::uint32_t c = voidage_.cell(i, k);
-        mine.drag[c] += w * r.drag;
-        mine.lift[c] += w * r.lift;
-        mine.beta[c] += w * r.drag_per_slip;
+        if (c != run_cell) {
+          mine.drag[run_cell] = run_drag;
+          mine.lift[run_cell] = run_lift;
+          mine.beta[run_cell] = run_beta;
+          run_cell = c;
+          run_drag = mine.drag[c];
+          run_lift = mine.lift[c];
+          run_beta = mine.beta[c];
+        }
+        run_drag += w * r.drag;
+        run_lift += w * r.lift;
+        run_beta += w * r.drag_per_slip;
       }
+      mine.drag[run_cell] = run_drag;
+      mine.lift[run_cell] = run_lift;
+      mine.beta[run_cell] = run_beta;
       drag_total += r.drag;
       lift_total += r.lift;
       rotational_total += r.rotational;

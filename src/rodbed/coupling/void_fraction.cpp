@@ -23,7 +23,6 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   stored_ = g.stored;
   const std::size_t n = ps.n_owned;
   const std::size_t cells = g.cells();
-  pos_.resize(n * kSatellites);
   cell_.resize(n * kSatellites);
   solids_.resize(cells);
   momentum_.resize(cells);
@@ -48,9 +47,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       const Mat3 rot = ps.orientation[i].toRotationMatrix();
       for (int k = 0; k < kSatellites; ++k) {
         const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
-        const Vec3 x = ps.position[i] + r;
-        const std::size_t ci = g.nearest_cell(x, h);
-        pos_[slot(i, k)] = x;
+        const std::size_t ci = g.nearest_cell(ps.position[i] + r, h);
         cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
         mine.solids[ci] += share;
         // the satellite moves with the rigid rod: v + omega x r (docs/model.md section 6)
@@ -81,6 +78,12 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     fields.voidage[c] = 1.0 - solids / vc;
     fields.solids_velocity[c] = solids > 0 ? Vec3(momentum_[c] / solids) : Vec3::Zero();
   }
+}
+
+Vec3 VoidFraction::satellite_position(const ParticleStore& ps, std::size_t i, int k) const {
+  const SatellitePattern& p = patterns_[static_cast<std::size_t>(ps.shape[i])];
+  return ps.position[i] +
+         ps.orientation[i].toRotationMatrix() * p.body[static_cast<std::size_t>(k)];
 }
 
 double VoidFraction::total_solids_volume() const {

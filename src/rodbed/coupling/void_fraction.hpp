@@ -34,9 +34,11 @@ class VoidFraction {
   [[nodiscard]] const SatellitePattern& pattern(std::size_t shape) const {
     return patterns_[shape];
   }
-  // World positions and cell indices of the satellites of owned rod i (after deposit()).
-  [[nodiscard]] const Vec3& position(std::size_t i, int k) const { return pos_[slot(i, k)]; }
+  // Cell index of satellite k of owned rod i (after deposit()).
   [[nodiscard]] std::uint32_t cell(std::size_t i, int k) const { return cell_[slot(i, k)]; }
+  // World position of satellite k of owned rod i in PS, as the deposit computes it (positions
+  // are not stored: only trilinear sampling needs them).
+  [[nodiscard]] Vec3 satellite_position(const ParticleStore& ps, std::size_t i, int k) const;
   [[nodiscard]] const std::vector<double>& solids_volume() const { return solids_; }  // per cell
   [[nodiscard]] double total_solids_volume() const;  // sum over all cells (m^3)
   [[nodiscard]] const Halo& halo() const { return halo_; }
@@ -57,7 +59,6 @@ class VoidFraction {
   Halo halo_;
   const GasHalo* cut_ = nullptr;
   CellBlock owned_, stored_;  // of the grid of the last deposit
-  std::vector<Vec3> pos_;
   std::vector<std::uint32_t> cell_;
   std::vector<double> solids_;
   std::vector<Vec3> momentum_;  // sum of V v per cell

@@ -123,7 +123,7 @@ TEST(VoidFraction, SpinningRodCarriesNoMomentumAndItsAngularMomentum) {
     vf.deposit(ps, f);
     Vec3 expect_l = Vec3::Zero();
     for (int k = 0; k < kSatellites; ++k) {
-      const Vec3 r = vf.position(0, k) - centre;
+      const Vec3 r = vf.satellite_position(ps, 0, k) - centre;
       expect_l += share * r.cross(s.omega.cross(r));
     }
     Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();
@@ -139,7 +139,7 @@ TEST(VoidFraction, SpinningRodCarriesNoMomentumAndItsAngularMomentum) {
       momentum += vs * f.solids_velocity[c];
       for (int k = 0; k < kSatellites; ++k)
         if (vf.cell(0, k) == c)
-          angular += (vf.position(0, k) - centre).cross(vs * f.solids_velocity[c]);
+          angular += (vf.satellite_position(ps, 0, k) - centre).cross(vs * f.solids_velocity[c]);
     }
     EXPECT_EQ(occupied, kSatellites);
     const double scale = vp * s.omega.norm() * 3e-3;  // V_p |omega| L_p / 2
@@ -156,7 +156,7 @@ TEST(VoidFraction, SpinningRodCarriesNoMomentumAndItsAngularMomentum) {
   Vec3 angular = Vec3::Zero();
   for (int k = 0; k < kSatellites; ++k) {
     const std::uint32_t c = vf.cell(0, k);
-    angular += (vf.position(0, k) - centre).cross(share * f.solids_velocity[c]);
+    angular += (vf.satellite_position(ps, 0, k) - centre).cross(share * f.solids_velocity[c]);
   }
   EXPECT_NEAR(angular.y(), vp * radius * radius / 2 * 40, 1e-12 * vp * radius * radius * 40);
   EXPECT_NEAR(angular.x(), 0, 1e-12 * vp * radius * radius * 40);
