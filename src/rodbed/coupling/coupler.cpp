@@ -159,15 +159,10 @@ void Coupler::exchange() {
 Vec3 Coupler::sampled_gas_velocity(std::size_t i) const {
   const GasFields& f = gas_.fields();
   const Grid& g = f.grid;
-  const ParticleStore& ps = dem_.particles();
   Vec3 uf = Vec3::Zero();
   for (int k = 0; k < kSatellites; ++k) {
-    if (sampling_ == GasSampling::cell) {
-      const auto c = g.stored_cell(voidage_.cell(i, k));
-      uf += f.exchange_velocity(c[0], c[1], c[2]);
-    } else {
-      uf += gas_.velocity_at(voidage_.satellite_position(ps, i, k));
-    }
+    const auto c = g.stored_cell(voidage_.cell(i, k));
+    uf += f.exchange_velocity(c[0], c[1], c[2]);
   }
   return uf / kSatellites;
 }
@@ -206,20 +201,15 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero(), rotational_total = Vec3::Zero();
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {
-      // Gas velocity and voidage at the rod: mean over its satellites, of the values of the
-      // cells they lie in (the weights of the void fraction and of the exchange) or of the
-      // trilinear interpolants.
+      // Gas velocity and voidage at the rod: mean over its satellites of the values of the
+      // cells they lie in (the weights of the void fraction and of the exchange; see
+      // sampled_gas_velocity).
       Vec3 uf = Vec3::Zero();
       double eps = 0;
       for (int k = 0; k < kSatellites; ++k) {
-        if (sampling_ == GasSampling::cell) {
-          const std::uint32_t c = voidage_.cell(i, k);
-          uf += cell_velocity[c];
-          eps += f.voidage[c];
-        } else {
-          uf += gas_.velocity_at(voidage_.satellite_position(ps, i, k));
-          eps += gas_.voidage_at(voidage_.satellite_position(ps, i, k));
-        }
+        const std::uint32_t c = voidage_.cell(i, k);
+        uf += cell_velocity[c];
+        eps += f.voidage[c];
       }
       uf /= kSatellites;
       eps /= kSatellites;

@@ -1,8 +1,8 @@
 // The CFD-DEM loop (Mahajan et al. 2018, section 2 and 5; docs/model.md sections 5 and 12,
 // Model A). One step():
 //   1. void fraction and mean rod velocity per cell from the 16 satellites of every rod;
-//   2. per rod: gas velocity and voidage averaged over its satellites (trilinear from the
-//      gas fields), slip, incidence angle, Re_s, drag (+ lift, pitching torque);
+//   2. per rod: gas velocity and voidage averaged over its satellites (the values of the cells
+//      they lie in), slip, incidence angle, Re_s, drag (+ lift, pitching torque);
 //      per cell: K_sl = |sum F_d| / (V_cell |u_f - u_s|) (capped), the rest explicit;
 //   3. one gas step;
 //   4. the drag is brought to the new gas velocity of each cell through K_sl, so that the
@@ -68,16 +68,11 @@ class Coupler {
   // the present state; step() = exchange() + sub-steps. Exposed for frozen-bed tests.
   void exchange();
 
-  // How the gas velocity and voidage at a rod are sampled at its 16 satellites: the values of
-  // the cells that contain them (default; the same weights as the void fraction and the
-  // exchange, and the cell-centre velocity that K_sl acts on) or the gas solver's trilinear
-  // interpolants (smoother, but they fall to zero velocity at a no-slip wall, which over the
-  // outer half of every wall cell starves rods of drag).
-  enum class GasSampling { cell, trilinear };
-  void set_gas_sampling(GasSampling s) { sampling_ = s; }
-  [[nodiscard]] GasSampling gas_sampling() const { return sampling_; }
   // The gas velocity rod i sees with the current gas fields and its satellites of the last
-  // deposit, sampled as the rod forces are.
+  // deposit, sampled as the rod forces are: the mean over the satellites of the velocities of
+  // the cells that contain them (the weights of the void fraction and of the exchange, and the
+  // cell-centre velocity K_sl acts on; a trilinear interpolant would fall to zero at a no-slip
+  // wall and starve the rods in the outer half of every wall cell of drag).
   [[nodiscard]] Vec3 sampled_gas_velocity(std::size_t i) const;
 
  private:
@@ -92,7 +87,6 @@ class Coupler {
   VoidFraction voidage_;
   std::vector<DragShape> shapes_;
   std::vector<RotationalResistance> resistance_;  // per species
-  GasSampling sampling_ = GasSampling::cell;
   bool coupled_ = true;
   bool gas_on_ = true;
   bool pressure_force_ = true;

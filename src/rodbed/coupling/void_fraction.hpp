@@ -36,8 +36,7 @@ class VoidFraction {
   }
   // Cell index of satellite k of owned rod i (after deposit()).
   [[nodiscard]] std::uint32_t cell(std::size_t i, int k) const { return cell_[slot(i, k)]; }
-  // World position of satellite k of owned rod i in PS, as the deposit computes it (positions
-  // are not stored: only trilinear sampling needs them).
+  // World position of satellite k of owned rod i in PS, as the deposit computes it.
   [[nodiscard]] Vec3 satellite_position(const ParticleStore& ps, std::size_t i, int k) const;
   [[nodiscard]] const std::vector<double>& solids_volume() const { return solids_; }  // per cell
   [[nodiscard]] double total_solids_volume() const;  // sum over all cells (m^3)
