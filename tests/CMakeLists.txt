@@ -105,7 +105,12 @@ add_test(NAME tools.plots
 add_test(NAME tools.batch_means
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/check_batch_means.py
                  ${PROJECT_SOURCE_DIR}/tools)
-set_tests_properties(tools.plots tools.batch_means PROPERTIES LABELS tools)
+add_test(NAME tools.minimum_fluidisation
+         COMMAND ${Python3_EXECUTABLE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/check_minimum_fluidisation.py
+                 ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(tools.plots tools.batch_means tools.minimum_fluidisation PROPERTIES LABELS
+                     tools)
 if(RODBED_SANITIZE)  # the command-line tests run the sanitized rodbed
   set_tests_properties(cli.bad_cases cli.help_version_info cli.threads_range cli.output_lock
                        cli.signals cli.sweep_resume cli.run_checks cli.decompose PROPERTIES

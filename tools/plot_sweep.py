@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Pressure drop and bed height of a velocity sweep (style of Figs 13-16 of Mahajan et al.
 2018): time mean (black, left axis) and standard deviation of the fluctuations (grey, right
-axis) against the superficial gas velocity, with the bed weight per area as a line.
+axis) against the superficial gas velocity, with the bed weight per area as a line and, where
+the sweep has packed and fluidised points, the packed-bed curve and U_mf of
+tools/minimum_fluidisation.py.
 
 usage: plot_sweep.py SWEEP_CSV [--out PNG] [--bed-weight PA]"""
 
@@ -10,6 +12,7 @@ import os
 
 import numpy as np
 
+import minimum_fluidisation
 from plotkit import plt, read_table, save
 
 SMALL_BED_WEIGHT_PA = 766.7  # docs/validation-targets.md 3.8: 8070 rods over 0.1 m x 0.014 m
@@ -51,6 +54,15 @@ def main():
         twin.set_ylim(bottom=0)
         ax.set_ylim(bottom=0)
     ax1.axhline(weight, color="tab:red", ls=":", label=f"bed weight / area ({weight:.0f} Pa)")
+    regimes = [str(r) for r in t["regime"]] if "regime" in t else []
+    if any(r in minimum_fluidisation.PACKED for r in regimes) and \
+            any(r in minimum_fluidisation.PLATEAU for r in regimes):
+        umf = minimum_fluidisation.from_table(t)
+        grid = np.linspace(0, umf["u_mf"], 50)
+        ax1.plot(grid, umf["a"] * grid + umf["b"] * grid ** 2, "-", color="tab:blue", lw=0.8,
+                 label="packed-bed curve (Ergun form)")
+        ax1.axvline(umf["u_mf"], color="tab:blue", ls="--", lw=0.8,
+                    label=f"U_mf {umf['u_mf']:.2f} +- {umf['u_mf_se']:.2f} m/s (SE)")
     if "regime" in t:
         for x, r in zip(u, t["regime"][order]):
             ax1.annotate(str(r)[:1].upper(), (x, 0), xytext=(0, 3), textcoords="offset points",

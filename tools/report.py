@@ -4,7 +4,7 @@ Markdown page: the sweep plot, each run's figures side by side, and the qualitat
 of Mahajan et al. (2018) (docs/validation-targets.md section 2), each with the check that can be
 made from the tables and its outcome.
 
-usage: report.py SWEEP_DIR [--out REPORT_MD]"""
+usage: report.py SWEEP_DIR [--out REPORT_MD] [--ergun-umf M_S]"""
 
 import argparse
 import os
@@ -14,6 +14,7 @@ import sys
 import numpy as np
 
 from batch_means import batch_means_error
+import minimum_fluidisation
 from plotkit import plt, read_table, save, solids_height_column
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -313,6 +314,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("sweep_dir")
     p.add_argument("--out", help="Markdown file (default SWEEP_DIR/report.md)")
+    p.add_argument("--ergun-umf", type=float,
+                   help="the Ergun U_mf estimate (m/s, `rodbed info CASE`) to compare with")
     a = p.parse_args()
     out = a.out or os.path.join(a.sweep_dir, "report.md")
     REPORT_DIR = os.path.dirname(os.path.abspath(out))
@@ -346,6 +349,14 @@ def main():
                "standard error of the mean from batch means, batches of 5 integrated "
                "autocorrelation times (docs/model.md section 16); '(unreliable)' where the window "
                "holds fewer than 20 of them, '-' where none was computed.", ""]
+        regimes = [str(r) for r in t["regime"]]
+        if any(r in minimum_fluidisation.PACKED for r in regimes) and \
+                any(r in minimum_fluidisation.PLATEAU for r in regimes):
+            umf = minimum_fluidisation.from_table(t)
+            md += ["## Minimum fluidisation", "",
+                   minimum_fluidisation.describe(umf, a.ergun_umf) + " "
+                   "(tools/minimum_fluidisation.py: the packed-bed curve in the Ergun form, the "
+                   "plateau weighted by 1 / SE^2).", ""]
     md += ["## Statements of the paper and what the results show", ""]
     fluid = fluidised(runs)
     checks = {1: check_voidage(runs) or not_applicable(runs, fluid),

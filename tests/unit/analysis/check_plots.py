@@ -176,7 +176,8 @@ def main():
             lines = f.read().splitlines()
         if len(lines) != 7 or not lines[2].startswith("A,side,50"):
             raise SystemExit(f"FAIL: plot_orientation_compare.py --csv wrote {lines}")
-        subprocess.run([py, os.path.join(tools, "report.py"), sweep], check=True)
+        subprocess.run([py, os.path.join(tools, "report.py"), sweep, "--ergun-umf", "1.05"],
+                       check=True)
         with open(os.path.join(sweep, "report.md"), encoding="utf-8") as f:
             report = f.read()
         # The synthetic run circulates up the centre (cos profile) and its PDF peaks at lying.
@@ -192,7 +193,11 @@ def main():
                        "U0 = 3.80 m/s (bubbling): 760 Pa (SE 2 (unreliable)) = weight -0.9 % -> "
                        "cannot tell (no reliable standard error",
                        "| 2.60 | 760.0 | 2.0 | 60.0 | 130.0 | 1.0 |",
-                       "Pa (SE 1.0, std", "(SE 0.5, std 10.0), regime bubbling"):
+                       "Pa (SE 1.0, std", "(SE 0.5, std 10.0), regime bubbling",
+                       # one packed point: the line 750 U; the plateau, one SE unreliable: the
+                       # plain mean 740 Pa, SE 28.3 / sqrt(4) = 14.1 Pa; U_mf 740 / 750
+                       "## Minimum fluidisation", "U_mf = 0.987 +- 0.019 m/s (SE)",
+                       "the Ergun estimate 1.050 m/s is -6.0 % away, outside U_mf +- 2 SE"):
             if needle not in report:
                 shutil.copy(os.path.join(sweep, "report.md"), "/tmp/failed_report.md")
                 raise SystemExit(f"FAIL: report.md lacks {needle!r}")
