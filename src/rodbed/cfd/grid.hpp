@@ -79,19 +79,27 @@ struct Grid {
     return linear_index(i - stored.lo[0], j - stored.lo[1], k - stored.lo[2],
                         stored.hi[0] - stored.lo[0], stored.hi[1] - stored.lo[1]);
   }
-  // Cell that contains point x (clamped to the grid, so points on the boundary belong to it).
-  [[nodiscard]] std::array<int, 3> locate(const Vec3& x) const { return locate(x, spacing()); }
-  [[nodiscard]] std::array<int, 3> locate(const Vec3& x, const Vec3& h) const;
-  // Linear index of the cell a point's volume is counted in: the cell that contains it, or the
-  // nearest one for a point outside the box (clamped into the box first, so that a point far
-  // outside cannot overflow the integer cell index; docs/model.md section 6).
-  // Where the grid is cut, the nearest stored cell: the ghost layer must be wide enough that a
-  // point of an owned rod never needs this.
-  [[nodiscard]] std::size_t nearest_cell(const Vec3& x) const { return nearest_cell(x, spacing()); }
-  // The same, with spacing() H computed once by a caller that locates many points.
-  [[nodiscard]] std::size_t nearest_cell(const Vec3& x, const Vec3& h) const {
-    auto c = locate(x.cwiseMax(Vec3::Zero()).cwiseMin(length), h);
-    for (std::size_t d = 0; d < 3; ++d) c[d] = std::clamp(c[d], stored.lo[d], stored.hi[d] - 1);
+  // 1 / spacing(), for nearest_cell: a multiplication per coordinate instead of a division
+  // (the deposit locates 16 points per rod every gas step; the two differ by one rounding, which
+  // moves a point only where it lies within 1e-16 relative of a cell face).
+  [[nodiscard]] Vec3 inverse_spacing() const { return spacing().cwiseInverse(); }
+  // Linear index of the cell a point's volume is counted in: the cell that contains it (points on
+  // the far boundary belong to the last cell), or the nearest one for a point outside the box
+  // (clamped into the box first, so that a point far outside cannot overflow the integer cell
+  // index; docs/model.md section 6). Where the grid is cut, the nearest stored cell: the ghost
+  // layer must be wide enough that a point of an owned rod never needs this.
+  [[nodiscard]] std::size_t nearest_cell(const Vec3& x) const {
+    return nearest_cell(x, inverse_spacing());
+  }
+  // The same, with INVERSE_SPACING computed once by a caller that locates many points.
+  [[nodiscard]] std::size_t nearest_cell(const Vec3& x, const Vec3& inverse_spacing) const {
+    const Vec3 inside = x.cwiseMax(Vec3::Zero()).cwiseMin(length);
+    std::array<int, 3> c{};
+    for (std::size_t d = 0; d < 3; ++d) {
+      const auto e = static_cast<Eigen::Index>(d);
+      const int v = std::min(static_cast<int>(inside[e] * inverse_spacing[e]), n[d] - 1);
+      c[d] = std::clamp(v, stored.lo[d], stored.hi[d] - 1);
+    }
     return index(c[0], c[1], c[2]);
   }
   [[nodiscard]] Vec3 cell_centre(int i, int j, int k) const {
@@ -99,17 +107,5 @@ struct Grid {
     return {(i + 0.5) * h[0], (j + 0.5) * h[1], (k + 0.5) * h[2]};
   }
 };
-
-inline std::array<int, 3> Grid::locate(const Vec3& x, const Vec3& h) const {
-  std::array<int, 3> c{};
-  for (int d = 0; d < 3; ++d) {
-    int v = static_cast<int>(x[d] / h[d]);
-    if (x[d] < 0) v = 0;
-    if (v >= n[static_cast<std::size_t>(d)]) v = n[static_cast<std::size_t>(d)] - 1;
-    if (v < 0) v = 0;
-    c[static_cast<std::size_t>(d)] = v;
-  }
-  return c;
-}
 
 }  // namespace rodbed

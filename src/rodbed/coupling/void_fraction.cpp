@@ -27,7 +27,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   solids_.resize(cells);
   momentum_.resize(cells);
   const double vc = g.cell_volume();
-  const Vec3 h = g.spacing();
+  const Vec3 inverse_spacing = g.inverse_spacing();
   // Each thread deposits a contiguous range of rods into its own cell sums; the sums are then
   // added in thread order (deterministic; one thread adds in rod order, as a serial loop does).
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
@@ -47,7 +47,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       const Mat3 rot = ps.orientation[i].toRotationMatrix();
       for (int k = 0; k < kSatellites; ++k) {
         const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
-        const std::size_t ci = g.nearest_cell(ps.position[i] + r, h);
+        const std::size_t ci = g.nearest_cell(ps.position[i] + r, inverse_spacing);
         cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
         mine.solids[ci] += share;
         // the satellite moves with the rigid rod: v + omega x r (docs/model.md section 6)
