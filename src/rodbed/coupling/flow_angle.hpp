@@ -20,12 +20,22 @@ struct FlowAngle {
 
   // slip_direction and axis must be unit vectors.
   static FlowAngle of(const Vec3& slip_direction, const Vec3& axis) {
+    return of(slip_direction, axis, true);
+  }
+  // The angle alone, without the lift and torque directions (zero), for a model with neither:
+  // they cost two square roots and four divisions per rod and gas step.
+  static FlowAngle incidence(const Vec3& slip_direction, const Vec3& axis) {
+    return of(slip_direction, axis, false);
+  }
+
+ private:
+  static FlowAngle of(const Vec3& slip_direction, const Vec3& axis, bool directions) {
     FlowAngle a;
     const double c = slip_direction.dot(axis);
     const Vec3 cross = slip_direction.cross(axis);
     a.sin_theta = std::min(1.0, cross.norm());
     a.cos_theta = std::min(1.0, std::abs(c));
-    if (a.sin_theta < 1e-12) return a;
+    if (!directions || a.sin_theta < 1e-12) return a;
     const double sign = c >= 0 ? 1.0 : -1.0;
     const Vec3 p_perp = axis - c * slip_direction;
     a.lift_direction = -sign * p_perp / p_perp.norm();

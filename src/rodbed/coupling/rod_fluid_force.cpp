@@ -34,7 +34,8 @@ RodFluidForce RodFluidModel::evaluate(const Vec3& slip, const Vec3& axis, double
   // drag_per_slip tends to its Stokes limit and the force to zero.
   const double eval_speed = std::max(speed, min_slip);
   const Vec3 dir = speed > min_slip ? Vec3(slip / speed) : axis;
-  const FlowAngle angle = FlowAngle::of(dir, axis);
+  const bool drag_only = lift == LiftId::off && torque == TorqueId::off;
+  const FlowAngle angle = drag_only ? FlowAngle::incidence(dir, axis) : FlowAngle::of(dir, axis);
   const double rho = gas_density;
   const double re = rho * eval_speed * s.equivalent_diameter / gas_viscosity;  // isolated
   const double re_s = eps * re;                                                // seed Eq. 22
@@ -48,7 +49,7 @@ RodFluidForce RodFluidModel::evaluate(const Vec3& slip, const Vec3& axis, double
                     f.voidage_factor;
   f.drag = f.drag_per_slip * slip;
 
-  if (lift == LiftId::off && torque == TorqueId::off) return f;
+  if (drag_only) return f;
   // Lift and torque at the drag's Re_s and scaled like it, or isolated (docs/model.md section 10).
   const bool scaled = lift_torque_voidage == LiftTorqueVoidage::drag;
   const double re_lt = scaled ? re_s : re;

@@ -56,6 +56,17 @@ TEST(FlowAngle, NoLiftOrTorqueAlongOrAcrossTheAxis) {
   EXPECT_EQ(zastawny::torque_coefficient(100, 0.0, 1.0), 0);
 }
 
+TEST(FlowAngle, IncidenceIsTheAngleWithoutTheDirections) {
+  const Vec3 e = Vec3(0.3, -0.2, 0.9).normalized();
+  for (const Vec3& p : {Vec3(-0.5, 0.7, 0.1).normalized(), Vec3(0.6, 0.0, -0.8), e}) {
+    const FlowAngle full = FlowAngle::of(e, p), angle = FlowAngle::incidence(e, p);
+    EXPECT_EQ(angle.cos_theta, full.cos_theta);
+    EXPECT_EQ(angle.sin_theta, full.sin_theta);
+    EXPECT_EQ(angle.lift_direction.norm(), 0);
+    EXPECT_EQ(angle.torque_direction.norm(), 0);
+  }
+}
+
 TEST(LiftTorque, CoefficientsAt45Degrees) {
   struct Row {
     double re, cl_default, ct, cl_zastawny;
