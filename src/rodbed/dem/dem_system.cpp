@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -342,28 +343,20 @@ void DemSystem::update_force_chunks() {
   force_chunks_build_ = list_.builds();
 }
 
-// Pass 1 over the pairs [k0, k1) of thread t: closest points and a kind per pair
-// (pair_classify.hpp, four pairs at a time with AVX2). The kinds go to index lists by
-// branch-free appends, so no branch depends on whether a pair touches (the predictor misses such
-// branches about every other pair). With UpdateHistory the touching flags are updated and the
-// springs of pairs that just separated reset.
+// Pass 1 over the pairs [kb, ke): closest points and a kind per pair (pair_classify.hpp, four
+// pairs at a time with AVX2). The kinds go to index lists by branch-free appends, so no branch
+// depends on whether a pair touches (the predictor misses such branches about every other pair).
+// With UpdateHistory the touching flags are updated and the springs of pairs that just
+// separated reset.
 template <bool UpdateHistory>
-DemSystem::PairCounts DemSystem::classify_chunk(int t, std::uint32_t k0, std::uint32_t k1,
-                                                double near) {
+void DemSystem::classify_block(int t, std::uint32_t k0, std::uint32_t kb, std::uint32_t ke,
+                               double near, PairCounts& n) {
   PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
-  const std::size_t np = k1 - k0;
-  work.t_i.resize(np);
-  work.t_j.resize(np);
-  work.touching.resize(np);
-  work.near.resize(np);
-  work.separated.resize(np);
-  work.kind.resize(np);
-  classify_pairs(reinterpret_cast<const double*>(geom_.data()), list_.owner.data() + k0,
-                 list_.partner.data() + k0, np, near, work.t_i.data(), work.t_j.data(),
-                 work.kind.data());
-  PairCounts n;
+  classify_pairs(reinterpret_cast<const double*>(geom_.data()), list_.owner.data() + kb,
+                 list_.partner.data() + kb, ke - kb, near, work.t_i.data() + (kb - k0),
+                 work.t_j.data() + (kb - k0), work.kind.data() + (kb - k0));
   std::size_t n_sep = 0;
-  for (std::uint32_t k = k0; k < k1; ++k) {
+  for (std::uint32_t k = kb; k < ke; ++k) {
     // Counts from bits, not comparisons, which the compiler may turn into branches.
     const unsigned kind = work.kind[k - k0];
     const unsigned touch = kind >> 1;  // kPairTouching = 2, kPairNear = 1
@@ -380,6 +373,52 @@ DemSystem::PairCounts DemSystem::classify_chunk(int t, std::uint32_t k0, std::ui
   }
   if constexpr (UpdateHistory)
     for (std::size_t m = 0; m < n_sep; ++m) list_.history[work.separated[m]].setZero();
+}
+
+void DemSystem::set_pair_block(std::uint32_t pairs) {
+  if (pairs == 0 || pairs % 4 != 0)
+    throw std::invalid_argument(fmt::format(
+        "DemSystem::set_pair_block: {} pairs; expected a positive multiple of 4", pairs));
+  pair_block_ = pairs;
+}
+
+// The rod-rod forces of thread t's pairs [k0, k1), block by block, so that the rods' records a
+// block's pairs read stay in cache from the classifying pass through the force passes (on a bed
+// past the caches each pass over the whole chunk fetched them from memory again). The sums come
+// out as from whole passes, touching pairs in order (grouped in fours as over the whole list),
+// then near pairs in order: block sizes are multiples of 4, so the classifying pass also groups
+// its pairs as before.
+template <bool UpdateHistory>
+DemSystem::PairCounts DemSystem::pair_forces_chunk(int t, std::uint32_t k0, std::uint32_t k1,
+                                                   double dt, double near, ForceSums& sums) {
+  const std::uint32_t kBlockPairs = pair_block_;
+  PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
+  const std::size_t np = k1 - k0;
+  work.t_i.resize(np);
+  work.t_j.resize(np);
+  work.touching.resize(np);
+  work.near.resize(np);
+  work.separated.resize(std::min<std::size_t>(np, kBlockPairs));
+  work.kind.resize(np);
+  const PairBatch pairs = pair_batch(t, k0, dt);
+  PairCounts n;
+  std::size_t touching_done = 0, near_done = 0, near_kept = 0;
+  for (std::uint32_t kb = k0; kb < k1; kb += std::min(kBlockPairs, k1 - kb)) {
+    const std::uint32_t ke = kb + std::min(kBlockPairs, k1 - kb);
+    classify_block<UpdateHistory>(t, k0, kb, ke, near, n);
+    const std::size_t whole_fours = n.touching - (n.touching - touching_done) % 4;
+    touching_pair_forces<UpdateHistory>(pairs, work.touching.data() + touching_done,
+                                        whole_fours - touching_done, sums);
+    touching_done = whole_fours;
+    if (work.near_forces.size() < near_kept + (n.near - near_done))
+      work.near_forces.resize(2 * (near_kept + (n.near - near_done)));
+    near_kept += near_pair_forces(pairs, work.near.data() + near_done, n.near - near_done,
+                                  work.near_forces.data() + near_kept);
+    near_done = n.near;
+  }
+  touching_pair_forces<UpdateHistory>(pairs, work.touching.data() + touching_done,
+                                      n.touching - touching_done, sums);
+  add_near_forces(work.near_forces.data(), near_kept, sums);
   return n;
 }
 
@@ -466,14 +505,10 @@ void DemSystem::compute_forces(double dt, double near) {
     std::fill(F.begin() + ch.begin, F.begin() + written_end, Vec3::Zero());
     std::fill(T.begin() + ch.begin, T.begin() + written_end, Vec3::Zero());
     const std::uint32_t k0 = list_.begin[ch.begin], k1 = list_.begin[ch.end];
-    const PairCounts counts = classify_chunk<UpdateHistory>(t, k0, k1, near);
-    const PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
-    const PairBatch pairs = pair_batch(t, k0, dt);
     ForceSums sums;
     sums.force = F.data();
     sums.torque = T.data();
-    touching_pair_forces<UpdateHistory>(pairs, work.touching.data(), counts.touching, sums);
-    near_pair_forces(pairs, work.near.data(), counts.near, sums);
+    const PairCounts counts = pair_forces_chunk<UpdateHistory>(t, k0, k1, dt, near, sums);
     WallTally walls;
     wall_contact_forces<UpdateHistory>(wall_batch(dt, near), ch.begin, ch.end, F.data(), T.data(),
                                        walls);

@@ -119,6 +119,9 @@ class DemSystem {
 
   // Whether step() stores the rods in cell order at its rebuilds (default on; the physics is
   // the same either way), and how many times it has reordered them.
+  // Pairs per block of the contact loop (pair_forces_chunk): a positive multiple of 4. The sums
+  // are the same, bit for bit, for every block size; only the cache use differs.
+  void set_pair_block(std::uint32_t pairs);
   void set_spatial_order(bool on) { spatial_order_ = on; }
   [[nodiscard]] bool spatial_order() const { return spatial_order_; }
   [[nodiscard]] std::size_t reorders() const { return reorders_; }
@@ -139,8 +142,14 @@ class DemSystem {
   struct PairCounts {
     std::size_t touching = 0, near = 0;
   };
+  // Pass 1 over the pairs [kb, ke) of thread t's chunk, which starts at pair k0: appends to the
+  // chunk's touching and near lists and their counts.
   template <bool UpdateHistory>
-  PairCounts classify_chunk(int t, std::uint32_t k0, std::uint32_t k1, double near);
+  void classify_block(int t, std::uint32_t k0, std::uint32_t kb, std::uint32_t ke, double near,
+                      PairCounts& counts);
+  template <bool UpdateHistory>
+  PairCounts pair_forces_chunk(int t, std::uint32_t k0, std::uint32_t k1, double dt, double near,
+                               ForceSums& sums);
   PairBatch pair_batch(int t, std::uint32_t k0, double dt);
   WallBatch wall_batch(double dt, double near);
   void sum_thread_forces(std::size_t first, std::size_t end);
@@ -182,6 +191,9 @@ class DemSystem {
   double time_ = 0;
   long long step_count_ = 0;
   bool spatial_order_ = true;
+  // About 400 rods' pairs: their records and those of their partners fit the 1 MB L2 of the
+  // cores these runs use (BENCHMARKS.md, bed size).
+  std::uint32_t pair_block_ = 2048;
   std::size_t reorders_ = 0;
 
   // Per-step scratch (fully rewritten every step; carries nothing between steps), indexed by the
@@ -214,6 +226,7 @@ class DemSystem {
     std::vector<double> t_i, t_j;
     std::vector<std::uint32_t> touching, near, separated;
     std::vector<std::uint8_t> kind;
+    std::vector<NearForce> near_forces;
   };
   std::vector<PairWork> thread_pairs_;
   struct ThreadStats {

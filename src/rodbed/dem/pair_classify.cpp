@@ -58,6 +58,10 @@ inline D4 clamp(D4 x, D4 h) {
   return min(max(x, zero() - h), h);
 }
 
+// A partner's record may lie a layer of cells further in the store, past the caches on a large
+// bed: it is requested this many pairs before it is needed (BENCHMARKS.md, bed size).
+constexpr std::size_t kPrefetchAhead = 16;
+
 }  // namespace
 
 // Four pairs at a time, the steps of closest_shaft_parameters() with both of its cases
@@ -69,6 +73,9 @@ void classify_pairs(const double* geom, const std::uint32_t* owner, const std::u
   const D4 threshold = splat(kParallelThreshold), gap = splat(near_gap);
   std::size_t k = 0;
   for (; k + 4 <= count; k += 4) {
+    if (k + kPrefetchAhead + 4 <= count)
+      for (int l = 0; l < 4; ++l)
+        __builtin_prefetch(geom + 8 * std::size_t{partner[k + kPrefetchAhead + l]});
     const FourRods I = load_four(geom, owner + k);
     const FourRods J = load_four(geom, partner + k);
     const D4 rx = J.x - I.x, ry = J.y - I.y, rz = J.z - I.z;

@@ -46,8 +46,9 @@ void touching_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs
   }
 }
 
-void near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
-                      ForceSums& out) {
+std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
+                             NearForce* out) {
+  std::size_t kept = 0;
   for (std::size_t m = 0; m < count; ++m) {
     const std::uint32_t k = pairs[m];
     const std::uint32_t i = in.owner[k], j = in.partner[k];
@@ -57,10 +58,21 @@ void near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size
     const Vec3 force = near_contact_force(
         in.params[static_cast<std::size_t>(mi.shape) * in.n_shapes + std::size_t(mj.shape)],
         in.clip_normal, f, in.dt);
-    out.force[i] += force;
-    out.force[j] -= force;
-    out.torque[i] += f.lever_i.cross(force);
-    out.torque[j] -= f.lever_j.cross(force);
+    // A zero force adds nothing (x + 0 = x but for the sign of a zero sum).
+    if (force.isZero(0.0)) continue;
+    out[kept++] = {i, j, force, f.lever_i, f.lever_j};
+  }
+  return kept;
+}
+
+void add_near_forces(const NearForce* near, std::size_t count, ForceSums& out) {
+  for (std::size_t m = 0; m < count; ++m) {
+    const NearForce& n = near[m];
+    out.force[n.i] += n.force_i;
+    out.force[n.j] -= n.force_i;
+    // The torques from the levers here, in the form the sums always had (the same rounding).
+    out.torque[n.i] += n.lever_i.cross(n.force_i);
+    out.torque[n.j] -= n.lever_j.cross(n.force_i);
   }
 }
 
@@ -69,6 +81,18 @@ void near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size
 namespace {
 
 using namespace simd4;
+
+// Pairs are listed in cell order, but a partner may sit a layer of cells further in the store:
+// on beds past the caches its records come from memory, so they are requested this many pairs
+// before they are needed (measured on the 258240-rod bed: BENCHMARKS.md).
+constexpr std::size_t kPrefetchAhead = 8;
+
+void prefetch_rod(const PairBatch& in, const ForceSums& out, std::uint32_t r) {
+  __builtin_prefetch(&in.geom[r]);
+  __builtin_prefetch(&in.motion[r]);
+  __builtin_prefetch(&out.force[r], 1);
+  __builtin_prefetch(&out.torque[r], 1);
+}
 
 constexpr std::size_t kGeometryStride = sizeof(BodyGeometry) / sizeof(double);
 constexpr std::size_t kMotionStride = sizeof(BodyMotion) / sizeof(double);
@@ -172,9 +196,13 @@ template <bool UpdateHistory>
 void touching_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
                           ForceSums& out) {
   std::size_t m = 0;
-  for (; m + 4 <= count; m += 4)
+  for (; m + 4 <= count; m += 4) {
+    if (m + kPrefetchAhead + 4 <= count)
+      for (std::size_t l = m + kPrefetchAhead; l < m + kPrefetchAhead + 4; ++l)
+        prefetch_rod(in, out, in.partner[pairs[l]]);
     if (!four_pairs<UpdateHistory>(in, pairs + m, out))
       touching_pair_forces_scalar<UpdateHistory>(in, pairs + m, 4, out);
+  }
   touching_pair_forces_scalar<UpdateHistory>(in, pairs + m, count - m, out);
 }
 

@@ -49,9 +49,20 @@ template <bool UpdateHistory>
 void touching_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
                                  ForceSums& out);
 
+// A near pair's share, computed while its rods' records are in cache and added to the sums
+// later (add_near_forces), after all touching pairs, so each rod's sum keeps its order.
+struct NearForce {
+  std::uint32_t i = 0, j = 0;                           // slots
+  Vec3 force_i = Vec3::Zero();                          // on i (minus it on j)
+  Vec3 lever_i = Vec3::Zero(), lever_j = Vec3::Zero();  // centre to contact point
+};
+
 // The pairs pairs[0..count) with a gap that may close within half a step (near_contact_force):
-// normal force only, no history.
-void near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
-                      ForceSums& out);
+// normal force only, no history. Writes those with a force (most have none) to out in pair
+// order and returns how many.
+std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
+                             NearForce* out);
+
+void add_near_forces(const NearForce* near, std::size_t count, ForceSums& out);
 
 }  // namespace rodbed
