@@ -10,15 +10,17 @@
 
 namespace rodbed {
 
-struct BodyGeometry {  // 64 bytes: what every candidate pair reads
+// One cache line each (64 bytes, aligned): a pair's partner may lie far in the store, and a
+// record across two lines costs two fetches from memory on a large bed. The rod's shape index
+// goes beside them (by slot) and 1 / diameter is 0.5 / radius.
+struct alignas(64) BodyGeometry {  // what every candidate pair reads
   Vec3 position, axis;
   double half_shaft, radius;
 };
 
-struct BodyMotion {  // what a touching pair reads
+struct alignas(64) BodyMotion {  // what a touching pair reads
   Vec3 velocity, omega;
-  double inv_transverse, inv_axial, inv_diameter;
-  std::int32_t shape;
+  double inv_transverse, inv_axial;
 };
 
 struct ShapeConstants {  // per shape: reciprocals once, no divisions per rod
@@ -28,16 +30,17 @@ struct ShapeConstants {  // per shape: reciprocals once, no divisions per rod
 
 // Rod copies for the pair loop from its state and shape; raises the running maxima of |v|^2
 // and (|w| reach)^2 that bound how far a surface point moves in a step.
-inline void store_body_records(const ShapeConstants& k, std::int32_t shape, const Vec3& r,
-                               const Vec3& p, const Vec3& v, const Vec3& w, BodyGeometry& geom,
-                               BodyMotion& motion, double& v2, double& w2) {
+inline void store_body_records(const ShapeConstants& k, const Vec3& r, const Vec3& p, const Vec3& v,
+                               const Vec3& w, BodyGeometry& geom, BodyMotion& motion, double& v2,
+                               double& w2) {
   geom = {r, p, k.half_shaft, k.radius};
-  motion = {v, w, k.inv_transverse, k.inv_axial, 0.5 / k.radius, shape};
+  motion = {v, w, k.inv_transverse, k.inv_axial};
   v2 = std::max(v2, v.squaredNorm());
   w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
 }
 
 static_assert(sizeof(BodyGeometry) == 8 * sizeof(double), "x y z px py pz h R");
+static_assert(sizeof(BodyMotion) == 8 * sizeof(double), "vx vy vz wx wy wz 1/I_t 1/I_a");
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 without padding");
 static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat as x y z w");
 

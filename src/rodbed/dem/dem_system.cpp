@@ -306,6 +306,7 @@ std::pair<double, double> DemSystem::fill_scratch(std::size_t first) {
   const std::size_t n = ps_.size();
   geom_.resize(n);
   motion_.resize(n);
+  slot_shape_.resize(n);
   double v2 = 0, w2 = 0;
   for (std::size_t i = first; i < n; ++i)
     store_scratch(i, ps_.position[i], ps_.axis[i], ps_.velocity[i], ps_.omega[i], v2, w2);
@@ -427,6 +428,7 @@ PairBatch DemSystem::pair_batch(int t, std::uint32_t k0, double dt) {
   PairBatch b;
   b.geom = geom_.data();
   b.motion = motion_.data();
+  b.shape = slot_shape_.data();
   b.owner = list_.owner.data();
   b.partner = list_.partner.data();
   b.t_i = work.t_i.data();
@@ -444,6 +446,7 @@ WallBatch DemSystem::wall_batch(double dt, double near) {
   WallBatch b;
   b.geom = geom_.data();
   b.motion = motion_.data();
+  b.shape = slot_shape_.data();
   b.walls = walls_.data();
   b.wall_begin = list_.wall_begin.data();
   b.wall = list_.wall.data();
@@ -557,6 +560,7 @@ void DemSystem::step(double dt) {
   l_half_.resize(n);
   geom_.resize(n);
   motion_.resize(n);
+  slot_shape_.resize(n);
   // First half kick and drift, the predicted end-of-step velocities for the velocity-dependent
   // forces, the pair loop's copies and the skin test (kick_drift.hpp, four rods at a time).
   KickDrift kd;
@@ -577,6 +581,7 @@ void DemSystem::step(double dt) {
   kd.shapes = shape_constants_.data();
   kd.geom = geom_.data();
   kd.motion = motion_.data();
+  kd.slot_shape = slot_shape_.data();
   kd.slot = list_.slot.data();
   kd.cap_minus = list_.caps_minus_at_build();
   kd.cap_plus = list_.caps_plus_at_build();

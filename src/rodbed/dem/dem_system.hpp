@@ -208,14 +208,16 @@ class DemSystem {
   void update_force_chunks();
   std::vector<BodyGeometry> geom_;
   std::vector<BodyMotion> motion_;
+  std::vector<std::int32_t> slot_shape_;  // the rods' shapes by slot
   // Rod i's copies for the pair loop (in its slot), and the running maxima of |v|^2 and (|w|
   // reach)^2.
   void store_scratch(std::size_t i, const Vec3& r, const Vec3& p, const Vec3& v, const Vec3& w,
                      double& v2, double& w2) {
     const std::int32_t sh = ps_.shape[i];
     const std::size_t s = list_.slot[i];
-    store_body_records(shape_constants_[static_cast<std::size_t>(sh)], sh, r, p, v, w, geom_[s],
+    store_body_records(shape_constants_[static_cast<std::size_t>(sh)], r, p, v, w, geom_[s],
                        motion_[s], v2, w2);
+    slot_shape_[s] = sh;
   }
   std::vector<Vec3> v_half_, l_half_;  // half-step velocity, world-frame angular momentum
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;

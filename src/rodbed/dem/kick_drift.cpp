@@ -34,7 +34,8 @@ void kick_drift_one(const KickDrift& in, std::size_t i, KickDriftResult& res) {
   in.v_half[i] = vh;
   in.l_half[i] = lh;
   const std::size_t s = in.slot[i];
-  store_body_records(k, in.shape[i], r, p, v, w, in.geom[s], in.motion[s], res.v2, res.w2);
+  store_body_records(k, r, p, v, w, in.geom[s], in.motion[s], res.v2, res.w2);
+  in.slot_shape[s] = in.shape[i];
   res.moved = res.moved || caps_moved_beyond(r, k.half_shaft * p, in.cap_minus[i], in.cap_plus[i],
                                              in.skin_limit2);
 }
@@ -181,12 +182,10 @@ bool four_rods(const KickDrift& in, std::size_t i0, KickDriftResult& res) {
     auto* g = reinterpret_cast<double*>(&in.geom[s]);
     store(g, g_lo[l]);
     store(g + 4, g_hi[l]);
-    BodyMotion& m = in.motion[s];
-    auto* md = reinterpret_cast<double*>(&m);
+    auto* md = reinterpret_cast<double*>(&in.motion[s]);
     store(md, m_lo[l]);
     store(md + 4, m_hi[l]);
-    m.inv_diameter = 0.5 / in.shapes[static_cast<std::size_t>(in.shape[i])].radius;
-    m.shape = in.shape[i];
+    in.slot_shape[s] = in.shape[i];
   }
   alignas(32) double v2[4], w2[4];
   store(v2, dot(v, v));

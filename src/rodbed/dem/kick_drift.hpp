@@ -29,6 +29,7 @@ struct KickDrift {
   // The pair loop's copies, written at slot[i].
   BodyGeometry* geom = nullptr;
   BodyMotion* motion = nullptr;
+  std::int32_t* slot_shape = nullptr;  // the rods' shapes by slot
   const std::uint32_t* slot = nullptr;
   // The neighbour list's cap centres at its build and the squared displacement it allows.
   const Vec3* cap_minus = nullptr;

@@ -33,7 +33,7 @@ void touching_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs
     const ContactFrame f =
         rod_rod_frame(gi, mi, gj, mj, in.t_i[k - in.first_pair], in.t_j[k - in.first_pair]);
     const PairParams& pp =
-        in.params[static_cast<std::size_t>(mi.shape) * in.n_shapes + std::size_t(mj.shape)];
+        in.params[static_cast<std::size_t>(in.shape[i]) * in.n_shapes + std::size_t(in.shape[j])];
     const ContactOutput c = contact_force<UpdateHistory>(
         pp, in.clip_normal, f, body_inertia(gi, mi), body_inertia(gj, mj), in.history[k], in.dt);
     out.force[i] += c.force_i;
@@ -41,8 +41,9 @@ void touching_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs
     out.torque[i] += f.lever_i.cross(c.force_i) + c.rolling_i;
     out.torque[j] += c.rolling_j - f.lever_j.cross(c.force_i);
     out.max_overlap = std::max(out.max_overlap, f.overlap);
+    // 1 / the smaller diameter (0.5 / R rounds monotonically: the larger of 0.5 / R_i, 0.5 / R_j)
     out.max_overlap_fraction =
-        std::max(out.max_overlap_fraction, f.overlap * std::max(mi.inv_diameter, mj.inv_diameter));
+        std::max(out.max_overlap_fraction, f.overlap * (0.5 / std::min(gi.radius, gj.radius)));
   }
 }
 
@@ -56,7 +57,7 @@ std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, st
     const ContactFrame f = rod_rod_gap_frame(in.geom[i], mi, in.geom[j], mj,
                                              in.t_i[k - in.first_pair], in.t_j[k - in.first_pair]);
     const Vec3 force = near_contact_force(
-        in.params[static_cast<std::size_t>(mi.shape) * in.n_shapes + std::size_t(mj.shape)],
+        in.params[static_cast<std::size_t>(in.shape[i]) * in.n_shapes + std::size_t(in.shape[j])],
         in.clip_normal, f, in.dt);
     // A zero force adds nothing (x + 0 = x but for the sign of a zero sum).
     if (force.isZero(0.0)) continue;
@@ -89,7 +90,7 @@ constexpr std::size_t kPrefetchAhead = 8;
 
 void prefetch_rod(const PairBatch& in, const ForceSums& out, std::uint32_t r) {
   __builtin_prefetch(&in.geom[r]);
-  __builtin_prefetch(&in.motion[r]);
+  __builtin_prefetch(&in.motion[r]);  // one line each (body_records.hpp)
   __builtin_prefetch(&out.force[r], 1);
   __builtin_prefetch(&out.torque[r], 1);
 }
@@ -119,8 +120,8 @@ static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whol
   if (in.n_shapes == 1) return broadcast(in.params[0]);
   const PairParams* p[4];
   for (int l = 0; l < 4; ++l)
-    p[l] = &in.params[static_cast<std::size_t>(in.motion[oi[l]].shape) * in.n_shapes +
-                      static_cast<std::size_t>(in.motion[oj[l]].shape)];
+    p[l] = &in.params[static_cast<std::size_t>(in.shape[oi[l]]) * in.n_shapes +
+                      static_cast<std::size_t>(in.shape[oj[l]])];
   if (p[0] == p[1] && p[0] == p[2] && p[0] == p[3]) return broadcast(*p[0]);
   const auto field = [&](double PairParams::*f) {
     return lanes(p[0]->*f, p[1]->*f, p[2]->*f, p[3]->*f);
@@ -174,8 +175,10 @@ bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
   transpose(ta[0], ta[1], ta[2], ta[3]);
   transpose(tb[0], tb[1], tb[2], tb[3]);
   if constexpr (UpdateHistory) transpose(sp[0], sp[1], sp[2], sp[3]);
-  alignas(32) double ov[4];
+  alignas(32) double ov[4], inv_d[4];
   store(ov, frame.overlap);
+  // 1 / the smaller diameter (0.5 / R rounds monotonically: the larger of 0.5 / R_i, 0.5 / R_j)
+  store(inv_d, splat(0.5) / min(I.radius, J.radius));
   for (int l = 0; l < 4; ++l) {
     add_row(out.force[oi[l]].data(), f[l]);
     subtract_row(out.force[oj[l]].data(), f[l]);
@@ -183,9 +186,7 @@ bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
     add_row(out.torque[oj[l]].data(), tb[l]);
     if constexpr (UpdateHistory) store_row(in.history[k[l]].data(), sp[l]);
     out.max_overlap = std::max(out.max_overlap, ov[l]);
-    out.max_overlap_fraction =
-        std::max(out.max_overlap_fraction,
-                 ov[l] * std::max(in.motion[oi[l]].inv_diameter, in.motion[oj[l]].inv_diameter));
+    out.max_overlap_fraction = std::max(out.max_overlap_fraction, ov[l] * inv_d[l]);
   }
   return true;
 }

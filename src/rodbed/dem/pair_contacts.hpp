@@ -18,6 +18,7 @@ namespace rodbed {
 struct PairBatch {
   const BodyGeometry* geom = nullptr;      // by slot
   const BodyMotion* motion = nullptr;      // by slot
+  const std::int32_t* shape = nullptr;     // by slot
   const std::uint32_t* owner = nullptr;    // slot of rod i of pair k
   const std::uint32_t* partner = nullptr;  // slot of rod j of pair k
   const double* t_i = nullptr;             // closest-point parameters of pair k at [k - first_pair]

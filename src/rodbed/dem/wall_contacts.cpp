@@ -30,7 +30,8 @@ void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end
       // Both caps on (or near) one wall act in parallel on one mass: their own dashpots
       // (ContactParams::wall_flat).
       const bool flat = n_caps == 2 && ov[0] > -in.near && ov[1] > -in.near;
-      const PairParams& p = flat ? in.params_flat[m.shape] : in.params[m.shape];
+      const std::int32_t shape = in.shape[a];
+      const PairParams& p = flat ? in.params_flat[shape] : in.params[shape];
       for (int e = 0; e < n_caps; ++e) {
         const std::size_t c = 2 * std::size_t{k} + static_cast<std::size_t>(e);
         if (ov[e] <= 0) {
@@ -56,7 +57,7 @@ void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end
         ta += frame.lever_i.cross(out.force_i) + out.rolling_i;
         ++tally.contacts;
         tally.max_overlap = std::max(tally.max_overlap, ov[e]);
-        tally.max_overlap_fraction = std::max(tally.max_overlap_fraction, ov[e] * m.inv_diameter);
+        tally.max_overlap_fraction = std::max(tally.max_overlap_fraction, ov[e] * (0.5 / g.radius));
       }
     }
     force[a] += fa;

@@ -14,8 +14,9 @@
 namespace rodbed {
 
 struct WallBatch {
-  const BodyGeometry* geom = nullptr;  // by slot
-  const BodyMotion* motion = nullptr;  // by slot
+  const BodyGeometry* geom = nullptr;   // by slot
+  const BodyMotion* motion = nullptr;   // by slot
+  const std::int32_t* shape = nullptr;  // by slot
   const Wall* walls = nullptr;
   const std::uint32_t* wall_begin = nullptr;  // walls of slot a: wall[wall_begin[a] .. [a + 1])
   const std::uint32_t* wall = nullptr;

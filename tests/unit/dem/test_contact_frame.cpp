@@ -24,11 +24,11 @@ BodyGeometry rod(const Vec3& centre, const Vec3& axis, double h = kH, double rad
 }
 
 BodyMotion still() {
-  return {Vec3::Zero(), Vec3::Zero(), 1.0, 1.0, 0.5 / kR, 0};
+  return {Vec3::Zero(), Vec3::Zero(), 1.0, 1.0};
 }
 
 BodyMotion moving(const Vec3& v, const Vec3& w) {
-  return {v, w, 1.0, 1.0, 0.5 / kR, 0};
+  return {v, w, 1.0, 1.0};
 }
 
 ContactFrame frame_of(const BodyGeometry& gi, const BodyMotion& mi, const BodyGeometry& gj,

@@ -22,6 +22,7 @@ struct Rods {
   std::vector<std::uint32_t> slot;
   std::vector<BodyGeometry> geom;
   std::vector<BodyMotion> motion;
+  std::vector<std::int32_t> slot_shape;
   std::vector<ShapeConstants> shapes;
 
   KickDrift view(double dt, double skin) {
@@ -39,6 +40,7 @@ struct Rods {
     k.l_half = l_half.data();
     k.geom = geom.data();
     k.motion = motion.data();
+    k.slot_shape = slot_shape.data();
     k.slot = slot.data();
     k.cap_minus = cap_minus.data();
     k.cap_plus = cap_plus.data();
@@ -89,6 +91,7 @@ Rods make_rods(std::size_t n, double skin) {
   rods.l_half.assign(n, Vec3::Zero());
   rods.geom.resize(n);
   rods.motion.resize(n);
+  rods.slot_shape.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) rods.slot.push_back(static_cast<std::uint32_t>(n - 1 - i));
   return rods;
 }
@@ -130,8 +133,8 @@ TEST(KickDrift, FourAtOnceAgreesWithTheScalarStep) {
     expect_near(m4.omega, mr.omega, 1e-12 * mw_scale, "copied omega", i);
     EXPECT_EQ(m4.inv_transverse, mr.inv_transverse);
     EXPECT_EQ(m4.inv_axial, mr.inv_axial);
-    EXPECT_EQ(m4.inv_diameter, mr.inv_diameter);
-    EXPECT_EQ(m4.shape, mr.shape);
+    EXPECT_EQ(four.slot_shape[i], ref.slot_shape[i]);
+    EXPECT_EQ(four.slot_shape[i], input.shape[n - 1 - i]);
     fast_turns += input.omega[i].norm() * dt > 0.06 ? 1 : 0;  // 0.5 |w| dt beyond 0.03
   }
   EXPECT_GT(fast_turns, 10u);  // the scalar fallback is exercised

@@ -19,6 +19,7 @@ namespace {
 struct Bed {
   std::vector<BodyGeometry> geom;
   std::vector<BodyMotion> motion;
+  std::vector<std::int32_t> shape;
   std::vector<std::uint32_t> owner, partner, touching;
   std::vector<double> t_i, t_j;
   std::vector<Vec3> history;
@@ -52,12 +53,16 @@ Bed make_bed(int n_shapes = 2) {
     b.geom.push_back({Vec3(box(rng), box(rng), box(rng)), random_unit(), h, radius});
     const Vec3 w = i % 7 == 0 ? Vec3(Vec3::Zero()) : Vec3(log_uniform(1e-2, 3e3) * random_unit());
     b.motion.push_back({log_uniform(1e-3, 300.0) * random_unit(), w, 1.0 / (2e-10 * (1 + shape)),
-                        1.0 / (0.5e-10 * (1 + shape)), 0.5 / radius, shape});
+                        1.0 / (0.5e-10 * (1 + shape))});
+    b.shape.push_back(shape);
   }
   // Crossing shafts: no normal from the closest points.
   b.geom.push_back({Vec3(3e-3, 3e-3, 3e-3), Vec3(1, 0, 0), 2.25e-3, 0.75e-3});
   b.geom.push_back({Vec3(3e-3, 3e-3, 3e-3), Vec3(0, 1, 0), 2.25e-3, 0.75e-3});
-  for (int e = 0; e < 2; ++e) b.motion.push_back(b.motion[static_cast<std::size_t>(e)]);
+  for (int e = 0; e < 2; ++e) {
+    b.motion.push_back(b.motion[static_cast<std::size_t>(e)]);
+    b.shape.push_back(b.shape[static_cast<std::size_t>(e)]);
+  }
   const auto n = static_cast<std::uint32_t>(b.geom.size());
   for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t j = i + 1; j < n; ++j) {
@@ -96,6 +101,7 @@ Result run(const Bed& b, bool clip, bool four_at_once) {
   PairBatch in;
   in.geom = b.geom.data();
   in.motion = b.motion.data();
+  in.shape = b.shape.data();
   in.owner = b.owner.data();
   in.partner = b.partner.data();
   in.t_i = b.t_i.data();
