@@ -19,6 +19,7 @@ usage: minimum_fluidisation.py SWEEP_CSV [--ergun-umf M_S]"""
 
 import argparse
 import math
+import sys
 
 import numpy as np
 
@@ -91,6 +92,14 @@ def from_table(t):
             "last_packed_m_s": float(max(u[packed])), "first_plateau_m_s": float(min(u[fluid]))}
 
 
+def estimate(t):
+    """from_table(t) where the sweep has a packed point and a fluidised one, else None."""
+    regimes = [str(r) for r in t["regime"]] if "regime" in t else []
+    if any(r in PACKED for r in regimes) and any(r in PLATEAU for r in regimes):
+        return from_table(t)
+    return None
+
+
 def describe(r, ergun=None):
     """One line for a report."""
     text = (f"U_mf = {r['u_mf']:.3f} +- {r['u_mf_se']:.3f} m/s (SE), where the packed-bed curve "
@@ -115,7 +124,10 @@ def main():
     p.add_argument("--ergun-umf", type=float, help="the Ergun estimate to compare with (m/s; "
                    "`rodbed info CASE` prints it)")
     a = p.parse_args()
-    print(describe(from_table(read_table(a.sweep_csv)), a.ergun_umf))
+    umf = estimate(read_table(a.sweep_csv))
+    if umf is None:
+        sys.exit(f"{a.sweep_csv}: U_mf needs a packed point and a fluidised one (column regime)")
+    print(describe(umf, a.ergun_umf))
 
 
 if __name__ == "__main__":

@@ -54,10 +54,8 @@ def main():
         twin.set_ylim(bottom=0)
         ax.set_ylim(bottom=0)
     ax1.axhline(weight, color="tab:red", ls=":", label=f"bed weight / area ({weight:.0f} Pa)")
-    regimes = [str(r) for r in t["regime"]] if "regime" in t else []
-    if any(r in minimum_fluidisation.PACKED for r in regimes) and \
-            any(r in minimum_fluidisation.PLATEAU for r in regimes):
-        umf = minimum_fluidisation.from_table(t)
+    umf = minimum_fluidisation.estimate(t)
+    if umf is not None:
         grid = np.linspace(0, umf["u_mf"], 50)
         ax1.plot(grid, umf["a"] * grid + umf["b"] * grid ** 2, "-", color="tab:blue", lw=0.8,
                  label="packed-bed curve (Ergun form)")

@@ -349,10 +349,8 @@ def main():
                "standard error of the mean from batch means, batches of 5 integrated "
                "autocorrelation times (docs/model.md section 16); '(unreliable)' where the window "
                "holds fewer than 20 of them, '-' where none was computed.", ""]
-        regimes = [str(r) for r in t["regime"]]
-        if any(r in minimum_fluidisation.PACKED for r in regimes) and \
-                any(r in minimum_fluidisation.PLATEAU for r in regimes):
-            umf = minimum_fluidisation.from_table(t)
+        umf = minimum_fluidisation.estimate(t)
+        if umf is not None:
             md += ["## Minimum fluidisation", "",
                    minimum_fluidisation.describe(umf, a.ergun_umf) + " "
                    "(tools/minimum_fluidisation.py: the packed-bed curve in the Ergun form, the "

@@ -13,7 +13,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, sys.argv[1])
-from minimum_fluidisation import from_table  # noqa: E402
+from minimum_fluidisation import estimate, from_table  # noqa: E402
 
 A, B, WEIGHT = 400.0, 150.0, 766.0  # Pa s/m, Pa s^2/m^2, Pa
 PACKED_U = [0.2, 0.4, 0.6, 0.8, 1.0]
@@ -69,6 +69,16 @@ def main():
                     "pressure_drop_se_reliable": np.zeros(len(PACKED_U) + len(PLATEAU_U))})
     check("without reliable SEs: the scatter's SE", r["plateau_se_pa"] == 0.0 and
           abs(r["u_mf"] - TRUE_UMF) < 1e-9, f"SE {r['plateau_se_pa']} Pa for identical points")
+
+    full = sweep([WEIGHT] * len(PLATEAU_U), 10.0)
+    n_packed = len(PACKED_U)
+    only_packed = {k: v[:n_packed] for k, v in full.items()}
+    only_bubbling = {k: v[n_packed:] for k, v in full.items()}
+    check("an estimate only where the sweep has packed and fluidised points",
+          estimate(only_packed) is None and estimate(only_bubbling) is None and
+          estimate({k: v for k, v in full.items() if k != "regime"}) is None and
+          estimate(full) == from_table(full),
+          "None without a packed point, a fluidised one or the regime column; else from_table")
 
 
 if __name__ == "__main__":
