@@ -39,6 +39,15 @@ inline void store_body_records(const ShapeConstants& k, const Vec3& r, const Vec
   w2 = std::max(w2, w.squaredNorm() * k.reach * k.reach);
 }
 
+// What overlaps are reported against: 1 / the diameter, and for a pair 1 / the smaller one
+// (0.5 / R rounds monotonically, so it is the larger of 0.5 / R_i and 0.5 / R_j).
+inline double inverse_diameter(const BodyGeometry& g) {
+  return 0.5 / g.radius;
+}
+inline double inverse_smaller_diameter(const BodyGeometry& gi, const BodyGeometry& gj) {
+  return 0.5 / std::min(gi.radius, gj.radius);
+}
+
 static_assert(sizeof(BodyGeometry) == 8 * sizeof(double), "x y z px py pz h R");
 static_assert(sizeof(BodyMotion) == 8 * sizeof(double), "vx vy vz wx wy wz 1/I_t 1/I_a");
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 without padding");

@@ -392,20 +392,19 @@ void DemSystem::set_pair_block(std::uint32_t pairs) {
 template <bool UpdateHistory>
 DemSystem::PairCounts DemSystem::pair_forces_chunk(int t, std::uint32_t k0, std::uint32_t k1,
                                                    double dt, double near, ForceSums& sums) {
-  const std::uint32_t kBlockPairs = pair_block_;
   PairWork& work = thread_pairs_[static_cast<std::size_t>(t)];
   const std::size_t np = k1 - k0;
   work.t_i.resize(np);
   work.t_j.resize(np);
   work.touching.resize(np);
   work.near.resize(np);
-  work.separated.resize(std::min<std::size_t>(np, kBlockPairs));
+  work.separated.resize(std::min<std::size_t>(np, pair_block_));
   work.kind.resize(np);
   const PairBatch pairs = pair_batch(t, k0, dt);
   PairCounts n;
   std::size_t touching_done = 0, near_done = 0, near_kept = 0;
-  for (std::uint32_t kb = k0; kb < k1; kb += std::min(kBlockPairs, k1 - kb)) {
-    const std::uint32_t ke = kb + std::min(kBlockPairs, k1 - kb);
+  for (std::uint32_t kb = k0, ke = 0; kb < k1; kb = ke) {
+    ke = kb + std::min(pair_block_, k1 - kb);
     classify_block<UpdateHistory>(t, k0, kb, ke, near, n);
     const std::size_t whole_fours = n.touching - (n.touching - touching_done) % 4;
     touching_pair_forces<UpdateHistory>(pairs, work.touching.data() + touching_done,

@@ -117,11 +117,11 @@ class DemSystem {
   // (older checkpoints, a packed bed from elsewhere) it builds from the current positions.
   void restore_neighbours(const std::vector<ContactRecord>& records, const NeighbourReference& ref);
 
-  // Whether step() stores the rods in cell order at its rebuilds (default on; the physics is
-  // the same either way), and how many times it has reordered them.
   // Pairs per block of the contact loop (pair_forces_chunk): a positive multiple of 4. The sums
   // are the same, bit for bit, for every block size; only the cache use differs.
   void set_pair_block(std::uint32_t pairs);
+  // Whether step() stores the rods in cell order at its rebuilds (default on; the physics is
+  // the same either way), and how many times it has reordered them.
   void set_spatial_order(bool on) { spatial_order_ = on; }
   [[nodiscard]] bool spatial_order() const { return spatial_order_; }
   [[nodiscard]] std::size_t reorders() const { return reorders_; }

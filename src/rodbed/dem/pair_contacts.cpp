@@ -12,6 +12,12 @@ namespace rodbed {
 
 namespace {
 
+// The law's parameters of the pair of slots i, j.
+const PairParams& params_of(const PairBatch& in, std::uint32_t i, std::uint32_t j) {
+  return in.params[static_cast<std::size_t>(in.shape[i]) * in.n_shapes +
+                   static_cast<std::size_t>(in.shape[j])];
+}
+
 ContactBody body_inertia(const BodyGeometry& g, const BodyMotion& m) {
   ContactBody b;
   b.axis = g.axis;
@@ -32,18 +38,16 @@ void touching_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs
     const BodyMotion &mi = in.motion[i], &mj = in.motion[j];
     const ContactFrame f =
         rod_rod_frame(gi, mi, gj, mj, in.t_i[k - in.first_pair], in.t_j[k - in.first_pair]);
-    const PairParams& pp =
-        in.params[static_cast<std::size_t>(in.shape[i]) * in.n_shapes + std::size_t(in.shape[j])];
-    const ContactOutput c = contact_force<UpdateHistory>(
-        pp, in.clip_normal, f, body_inertia(gi, mi), body_inertia(gj, mj), in.history[k], in.dt);
+    const ContactOutput c =
+        contact_force<UpdateHistory>(params_of(in, i, j), in.clip_normal, f, body_inertia(gi, mi),
+                                     body_inertia(gj, mj), in.history[k], in.dt);
     out.force[i] += c.force_i;
     out.force[j] -= c.force_i;
     out.torque[i] += f.lever_i.cross(c.force_i) + c.rolling_i;
     out.torque[j] += c.rolling_j - f.lever_j.cross(c.force_i);
     out.max_overlap = std::max(out.max_overlap, f.overlap);
-    // 1 / the smaller diameter (0.5 / R rounds monotonically: the larger of 0.5 / R_i, 0.5 / R_j)
     out.max_overlap_fraction =
-        std::max(out.max_overlap_fraction, f.overlap * (0.5 / std::min(gi.radius, gj.radius)));
+        std::max(out.max_overlap_fraction, f.overlap * inverse_smaller_diameter(gi, gj));
   }
 }
 
@@ -56,9 +60,7 @@ std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, st
     const BodyMotion &mi = in.motion[i], &mj = in.motion[j];
     const ContactFrame f = rod_rod_gap_frame(in.geom[i], mi, in.geom[j], mj,
                                              in.t_i[k - in.first_pair], in.t_j[k - in.first_pair]);
-    const Vec3 force = near_contact_force(
-        in.params[static_cast<std::size_t>(in.shape[i]) * in.n_shapes + std::size_t(in.shape[j])],
-        in.clip_normal, f, in.dt);
+    const Vec3 force = near_contact_force(params_of(in, i, j), in.clip_normal, f, in.dt);
     // A zero force adds nothing (x + 0 = x but for the sign of a zero sum).
     if (force.isZero(0.0)) continue;
     out[kept++] = {i, j, force, f.lever_i, f.lever_j};
@@ -119,9 +121,7 @@ static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whol
                                                      const std::uint32_t* oj) {
   if (in.n_shapes == 1) return broadcast(in.params[0]);
   const PairParams* p[4];
-  for (int l = 0; l < 4; ++l)
-    p[l] = &in.params[static_cast<std::size_t>(in.shape[oi[l]]) * in.n_shapes +
-                      static_cast<std::size_t>(in.shape[oj[l]])];
+  for (int l = 0; l < 4; ++l) p[l] = &params_of(in, oi[l], oj[l]);
   if (p[0] == p[1] && p[0] == p[2] && p[0] == p[3]) return broadcast(*p[0]);
   const auto field = [&](double PairParams::*f) {
     return lanes(p[0]->*f, p[1]->*f, p[2]->*f, p[3]->*f);
@@ -177,8 +177,7 @@ bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
   if constexpr (UpdateHistory) transpose(sp[0], sp[1], sp[2], sp[3]);
   alignas(32) double ov[4], inv_d[4];
   store(ov, frame.overlap);
-  // 1 / the smaller diameter (0.5 / R rounds monotonically: the larger of 0.5 / R_i, 0.5 / R_j)
-  store(inv_d, splat(0.5) / min(I.radius, J.radius));
+  store(inv_d, splat(0.5) / min(I.radius, J.radius));  // inverse_smaller_diameter
   for (int l = 0; l < 4; ++l) {
     add_row(out.force[oi[l]].data(), f[l]);
     subtract_row(out.force[oj[l]].data(), f[l]);

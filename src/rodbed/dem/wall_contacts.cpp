@@ -15,6 +15,7 @@ void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end
   for (std::size_t a = first; a < end; ++a) {
     const BodyGeometry& g = in.geom[a];
     const BodyMotion& m = in.motion[a];
+    const std::int32_t shape = in.shape[a];
     ContactBody body;
     body.axis = g.axis;
     body.inv_inertia_transverse = m.inv_transverse;
@@ -30,7 +31,6 @@ void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end
       // Both caps on (or near) one wall act in parallel on one mass: their own dashpots
       // (ContactParams::wall_flat).
       const bool flat = n_caps == 2 && ov[0] > -in.near && ov[1] > -in.near;
-      const std::int32_t shape = in.shape[a];
       const PairParams& p = flat ? in.params_flat[shape] : in.params[shape];
       for (int e = 0; e < n_caps; ++e) {
         const std::size_t c = 2 * std::size_t{k} + static_cast<std::size_t>(e);
@@ -57,7 +57,8 @@ void wall_contact_forces(const WallBatch& in, std::size_t first, std::size_t end
         ta += frame.lever_i.cross(out.force_i) + out.rolling_i;
         ++tally.contacts;
         tally.max_overlap = std::max(tally.max_overlap, ov[e]);
-        tally.max_overlap_fraction = std::max(tally.max_overlap_fraction, ov[e] * (0.5 / g.radius));
+        tally.max_overlap_fraction =
+            std::max(tally.max_overlap_fraction, ov[e] * inverse_diameter(g));
       }
     }
     force[a] += fa;
