@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rodbed/cfd/cell_interpolation.hpp"
 #include "rodbed/cfd/gas_solver.hpp"
 #include "rodbed/cfd/momentum_system.hpp"
 #include "rodbed/cfd/staggered_layout.hpp"
@@ -13,40 +14,10 @@ using staggered::Index3;
 
 namespace {
 
-struct AxisWeight {
-  int lo = 0, hi = 0;
-  double w = 0;  // weight of hi
-};
-
-// Linear interpolation weights on a lattice of points at positions origin + m h, m = 0..count-1,
-// clamped (constant extrapolation) outside.
-AxisWeight lattice_weight(double x, double origin, double h, int count) {
-  if (count <= 1) return {0, 0, 0.0};
-  const double t = (x - origin) / h;
-  const int lo = std::clamp(static_cast<int>(std::floor(t)), 0, count - 2);
-  return {lo, lo + 1, std::clamp(t - lo, 0.0, 1.0)};
-}
-
 // Trilinear interpolation of a cell-centred quantity.
 template <class Get>
 auto cell_trilinear(const Grid& g, const Vec3& x, Get get) {
-  const Vec3 h = g.spacing();
-  std::array<AxisWeight, 3> a;
-  for (int d = 0; d < 3; ++d)
-    a[static_cast<std::size_t>(d)] =
-        lattice_weight(x[d], 0.5 * h[d], h[d], g.n[static_cast<std::size_t>(d)]);
-  decltype(get(std::size_t{0})) sum = get(std::size_t{0}) * 0.0;
-  for (int corner = 0; corner < 8; ++corner) {
-    Index3 c{};
-    double w = 1;
-    for (std::size_t d = 0; d < 3; ++d) {
-      const bool up = (corner >> d) & 1;
-      c[d] = up ? a[d].hi : a[d].lo;
-      w *= up ? a[d].w : 1.0 - a[d].w;
-    }
-    if (w != 0.0) sum = sum + w * get(g.index(c[0], c[1], c[2]));
-  }
-  return sum;
+  return CellInterpolation(g).at(x, get);
 }
 
 }  // namespace
@@ -77,10 +48,6 @@ Vec3 GasSolver::cell_pressure_gradient(int i, int j, int k) const {
     g[d] = count > 0 ? sum / count : 0.0;
   }
   return g;
-}
-
-Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field, const Vec3& x) {
-  return cell_trilinear(g, x, [&](std::size_t c) -> Vec3 { return field[c]; });
 }
 
 Vec3 GasSolver::pressure_gradient_at(const Vec3& x) const {

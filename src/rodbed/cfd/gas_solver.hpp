@@ -47,11 +47,6 @@ struct GasStepReport {
   double checks_seconds = 0;
 };
 
-// Trilinear interpolation of a cell-centred field (values of the cell centres, constant beyond
-// the outer centres), as pressure_gradient_at and voidage_at interpolate theirs.
-[[nodiscard]] Vec3 interpolate_cell_field(const Grid& g, const std::vector<Vec3>& field,
-                                          const Vec3& x);
-
 // The gas over the whole grid in this process, or over the block of cells this process owns in
 // a grid cut over processes (a decomposition of gas.cells into comm's ranks): then every field
 // is held on the owned cells and `ghost_layers` (at least 1) layers of the neighbours' cells

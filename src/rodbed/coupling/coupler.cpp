@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include "rodbed/cfd/cell_interpolation.hpp"
 #include "rodbed/cfd/gas_rotation.hpp"
 #include "rodbed/core/error.hpp"
 #include "rodbed/core/parallel_chunks.hpp"
@@ -335,6 +336,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
 #pragma omp master
     if (pressure_force_) refresh_cells(gas_, grad_p_);  // MPI from the main thread only
 #pragma omp barrier
+    const CellInterpolation grad_p_at(g);
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {
       Vec3 correction = Vec3::Zero();
@@ -347,7 +349,7 @@ void Coupler::apply_after_gas_step(const std::vector<Vec3>& u_before) {
         const double vp = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
         // -V_p grad p (Model A); without gravity in the gas equation the hydrostatic part of
         // grad p is missing, so buoyancy is added explicitly (docs/model.md section 11).
-        pressure = -vp * interpolate_cell_field(g, grad_p_, ps.position[i]);
+        pressure = -vp * grad_p_at.at(ps.position[i], [&](std::size_t c) { return grad_p_[c]; });
         if (!gas_gravity_) pressure += vp * buoyancy;
       }
       pressure_gradient_force += pressure;

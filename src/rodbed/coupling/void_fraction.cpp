@@ -1,10 +1,15 @@
 #include "rodbed/coupling/void_fraction.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <numeric>
 #include <utility>
 
 #include <omp.h>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #include "rodbed/core/parallel_chunks.hpp"
 
@@ -13,8 +18,79 @@ namespace rodbed {
 VoidFraction::VoidFraction(const std::vector<RodShape>& shapes, Halo halo, const GasHalo* cut)
     : halo_(std::move(halo)), cut_(cut) {
   patterns_.reserve(shapes.size());
-  for (const RodShape& s : shapes)
+  for (const RodShape& s : shapes) {
     patterns_.push_back(SatellitePattern::of_rod(s.radius, s.shaft_length));
+    BodyPoints b;
+    for (std::size_t k = 0; k < kSatellites; ++k) {
+      const Vec3& p = patterns_.back().body[k];
+      b.x[k] = p.x(), b.y[k] = p.y(), b.z[k] = p.z();
+    }
+    body_points_.push_back(b);
+  }
+}
+
+namespace {
+
+// Grid::nearest_cell for the 16 satellites of a rod at once, in 32-bit integers, four at a time
+// with AVX2 (the compiler keeps such loops scalar; a call per satellite was most of the
+// deposit's time). The same cells: clamp into the box, scale by 1 / spacing, truncate, clamp to
+// the last cell and to the stored block.
+struct CellLocator {
+  std::array<double, 3> inverse_spacing{}, length{};
+  std::array<std::int32_t, 3> last{}, lo{}, hi{};  // n - 1; the stored block [lo, hi - 1]
+  std::int32_t sx = 1, sy = 1;                     // the stored block's extents in x and y
+
+  explicit CellLocator(const Grid& g) {
+    const Vec3 inv = g.inverse_spacing();
+    for (std::size_t d = 0; d < 3; ++d) {
+      const auto e = static_cast<Eigen::Index>(d);
+      inverse_spacing[d] = inv[e];
+      length[d] = g.length[e];
+      last[d] = g.n[d] - 1;
+      lo[d] = g.stored.lo[d];
+      hi[d] = g.stored.hi[d] - 1;
+    }
+    sx = g.stored.hi[0] - g.stored.lo[0];
+    sy = g.stored.hi[1] - g.stored.lo[1];
+  }
+
+  // The stored index along axis d of the cells of the points at X (16 of them).
+  void axis_cells(std::size_t d, const double* x, std::int32_t* out) const {
+#if defined(__AVX2__)
+    const __m256d len = _mm256_set1_pd(length[d]), inv = _mm256_set1_pd(inverse_spacing[d]);
+    const __m128i top = _mm_set1_epi32(last[d]), l = _mm_set1_epi32(lo[d]),
+                  h = _mm_set1_epi32(hi[d]);
+    for (std::size_t k = 0; k < kSatellites; k += 4) {
+      // max(x, 0) gives 0 for a NaN, as the scalar branch below does
+      const __m256d inside =
+          _mm256_min_pd(_mm256_max_pd(_mm256_load_pd(x + k), _mm256_setzero_pd()), len);
+      __m128i v = _mm256_cvttpd_epi32(_mm256_mul_pd(inside, inv));
+      v = _mm_min_epi32(_mm_max_epi32(_mm_min_epi32(v, top), l), h);
+      _mm_store_si128(reinterpret_cast<__m128i*>(out + k), _mm_sub_epi32(v, l));
+    }
+#else
+    for (std::size_t k = 0; k < kSatellites; ++k) {
+      const double above = x[k] > 0.0 ? x[k] : 0.0;
+      const double inside = above < length[d] ? above : length[d];
+      const auto v = static_cast<std::int32_t>(inside * inverse_spacing[d]);
+      out[k] = std::clamp(std::min(v, last[d]), lo[d], hi[d]) - lo[d];
+    }
+#endif
+  }
+};
+
+}  // namespace
+
+VoidFraction::Levers VoidFraction::levers(const ParticleStore& ps, std::size_t i) const {
+  const BodyPoints& b = body_points_[static_cast<std::size_t>(ps.shape[i])];
+  const Mat3 rot = ps.orientation[i].toRotationMatrix();
+  Levers r;
+  for (std::size_t k = 0; k < kSatellites; ++k) {
+    r.x[k] = rot(0, 0) * b.x[k] + rot(0, 1) * b.y[k] + rot(0, 2) * b.z[k];
+    r.y[k] = rot(1, 0) * b.x[k] + rot(1, 1) * b.y[k] + rot(1, 2) * b.z[k];
+    r.z[k] = rot(2, 0) * b.x[k] + rot(2, 1) * b.y[k] + rot(2, 2) * b.z[k];
+  }
+  return r;
 }
 
 void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
@@ -27,7 +103,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   solids_.resize(cells);
   momentum_.resize(cells);
   const double vc = g.cell_volume();
-  const Vec3 inverse_spacing = g.inverse_spacing();
+  const CellLocator locator(g);
   // Each thread deposits a contiguous range of rods into its own cell sums; the sums are then
   // added in thread order (deterministic; one thread adds in rod order, as a serial loop does).
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
@@ -41,17 +117,36 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     mine.momentum.assign(cells, Vec3::Zero());
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {
-      const auto sh = static_cast<std::size_t>(ps.shape[i]);
-      const SatellitePattern& p = patterns_[sh];
-      const double share = ps.shapes[sh].volume / kSatellites;
-      const Mat3 rot = ps.orientation[i].toRotationMatrix();
-      for (int k = 0; k < kSatellites; ++k) {
-        const Vec3 r = rot * p.body[static_cast<std::size_t>(k)];
-        const std::size_t ci = g.nearest_cell(ps.position[i] + r, inverse_spacing);
-        cell_[slot(i, k)] = static_cast<std::uint32_t>(ci);
-        mine.solids[ci] += share;
-        // the satellite moves with the rigid rod: v + omega x r (docs/model.md section 6)
-        mine.momentum[ci] += share * (ps.velocity[i] + ps.omega[i].cross(r));
+      const double share = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume / kSatellites;
+      const Levers r = levers(ps, i);
+      const Vec3& x = ps.position[i];
+      alignas(32) std::array<double, kSatellites> px, py, pz;
+      for (std::size_t k = 0; k < kSatellites; ++k) {
+        px[k] = x.x() + r.x[k];
+        py[k] = x.y() + r.y[k];
+        pz[k] = x.z() + r.z[k];
+      }
+      alignas(32) std::array<std::int32_t, kSatellites> ci, cj, ck;
+      locator.axis_cells(0, px.data(), ci.data());
+      locator.axis_cells(1, py.data(), cj.data());
+      locator.axis_cells(2, pz.data(), ck.data());
+      // the satellite moves with the rigid rod: v + omega x r (docs/model.md section 6)
+      const Vec3& v = ps.velocity[i];
+      const Vec3& w = ps.omega[i];
+      alignas(32) std::array<double, kSatellites> mx, my, mz;
+      for (std::size_t k = 0; k < kSatellites; ++k) {
+        mx[k] = share * (v.x() + (w.y() * r.z[k] - w.z() * r.y[k]));
+        my[k] = share * (v.y() + (w.z() * r.x[k] - w.x() * r.z[k]));
+        mz[k] = share * (v.z() + (w.x() * r.y[k] - w.y() * r.x[k]));
+      }
+      std::uint32_t* rod_cells = &cell_[slot(i, 0)];
+      for (std::size_t k = 0; k < kSatellites; ++k)
+        rod_cells[k] =
+            static_cast<std::uint32_t>(ci[k] + locator.sx * (cj[k] + locator.sy * ck[k]));
+      for (std::size_t k = 0; k < kSatellites; ++k) {
+        const std::uint32_t c = rod_cells[k];
+        mine.solids[c] += share;
+        mine.momentum[c] += Vec3(mx[k], my[k], mz[k]);
       }
     }
 #pragma omp barrier
@@ -81,9 +176,10 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
 }
 
 Vec3 VoidFraction::satellite_position(const ParticleStore& ps, std::size_t i, int k) const {
-  const SatellitePattern& p = patterns_[static_cast<std::size_t>(ps.shape[i])];
-  return ps.position[i] +
-         ps.orientation[i].toRotationMatrix() * p.body[static_cast<std::size_t>(k)];
+  const Levers r = levers(ps, i);
+  const auto s = static_cast<std::size_t>(k);
+  const Vec3& x = ps.position[i];
+  return {x.x() + r.x[s], x.y() + r.y[s], x.z() + r.z[s]};
 }
 
 double VoidFraction::total_solids_volume() const {
