@@ -24,6 +24,10 @@ struct DragShape {
   double sphericity_pow_3_4 = 0;  // phi^(3/4)
   double newton_term_ln = 0;      // 0.42 10^(0.4 (-ln phi)^0.2)
   double newton_term_log10 = 0;   // 0.42 10^(0.4 (-log10 phi)^0.2)
+  // Reciprocals, so that the coefficient takes one division per rod instead of six.
+  double inverse_equivalent_area = 0;     // 1 / A_e
+  double inverse_sqrt_sphericity = 0;     // phi^(-1/2)
+  double inverse_sphericity_pow_3_4 = 0;  // phi^(-3/4)
 
   static DragShape of(const Spherocylinder& s) {
     DragShape d;
@@ -41,6 +45,9 @@ struct DragShape {
     d.sphericity_pow_3_4 = std::pow(d.sphericity, 0.75);
     d.newton_term_ln = 0.42 * std::pow(10.0, 0.4 * std::pow(-std::log(d.sphericity), 0.2));
     d.newton_term_log10 = 0.42 * std::pow(10.0, 0.4 * std::pow(-std::log10(d.sphericity), 0.2));
+    d.inverse_equivalent_area = 1.0 / d.equivalent_area;
+    d.inverse_sqrt_sphericity = 1.0 / d.sqrt_sphericity;
+    d.inverse_sphericity_pow_3_4 = 1.0 / d.sphericity_pow_3_4;
     return d;
   }
   static DragShape of_rod(double radius, double shaft_length) {

@@ -33,7 +33,7 @@ RodFluidForce RodFluidModel::evaluate(const Vec3& slip, const Vec3& axis, double
   // At (almost) zero slip the coefficient is taken at min_slip along the rod axis, so that
   // drag_per_slip tends to its Stokes limit and the force to zero.
   const double eval_speed = std::max(speed, min_slip);
-  const Vec3 dir = speed > min_slip ? Vec3(slip / speed) : axis;
+  const Vec3 dir = speed > min_slip ? Vec3(slip * (1.0 / speed)) : axis;  // one division
   const bool drag_only = lift == LiftId::off && torque == TorqueId::off;
   const FlowAngle angle = drag_only ? FlowAngle::incidence(dir, axis) : FlowAngle::of(dir, axis);
   const double rho = gas_density;
