@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "rodbed/coupling/void_fraction.hpp"
 
@@ -43,6 +44,34 @@ TEST(VoidFraction, SolidsVolumeEqualsRodVolumeAnywhere) {
   double from_voidage = 0;
   for (double e : f.voidage) from_voidage += (1 - e) * grid.cell_volume();
   EXPECT_NEAR(from_voidage, volume, 1e-12 * volume);
+}
+
+// The deposit locates a rod's satellites four at a time; each must land where Grid::nearest_cell
+// puts its point: inside and outside the box, on the whole grid and on a stored block that
+// does not start at cell 0 (a cut grid's ghosted block), one rod at a time so that every cell's
+// volume tells which satellites it received.
+TEST(VoidFraction, SatellitesLandInTheNearestCellOfTheirPoints) {
+  ParticleStore ps = make_store();
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> ux(-0.01, 0.11), uy(-0.005, 0.02), uz(-0.01, 0.095);
+  Grid cut({12, 3, 10}, Vec3(0.1, 0.014, 0.0833));
+  cut.stored = CellBlock{{3, 1, 2}, {10, 3, 9}};
+  for (const Grid& grid : {Grid({12, 3, 10}, Vec3(0.1, 0.014, 0.0833)), cut}) {
+    VoidFraction vf(ps.shapes);
+    for (int trial = 0; trial < 400; ++trial) {
+      ps.clear();
+      const auto s = static_cast<std::int32_t>(trial % 3);
+      ps.add(0, s, Vec3(ux(rng), uy(rng), uz(rng)), random_orientation(rng));
+      GasFields f(grid);
+      vf.deposit(ps, f);
+      const double share = ps.shapes[static_cast<std::size_t>(s)].volume / kSatellites;
+      std::vector<double> expected(grid.cells(), 0.0);
+      for (int k = 0; k < kSatellites; ++k)
+        expected[grid.nearest_cell(vf.satellite_position(ps, 0, k))] += share;
+      for (std::size_t c = 0; c < grid.cells(); ++c)
+        ASSERT_NEAR(vf.solids_volume()[c], expected[c], 1e-6 * share) << "trial " << trial;
+    }
+  }
 }
 
 TEST(VoidFraction, CrossingAFaceMovesAtMostOneSatelliteShareAtATime) {
