@@ -383,12 +383,22 @@ void DemSystem::set_pair_block(std::uint32_t pairs) {
   pair_block_ = pairs;
 }
 
+// The forces of the chunk's near pairs [from, to) (its near list), appended to its list of near
+// forces after the KEPT already there; returns how many were added.
+std::size_t DemSystem::near_forces_of(PairWork& work, std::size_t from, std::size_t to,
+                                      std::size_t kept, const PairBatch& pairs) {
+  if (work.near_forces.size() < kept + (to - from))
+    work.near_forces.resize(2 * (kept + (to - from)));
+  return near_pair_forces(pairs, work.near.data() + from, to - from,
+                          work.near_forces.data() + kept);
+}
+
 // The rod-rod forces of thread t's pairs [k0, k1), block by block, so that the rods' records a
 // block's pairs read stay in cache from the classifying pass through the force passes (on a bed
 // past the caches each pass over the whole chunk fetched them from memory again). The sums come
 // out as from whole passes, touching pairs in order (grouped in fours as over the whole list),
-// then near pairs in order: block sizes are multiples of 4, so the classifying pass also groups
-// its pairs as before.
+// then near pairs in order (grouped in fours likewise): block sizes are multiples of 4, so the
+// classifying pass also groups its pairs as before.
 template <bool UpdateHistory>
 DemSystem::PairCounts DemSystem::pair_forces_chunk(int t, std::uint32_t k0, std::uint32_t k1,
                                                    double dt, double near, ForceSums& sums) {
@@ -410,14 +420,15 @@ DemSystem::PairCounts DemSystem::pair_forces_chunk(int t, std::uint32_t k0, std:
     touching_pair_forces<UpdateHistory>(pairs, work.touching.data() + touching_done,
                                         whole_fours - touching_done, sums);
     touching_done = whole_fours;
-    if (work.near_forces.size() < near_kept + (n.near - near_done))
-      work.near_forces.resize(2 * (near_kept + (n.near - near_done)));
-    near_kept += near_pair_forces(pairs, work.near.data() + near_done, n.near - near_done,
-                                  work.near_forces.data() + near_kept);
-    near_done = n.near;
+    // Near pairs in whole fours too, so that which pairs take the scalar tail does not depend
+    // on the block size.
+    const std::size_t near_fours = n.near - (n.near - near_done) % 4;
+    near_kept += near_forces_of(work, near_done, near_fours, near_kept, pairs);
+    near_done = near_fours;
   }
   touching_pair_forces<UpdateHistory>(pairs, work.touching.data() + touching_done,
                                       n.touching - touching_done, sums);
+  near_kept += near_forces_of(work, near_done, n.near, near_kept, pairs);
   add_near_forces(work.near_forces.data(), near_kept, sums);
   return n;
 }

@@ -151,6 +151,9 @@ class DemSystem {
   PairCounts pair_forces_chunk(int t, std::uint32_t k0, std::uint32_t k1, double dt, double near,
                                ForceSums& sums);
   PairBatch pair_batch(int t, std::uint32_t k0, double dt);
+  struct PairWork;
+  static std::size_t near_forces_of(PairWork& work, std::size_t from, std::size_t to,
+                                    std::size_t kept, const PairBatch& pairs);
   WallBatch wall_batch(double dt, double near);
   void sum_thread_forces(std::size_t first, std::size_t end);
   // The pair loop's copies of rods [first, n); returns the largest |v|^2 and (|w| reach)^2.

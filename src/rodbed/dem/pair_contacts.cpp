@@ -51,8 +51,8 @@ void touching_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs
   }
 }
 
-std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
-                             NearForce* out) {
+std::size_t near_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs,
+                                    std::size_t count, NearForce* out) {
   std::size_t kept = 0;
   for (std::size_t m = 0; m < count; ++m) {
     const std::uint32_t k = pairs[m];
@@ -190,7 +190,76 @@ bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
   return true;
 }
 
+// Four near pairs: rod_rod_gap_frame and near_contact_force lane by lane. Appends the pairs with
+// a force to OUT in pair order and returns how many. A near pair does not touch, so its
+// distance is at least R_i + R_j and the normal always defined.
+std::size_t four_near_pairs(const PairBatch& in, const std::uint32_t* k, NearForce* out) {
+  std::uint32_t oi[4], oj[4];
+  for (int l = 0; l < 4; ++l) {
+    oi[l] = in.owner[k[l]];
+    oj[l] = in.partner[k[l]];
+  }
+  const FourGeometry I = load_geometry(in, oi);
+  const FourGeometry J = load_geometry(in, oj);
+  const std::uint32_t k0 = in.first_pair;
+  const D4 ti = lanes(in.t_i[k[0] - k0], in.t_i[k[1] - k0], in.t_i[k[2] - k0], in.t_i[k[3] - k0]);
+  const D4 tj = lanes(in.t_j[k[0] - k0], in.t_j[k[1] - k0], in.t_j[k[2] - k0], in.t_j[k[3] - k0]);
+  const V4 d = (J.r - I.r + tj * J.p) - ti * I.p;
+  const D4 dist = sqrt(dot(d, d));
+  const D4 overlap = (I.radius + J.radius) - dist;
+  const V4 n = (splat(1.0) / dist) * d;
+  const V4 rc = I.r + ti * I.p + I.radius * n;
+  const V4 lever_i = rc - I.r, lever_j = rc - J.r;
+  const FourMotion MI = load_motion(in, oi);
+  const FourMotion MJ = load_motion(in, oj);
+  const V4 v_ij = MJ.v + cross(MJ.w, lever_j) - MI.v - cross(MI.w, lever_i);
+  // near_contact_force: the dashpot fraction and spring overlap of a contact that begins or
+  // ends within the kick window, zero where the gap stays open through it
+  const double dt = in.dt;
+  const D4 vn = dot(v_ij, n);
+  const D4 a = abs(vn) * splat(dt);
+  const D4 half_a = splat(0.5) * a;
+  const Mask4 apart = overlap <= zero() - half_a;
+  const int acting = 15 & ~bits(apart);
+  if (acting == 0) return 0;
+  const Mask4 whole = overlap >= half_a;
+  const D4 one = splat(1.0), inv_a = one / a;
+  const D4 in_contact = select(whole, one, fma(overlap, inv_a, splat(0.5)));
+  const D4 s = overlap + half_a;
+  const D4 spring = select(whole, overlap, s * s * (splat(0.5) * inv_a));
+  const FourParams P = load_params(in, oi, oj);
+  D4 fn = P.k_n * spring - P.zeta_n * vn * in_contact * (one - P.omega2_n * splat(0.5 * dt * dt));
+  if (in.clip_normal) fn = max(fn, zero());
+  const V4 force = (zero() - fn) * n;
+  alignas(32) double fx[4], fy[4], fz[4], lix[4], liy[4], liz[4], ljx[4], ljy[4], ljz[4];
+  store(fx, force.x), store(fy, force.y), store(fz, force.z);
+  store(lix, lever_i.x), store(liy, lever_i.y), store(liz, lever_i.z);
+  store(ljx, lever_j.x), store(ljy, lever_j.y), store(ljz, lever_j.z);
+  std::size_t kept = 0;
+  for (int l = 0; l < 4; ++l) {
+    const Vec3 f(fx[l], fy[l], fz[l]);
+    // a zero force adds nothing (x + 0 = x but for the sign of a zero sum)
+    if (((acting >> l) & 1) == 0 || f.isZero(0.0)) continue;
+    out[kept++] = {oi[l], oj[l], f, Vec3(lix[l], liy[l], liz[l]), Vec3(ljx[l], ljy[l], ljz[l])};
+  }
+  return kept;
+}
+
 }  // namespace
+
+std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
+                             NearForce* out) {
+  std::size_t m = 0, kept = 0;
+  for (; m + 4 <= count; m += 4) {
+    if (m + kPrefetchAhead + 4 <= count)
+      for (std::size_t l = m + kPrefetchAhead; l < m + kPrefetchAhead + 4; ++l) {
+        __builtin_prefetch(&in.motion[in.owner[pairs[l]]]);  // classifying read only the geometry
+        __builtin_prefetch(&in.motion[in.partner[pairs[l]]]);
+      }
+    kept += four_near_pairs(in, pairs + m, out + kept);
+  }
+  return kept + near_pair_forces_scalar(in, pairs + m, count - m, out + kept);
+}
 
 template <bool UpdateHistory>
 void touching_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
@@ -207,6 +276,11 @@ void touching_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::
 }
 
 #else
+
+std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
+                             NearForce* out) {
+  return near_pair_forces_scalar(in, pairs, count, out);
+}
 
 template <bool UpdateHistory>
 void touching_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,

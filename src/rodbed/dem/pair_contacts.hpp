@@ -63,6 +63,9 @@ struct NearForce {
 // order and returns how many.
 std::size_t near_pair_forces(const PairBatch& in, const std::uint32_t* pairs, std::size_t count,
                              NearForce* out);
+// One pair at a time: the reference of the tests and the path of builds without AVX2.
+std::size_t near_pair_forces_scalar(const PairBatch& in, const std::uint32_t* pairs,
+                                    std::size_t count, NearForce* out);
 
 void add_near_forces(const NearForce* near, std::size_t count, ForceSums& out);
 

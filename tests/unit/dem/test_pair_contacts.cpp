@@ -92,12 +92,7 @@ struct Result {
   double max_overlap = 0, max_overlap_fraction = 0;
 };
 
-template <bool UpdateHistory>
-Result run(const Bed& b, bool clip, bool four_at_once) {
-  Result r;
-  r.force.assign(b.geom.size(), Vec3::Zero());
-  r.torque.assign(b.geom.size(), Vec3::Zero());
-  r.history = b.history;
+PairBatch batch_of(const Bed& b, bool clip, Vec3* history) {
   PairBatch in;
   in.geom = b.geom.data();
   in.motion = b.motion.data();
@@ -106,11 +101,21 @@ Result run(const Bed& b, bool clip, bool four_at_once) {
   in.partner = b.partner.data();
   in.t_i = b.t_i.data();
   in.t_j = b.t_j.data();
-  in.history = r.history.data();
+  in.history = history;
   in.params = b.params.data();
   in.n_shapes = b.params.size() == 1 ? 1 : 2;
   in.clip_normal = clip;
   in.dt = b.dt;
+  return in;
+}
+
+template <bool UpdateHistory>
+Result run(const Bed& b, bool clip, bool four_at_once) {
+  Result r;
+  r.force.assign(b.geom.size(), Vec3::Zero());
+  r.torque.assign(b.geom.size(), Vec3::Zero());
+  r.history = b.history;
+  const PairBatch in = batch_of(b, clip, r.history.data());
   ForceSums sums;
   sums.force = r.force.data();
   sums.torque = r.torque.data();
@@ -176,6 +181,50 @@ TEST(PairContacts, FourAtOnceAgreesWithTheScalarLaw) {
   expect_agreement<true>(true);
   expect_agreement<false>(false);
   expect_agreement<true>(false, 1);  // one shape: the parameters are broadcast
+}
+
+// Near pairs (gaps that may close within half a step, near_contact_force): the four-at-once pass
+// against the scalar one, their forces and torques summed as the contact loop sums them. The
+// sample's speeds make gaps up to 0.75 mm close within half a step, so most of the pairs within
+// the near gap have a force and some have none.
+TEST(PairContacts, NearPairsFourAtOnceAgreeWithTheScalarPass) {
+  const Bed b = make_bed();
+  const std::size_t m = b.owner.size();
+  std::vector<double> ti(m), tj(m);
+  std::vector<std::uint8_t> kind(m);
+  classify_pairs_scalar(reinterpret_cast<const double*>(b.geom.data()), b.owner.data(),
+                        b.partner.data(), m, 3e-4, ti.data(), tj.data(), kind.data());
+  std::vector<std::uint32_t> near;
+  for (std::uint32_t k = 0; k < m; ++k)
+    if (kind[k] == kPairNear) near.push_back(k);
+  const std::size_t count = near.size() - (near.size() % 4 == 1 ? 0 : 1);  // a scalar tail
+  for (const bool clip : {false, true}) {
+    std::vector<Vec3> history = b.history;
+    const PairBatch in = batch_of(b, clip, history.data());
+    std::vector<NearForce> four(count), ref(count);
+    const std::size_t n4 = near_pair_forces(in, near.data(), count, four.data());
+    const std::size_t nr = near_pair_forces_scalar(in, near.data(), count, ref.data());
+    EXPECT_GT(nr, 200u);
+    EXPECT_LT(nr, count);
+    EXPECT_NEAR(static_cast<double>(n4), static_cast<double>(nr), 2.0);  // lanes on the edge
+    const auto summed = [&](const std::vector<NearForce>& list, std::size_t kept) {
+      Result r;
+      r.force.assign(b.geom.size(), Vec3::Zero());
+      r.torque.assign(b.geom.size(), Vec3::Zero());
+      ForceSums sums;
+      sums.force = r.force.data();
+      sums.torque = r.torque.data();
+      add_near_forces(list.data(), kept, sums);
+      return r;
+    };
+    const Result a = summed(four, n4), e = summed(ref, nr);
+    const double f_scale = largest_norm(e.force), t_scale = largest_norm(e.torque);
+    ASSERT_GT(f_scale, 0);
+    for (std::size_t i = 0; i < b.geom.size(); ++i) {
+      EXPECT_LE((a.force[i] - e.force[i]).norm(), 1e-12 * f_scale) << "rod " << i;
+      EXPECT_LE((a.torque[i] - e.torque[i]).norm(), 1e-12 * t_scale) << "rod " << i;
+    }
+  }
 }
 
 TEST(PairContacts, WithoutHistoryUpdateTheSpringsAreLeftAlone) {
