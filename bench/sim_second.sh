@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Time for one simulated second of the small and large beds at 2.0 m/s on 2 threads: 0.02 s
-# (200 gas steps) from the packed bed, 2e5 DEM steps x rods / the run's rod-steps per second.
+# from the packed bed (t = 0), then (DEM steps per simulated second) x rods / the run's rod-steps
+# per second, the steps per second from the run (1 / dem_step: 2e5 for the small bed, 66667 for
+# the large one).
 #   bench/sim_second.sh ROUNDS NAME=BIN:SOURCE_TREE ...
 # SOURCE_TREE is the checkout whose cases/ BIN reads (an older build reads its own case files).
 # BEDS="small large" by default; LARGE_STATE replaces the large packed bed (an older build may
@@ -31,8 +33,9 @@ d = json.load(open(sys.argv[1]))
 p = d['performance']
 rate = p['particle_steps_per_s']
 share = p.get('gas_coupling_percent_of_loop')
+steps_per_second = p['dem_steps'] / d['time_s']  # the run starts at t = 0
 print(sys.argv[2], sys.argv[3], 'rod-steps/s %.3e' % rate,
-      'simulated second %.0f s' % (2e5 * d['rods'] / rate),
+      'simulated second %.0f s' % (steps_per_second * d['rods'] / rate),
       'gas+coupling %s %%' % (('%.1f' % share) if share is not None else '-'))
 PY
       rm -rf "$out"
