@@ -137,20 +137,34 @@ static_assert(sizeof(BodyMotion) % sizeof(double) == 0, "motion records are whol
           lanes(1.0 / p[0]->k_t, 1.0 / p[1]->k_t, 1.0 / p[2]->k_t, 1.0 / p[3]->k_t)};
 }
 
+// The slots, rods' geometry and closest-point parameters of pairs k[0..3].
+struct FourPairs {
+  std::uint32_t oi[4], oj[4];
+  FourGeometry i, j;
+  D4 t_i, t_j;
+};
+[[gnu::always_inline]] inline FourPairs load_pairs(const PairBatch& in, const std::uint32_t* k) {
+  FourPairs q;
+  for (int l = 0; l < 4; ++l) {
+    q.oi[l] = in.owner[k[l]];
+    q.oj[l] = in.partner[k[l]];
+  }
+  q.i = load_geometry(in, q.oi);
+  q.j = load_geometry(in, q.oj);
+  const std::uint32_t k0 = in.first_pair;
+  q.t_i = lanes(in.t_i[k[0] - k0], in.t_i[k[1] - k0], in.t_i[k[2] - k0], in.t_i[k[3] - k0]);
+  q.t_j = lanes(in.t_j[k[0] - k0], in.t_j[k[1] - k0], in.t_j[k[2] - k0], in.t_j[k[3] - k0]);
+  return q;
+}
+
 // Four pairs: their frame (contact_frame4.hpp), the law (contact_law4.hpp), the sums. Returns
 // false, having changed nothing, when a pair's shafts intersect.
 template <bool UpdateHistory>
 bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
-  std::uint32_t oi[4], oj[4];
-  for (int l = 0; l < 4; ++l) {
-    oi[l] = in.owner[k[l]];
-    oj[l] = in.partner[k[l]];
-  }
-  const FourGeometry I = load_geometry(in, oi);
-  const FourGeometry J = load_geometry(in, oj);
-  const std::uint32_t k0 = in.first_pair;
-  const D4 ti = lanes(in.t_i[k[0] - k0], in.t_i[k[1] - k0], in.t_i[k[2] - k0], in.t_i[k[3] - k0]);
-  const D4 tj = lanes(in.t_j[k[0] - k0], in.t_j[k[1] - k0], in.t_j[k[2] - k0], in.t_j[k[3] - k0]);
+  const FourPairs q = load_pairs(in, k);
+  const std::uint32_t *oi = q.oi, *oj = q.oj;
+  const FourGeometry &I = q.i, &J = q.j;
+  const D4 ti = q.t_i, tj = q.t_j;
   ContactFrame4 frame;
   if (!rod_rod_frame4_geometry(I, J, ti, tj, frame)) return false;
   const FourMotion MI = load_motion(in, oi);
@@ -194,16 +208,10 @@ bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
 // a force to OUT in pair order and returns how many. A near pair does not touch, so its
 // distance is at least R_i + R_j and the normal always defined.
 std::size_t four_near_pairs(const PairBatch& in, const std::uint32_t* k, NearForce* out) {
-  std::uint32_t oi[4], oj[4];
-  for (int l = 0; l < 4; ++l) {
-    oi[l] = in.owner[k[l]];
-    oj[l] = in.partner[k[l]];
-  }
-  const FourGeometry I = load_geometry(in, oi);
-  const FourGeometry J = load_geometry(in, oj);
-  const std::uint32_t k0 = in.first_pair;
-  const D4 ti = lanes(in.t_i[k[0] - k0], in.t_i[k[1] - k0], in.t_i[k[2] - k0], in.t_i[k[3] - k0]);
-  const D4 tj = lanes(in.t_j[k[0] - k0], in.t_j[k[1] - k0], in.t_j[k[2] - k0], in.t_j[k[3] - k0]);
+  const FourPairs q = load_pairs(in, k);
+  const std::uint32_t *oi = q.oi, *oj = q.oj;
+  const FourGeometry &I = q.i, &J = q.j;
+  const D4 ti = q.t_i, tj = q.t_j;
   const V4 d = (J.r - I.r + tj * J.p) - ti * I.p;
   const D4 dist = sqrt(dot(d, d));
   const D4 overlap = (I.radius + J.radius) - dist;
