@@ -20,7 +20,7 @@ VoidFraction::VoidFraction(const std::vector<RodShape>& shapes, Halo halo, const
   patterns_.reserve(shapes.size());
   for (const RodShape& s : shapes) {
     patterns_.push_back(SatellitePattern::of_rod(s.radius, s.shaft_length));
-    BodyPoints b;
+    SatelliteVectors b;
     for (std::size_t k = 0; k < kSatellites; ++k) {
       const Vec3& p = patterns_.back().body[k];
       b.x[k] = p.x(), b.y[k] = p.y(), b.z[k] = p.z();
@@ -81,10 +81,10 @@ struct CellLocator {
 
 }  // namespace
 
-VoidFraction::Levers VoidFraction::levers(const ParticleStore& ps, std::size_t i) const {
-  const BodyPoints& b = body_points_[static_cast<std::size_t>(ps.shape[i])];
+VoidFraction::SatelliteVectors VoidFraction::levers(const ParticleStore& ps, std::size_t i) const {
+  const SatelliteVectors& b = body_points_[static_cast<std::size_t>(ps.shape[i])];
   const Mat3 rot = ps.orientation[i].toRotationMatrix();
-  Levers r;
+  SatelliteVectors r;
   for (std::size_t k = 0; k < kSatellites; ++k) {
     r.x[k] = rot(0, 0) * b.x[k] + rot(0, 1) * b.y[k] + rot(0, 2) * b.z[k];
     r.y[k] = rot(1, 0) * b.x[k] + rot(1, 1) * b.y[k] + rot(1, 2) * b.z[k];
@@ -118,7 +118,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {
       const double share = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume / kSatellites;
-      const Levers r = levers(ps, i);
+      const SatelliteVectors r = levers(ps, i);
       const Vec3& x = ps.position[i];
       alignas(32) std::array<double, kSatellites> px, py, pz;
       for (std::size_t k = 0; k < kSatellites; ++k) {
@@ -176,7 +176,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
 }
 
 Vec3 VoidFraction::satellite_position(const ParticleStore& ps, std::size_t i, int k) const {
-  const Levers r = levers(ps, i);
+  const SatelliteVectors r = levers(ps, i);
   const auto s = static_cast<std::size_t>(k);
   const Vec3& x = ps.position[i];
   return {x.x() + r.x[s], x.y() + r.y[s], x.z() + r.z[s]};

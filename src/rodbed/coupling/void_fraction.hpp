@@ -55,17 +55,14 @@ class VoidFraction {
     return i * kSatellites + static_cast<std::size_t>(k);
   }
   std::vector<SatellitePattern> patterns_;
-  // The patterns' body-frame points by coordinate, so that a rod's 16 satellites are located as
-  // loops the compiler vectorises (satellites(), locate_satellites()).
-  struct BodyPoints {
+  // A vector per satellite, by coordinate, so that a rod's 16 satellites are rotated and
+  // located by loops over the satellites (levers(), the deposit's cell location).
+  struct SatelliteVectors {
     alignas(32) std::array<double, kSatellites> x, y, z;
   };
-  std::vector<BodyPoints> body_points_;
+  std::vector<SatelliteVectors> body_points_;  // per shape: the patterns' body-frame points
   // World-frame levers r (rod centre to satellite) of owned rod i in PS.
-  struct Levers {
-    alignas(32) std::array<double, kSatellites> x, y, z;
-  };
-  [[nodiscard]] Levers levers(const ParticleStore& ps, std::size_t i) const;
+  [[nodiscard]] SatelliteVectors levers(const ParticleStore& ps, std::size_t i) const;
   Halo halo_;
   const GasHalo* cut_ = nullptr;
   CellBlock owned_, stored_;  // of the grid of the last deposit
