@@ -42,6 +42,20 @@ struct ContactFrame4 {
   return true;
 }
 
+// rod_rod_gap_frame() lane by lane, its geometry: four pairs with a gap (the shafts at least
+// R_i + R_j apart, so the normal is defined); the contact point is on i's surface.
+[[gnu::always_inline]] inline void rod_rod_gap_frame4_geometry(const FourGeometry& I,
+                                                               const FourGeometry& J, D4 ti, D4 tj,
+                                                               ContactFrame4& f) {
+  const V4 d = (J.r - I.r + tj * J.p) - ti * I.p;  // s_j - s_i
+  const D4 dist = sqrt(dot(d, d));
+  f.overlap = (I.radius + J.radius) - dist;
+  f.normal = (splat(1.0) / dist) * d;
+  const V4 rc = I.r + ti * I.p + I.radius * f.normal;
+  f.lever_i = rc - I.r;
+  f.lever_j = rc - J.r;
+}
+
 [[gnu::always_inline]] inline void rod_rod_frame4_motion(const FourMotion& MI, const FourMotion& MJ,
                                                          ContactFrame4& f) {
   f.velocity_ij = MJ.v + cross(MJ.w, f.lever_j) - MI.v - cross(MI.w, f.lever_i);

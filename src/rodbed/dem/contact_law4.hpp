@@ -28,6 +28,40 @@ inline D4 inv_inertia_along(const V4& e, const V4& axis, D4 inv_transverse, D4 i
   return fma((inv_axial - inv_transverse) * c, c, inv_transverse);
 }
 
+// dashpot_fraction and spring_overlap of four contacts, and the lanes whose gap stays open
+// through the kick window (both zero there).
+struct DashpotShare4 {
+  D4 in_contact, spring;
+  Mask4 none;
+};
+[[gnu::always_inline]] inline DashpotShare4 dashpot_share4(D4 overlap, D4 vn, D4 dt) {
+  const D4 zero4 = zero(), one = splat(1.0);
+  const D4 a = abs(vn) * dt;
+  const D4 half_a = splat(0.5) * a;
+  const Mask4 whole = overlap >= half_a;
+  const Mask4 none = overlap <= -half_a;
+  const D4 inv_a = one / a;  // infinite for a = 0, where `whole` holds
+  const D4 in_contact = select(none, zero4, select(whole, one, fma(overlap, inv_a, splat(0.5))));
+  const D4 s = overlap + half_a;
+  const D4 spring = select(none, zero4, select(whole, overlap, s * s * (splat(0.5) * inv_a)));
+  return {in_contact, spring, none};
+}
+
+// near_contact_force() (contact_law.hpp) of four gap frames: the normal force on i, zero in
+// the lanes of `none` (returned for the caller to skip them).
+[[gnu::always_inline]] inline V4 near_contact_force4(const FourParams& P, bool clip_normal,
+                                                     const ContactFrame4& f, double dt_scalar,
+                                                     Mask4& none) {
+  const D4 vn = dot(f.velocity_ij, f.normal);
+  const DashpotShare4 share = dashpot_share4(f.overlap, vn, splat(dt_scalar));
+  none = share.none;
+  // grouped as near_contact_force groups it (the same roundings)
+  D4 fn = P.k_n * share.spring - P.zeta_n * vn * share.in_contact *
+                                     (splat(1.0) - P.omega2_n * splat(0.5 * dt_scalar * dt_scalar));
+  if (clip_normal) fn = max(fn, zero());
+  return (zero() - fn) * f.normal;
+}
+
 struct ContactOutput4 {
   V4 force_i, rolling_i, rolling_j;  // as ContactOutput
   V4 spring_t;                       // the tangential springs after the step
@@ -48,16 +82,10 @@ struct ContactOutput4 {
   // Normal force with the dashpot fraction and spring overlap of a contact that begins or ends
   // within the kick window (dashpot_fraction, spring_overlap).
   const D4 vn = dot(f.velocity_ij, n);
-  const D4 a = abs(vn) * dt;
-  const D4 half_a = splat(0.5) * a;
-  const Mask4 whole = overlap >= half_a;
-  const Mask4 none = overlap <= -half_a;
-  const D4 inv_a = one / a;  // infinite for a = 0, where `whole` holds
-  const D4 in_contact = select(none, zero4, select(whole, one, fma(overlap, inv_a, splat(0.5))));
-  const D4 s = overlap + half_a;
-  const D4 spring = select(none, zero4, select(whole, overlap, s * s * (splat(0.5) * inv_a)));
+  const DashpotShare4 share = dashpot_share4(overlap, vn, dt);
+  const D4 in_contact = share.in_contact;
   const D4 damp = in_contact * (one - P.omega2_n * dt2);
-  D4 fn = P.k_n * spring - P.zeta_n * vn * damp;
+  D4 fn = P.k_n * share.spring - P.zeta_n * vn * damp;
   if (clip_normal) fn = max(fn, zero4);
   const D4 fn_abs = abs(fn);
 

@@ -204,51 +204,29 @@ bool four_pairs(const PairBatch& in, const std::uint32_t* k, ForceSums& out) {
   return true;
 }
 
-// Four near pairs: rod_rod_gap_frame and near_contact_force lane by lane. Appends the pairs with
-// a force to OUT in pair order and returns how many. A near pair does not touch, so its
-// distance is at least R_i + R_j and the normal always defined.
+// Four near pairs: the gap frame (contact_frame4.hpp) and near_contact_force4
+// (contact_law4.hpp). Appends the pairs with a force to OUT in pair order and returns how many.
 std::size_t four_near_pairs(const PairBatch& in, const std::uint32_t* k, NearForce* out) {
   const FourPairs q = load_pairs(in, k);
-  const std::uint32_t *oi = q.oi, *oj = q.oj;
-  const FourGeometry &I = q.i, &J = q.j;
-  const D4 ti = q.t_i, tj = q.t_j;
-  const V4 d = (J.r - I.r + tj * J.p) - ti * I.p;
-  const D4 dist = sqrt(dot(d, d));
-  const D4 overlap = (I.radius + J.radius) - dist;
-  const V4 n = (splat(1.0) / dist) * d;
-  const V4 rc = I.r + ti * I.p + I.radius * n;
-  const V4 lever_i = rc - I.r, lever_j = rc - J.r;
-  const FourMotion MI = load_motion(in, oi);
-  const FourMotion MJ = load_motion(in, oj);
-  const V4 v_ij = MJ.v + cross(MJ.w, lever_j) - MI.v - cross(MI.w, lever_i);
-  // near_contact_force: the dashpot fraction and spring overlap of a contact that begins or
-  // ends within the kick window, zero where the gap stays open through it
-  const double dt = in.dt;
-  const D4 vn = dot(v_ij, n);
-  const D4 a = abs(vn) * splat(dt);
-  const D4 half_a = splat(0.5) * a;
-  const Mask4 apart = overlap <= zero() - half_a;
-  const int acting = 15 & ~bits(apart);
+  ContactFrame4 frame;
+  rod_rod_gap_frame4_geometry(q.i, q.j, q.t_i, q.t_j, frame);
+  rod_rod_frame4_motion(load_motion(in, q.oi), load_motion(in, q.oj), frame);
+  Mask4 none;
+  const V4 force =
+      near_contact_force4(load_params(in, q.oi, q.oj), in.clip_normal, frame, in.dt, none);
+  const int acting = 15 & ~bits(none);
   if (acting == 0) return 0;
-  const Mask4 whole = overlap >= half_a;
-  const D4 one = splat(1.0), inv_a = one / a;
-  const D4 in_contact = select(whole, one, fma(overlap, inv_a, splat(0.5)));
-  const D4 s = overlap + half_a;
-  const D4 spring = select(whole, overlap, s * s * (splat(0.5) * inv_a));
-  const FourParams P = load_params(in, oi, oj);
-  D4 fn = P.k_n * spring - P.zeta_n * vn * in_contact * (one - P.omega2_n * splat(0.5 * dt * dt));
-  if (in.clip_normal) fn = max(fn, zero());
-  const V4 force = (zero() - fn) * n;
-  alignas(32) double fx[4], fy[4], fz[4], lix[4], liy[4], liz[4], ljx[4], ljy[4], ljz[4];
-  store(fx, force.x), store(fy, force.y), store(fz, force.z);
-  store(lix, lever_i.x), store(liy, lever_i.y), store(liz, lever_i.z);
-  store(ljx, lever_j.x), store(ljy, lever_j.y), store(ljz, lever_j.z);
+  alignas(32) double f[3][4], li[3][4], lj[3][4];
+  store(f[0], force.x), store(f[1], force.y), store(f[2], force.z);
+  store(li[0], frame.lever_i.x), store(li[1], frame.lever_i.y), store(li[2], frame.lever_i.z);
+  store(lj[0], frame.lever_j.x), store(lj[1], frame.lever_j.y), store(lj[2], frame.lever_j.z);
   std::size_t kept = 0;
   for (int l = 0; l < 4; ++l) {
-    const Vec3 f(fx[l], fy[l], fz[l]);
+    const Vec3 fl(f[0][l], f[1][l], f[2][l]);
     // a zero force adds nothing (x + 0 = x but for the sign of a zero sum)
-    if (((acting >> l) & 1) == 0 || f.isZero(0.0)) continue;
-    out[kept++] = {oi[l], oj[l], f, Vec3(lix[l], liy[l], liz[l]), Vec3(ljx[l], ljy[l], ljz[l])};
+    if (((acting >> l) & 1) == 0 || fl.isZero(0.0)) continue;
+    out[kept++] = {q.oi[l], q.oj[l], fl, Vec3(li[0][l], li[1][l], li[2][l]),
+                   Vec3(lj[0][l], lj[1][l], lj[2][l])};
   }
   return kept;
 }
