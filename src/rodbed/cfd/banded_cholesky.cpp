@@ -39,6 +39,11 @@ bool BandedCholesky::factor() {
 }
 
 void BandedCholesky::solve(std::vector<double>& x) const {
+  solve_lower(x.data());
+  solve_upper(x.data());
+}
+
+void BandedCholesky::solve_lower(double* x) const {
   const std::size_t w = b_ + 1;
   // Forward, L y = rhs, by columns: y_j, then remove its share from the rows below.
   for (std::size_t j = 0; j < n_; ++j) {
@@ -50,6 +55,10 @@ void BandedCholesky::solve(std::vector<double>& x) const {
 #pragma omp simd
     for (std::size_t t = 1; t <= below; ++t) rest[t] -= col_j[t] * y;
   }
+}
+
+void BandedCholesky::solve_upper(double* x) const {
+  const std::size_t w = b_ + 1;
   // Backward, L^T x = y: row j of L^T is column j of L.
   for (std::size_t j = n_; j-- > 0;) {
     const double* col_j = &columns_[j * w];

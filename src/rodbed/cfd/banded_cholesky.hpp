@@ -25,6 +25,13 @@ class BandedCholesky {
   bool factor();
   // Solves L L^T x = rhs in place (rhs in, x out).
   void solve(std::vector<double>& x) const;
+  // The two halves of solve() on n values at x: L y = rhs, then L^T x = y.
+  void solve_lower(double* x) const;
+  void solve_upper(double* x) const;
+  // Entry L(i, j) of the factor, i - bandwidth <= j <= i; read after factor().
+  double factor_entry(std::size_t i, std::size_t j) const {
+    return columns_[j * (b_ + 1) + (i - j)];
+  }
 
  private:
   std::size_t n_ = 0;

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "rodbed/cfd/split_banded_cholesky.hpp"
 #include "rodbed/core/error.hpp"
 
 namespace rodbed {
@@ -29,10 +30,11 @@ struct PressureSolver::Hypre {
   std::vector<double> values, rhs;
 };
 
-// The banded factor, the order of the cells in it (the largest extent slowest, so that the band
-// is the product of the two smaller ones) and a copy of the matrix for the residual.
+// The banded factor (in two halves, one per thread), the order of the cells in it (the largest
+// extent slowest, so that the band is the product of the two smaller ones) and a copy of the
+// matrix for the residual.
 struct PressureSolver::Direct {
-  BandedCholesky factor;
+  SplitBandedCholesky factor;
   std::vector<std::size_t> band_index;  // cell (x fastest) -> row of the factor
   System matrix;
   std::vector<double> work, residual;
@@ -207,15 +209,21 @@ void PressureSolver::set_direct_matrix(const System& system) {
   auto& d = *direct_state_;
   const std::size_t n = system.diag.size();
   const auto nx = static_cast<std::size_t>(cells_[0]), ny = static_cast<std::size_t>(cells_[1]);
-  d.matrix.diag = system.diag;
-  for (std::size_t dir = 0; dir < 6; ++dir) d.matrix.off[dir] = system.off[dir];
   const std::size_t band =
       std::max({d.band_index[std::min<std::size_t>(1, n - 1)], d.band_index[std::min(nx, n - 1)],
                 d.band_index[std::min(nx * ny, n - 1)]});
   d.factor.reset(n, band);
+  d.matrix.diag.resize(n);
+  for (auto& off : d.matrix.off) off.resize(n);
   // The lower triangle: each cell's -x, -y, -z neighbours come before it in any axis order.
+  // Every entry has one cell that writes it, so the cells fill it over the threads.
   const std::array<std::size_t, 3> stride{1, nx, nx * ny};
-  for (std::size_t c = 0; c < n; ++c) {
+  const auto cells = static_cast<long long>(n);
+#pragma omp parallel for schedule(static)
+  for (long long cc = 0; cc < cells; ++cc) {
+    const auto c = static_cast<std::size_t>(cc);
+    d.matrix.diag[c] = system.diag[c];
+    for (std::size_t dir = 0; dir < 6; ++dir) d.matrix.off[dir][c] = system.off[dir][c];
     const std::size_t p = d.band_index[c];
     d.factor.lower(p, p) = system.diag[c];
     for (std::size_t axis = 0; axis < 3; ++axis) {

@@ -14,7 +14,6 @@
 #include "rodbed/parallel/decomposition.hpp"
 
 #include "rodbed/case/gas_models.hpp"
-#include "rodbed/cfd/banded_cholesky.hpp"
 #include "rodbed/cfd/threaded_multigrid.hpp"
 
 namespace rodbed {

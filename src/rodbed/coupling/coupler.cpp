@@ -181,6 +181,9 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   if (force_partial_.size() < threads) force_partial_.resize(threads);
   constexpr double w = 1.0 / kSatellites;
   const bool rotational = model_.rotational_torque != RotationalTorqueId::off;
+  // Without a lift model every rod's lift is zero: its cell sums stay zero and are not formed.
+  const bool lifting = model_.lift != LiftId::off;
+  if (!lifting) std::fill(cell_lift_.begin(), cell_lift_.end(), Vec3::Zero());
   // (1/2) curl u per cell, sampled at the satellites' cells like the velocity (section 10.1)
   if (rotational) {
     gas_rotation_ = cell_gas_rotation(f);
@@ -195,7 +198,7 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     const int nt = omp_get_num_threads();
     CellForces& mine = force_partial_[static_cast<std::size_t>(t)];
     mine.drag.assign(cells, Vec3::Zero());
-    mine.lift.assign(cells, Vec3::Zero());
+    if (lifting) mine.lift.assign(cells, Vec3::Zero());
     mine.beta.assign(cells, 0.0);
     // Totals in locals, stored once: the threads' partial structs share cache lines, and a
     // store per rod into them made the second thread slower than none (false sharing).
@@ -230,25 +233,26 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
       // satellites in one cell and stored once per run: the additions of one per satellite,
       // in the same order (the same bits), without a chain of stores and reloads of one cell.
       std::uint32_t run_cell = voidage_.cell(i, 0);
-      Vec3 run_drag = mine.drag[run_cell], run_lift = mine.lift[run_cell];
+      Vec3 run_drag = mine.drag[run_cell];
+      Vec3 run_lift = lifting ? mine.lift[run_cell] : Vec3::Zero();
       double run_beta = mine.beta[run_cell];
       for (int k = 0; k < kSatellites; ++k) {
         const std::uint32_t c = voidage_.cell(i, k);
         if (c != run_cell) {
           mine.drag[run_cell] = run_drag;
-          mine.lift[run_cell] = run_lift;
+          if (lifting) mine.lift[run_cell] = run_lift;
           mine.beta[run_cell] = run_beta;
           run_cell = c;
           run_drag = mine.drag[c];
-          run_lift = mine.lift[c];
+          if (lifting) run_lift = mine.lift[c];
           run_beta = mine.beta[c];
         }
         run_drag += w * r.drag;
-        run_lift += w * r.lift;
+        if (lifting) run_lift += w * r.lift;
         run_beta += w * r.drag_per_slip;
       }
       mine.drag[run_cell] = run_drag;
-      mine.lift[run_cell] = run_lift;
+      if (lifting) mine.lift[run_cell] = run_lift;
       mine.beta[run_cell] = run_beta;
       drag_total += r.drag;
       lift_total += r.lift;
@@ -264,11 +268,11 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
       double beta = 0;
       for (std::size_t q = 0; q < static_cast<std::size_t>(nt); ++q) {
         drag += force_partial_[q].drag[c];
-        lift += force_partial_[q].lift[c];
+        if (lifting) lift += force_partial_[q].lift[c];
         beta += force_partial_[q].beta[c];
       }
       cell_drag_[c] = drag;
-      cell_lift_[c] = lift;
+      if (lifting) cell_lift_[c] = lift;
       cell_beta_[c] = beta;
     }
 #pragma omp single
@@ -281,7 +285,7 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
   // The rods of the other processes reacted on cells of this one too: the cells' sums over all
   // (deposited, never lumped, so the exchange does not depend on the cut).
   voidage_.sum_cells(cell_drag_);
-  voidage_.sum_cells(cell_lift_);
+  if (lifting) voidage_.sum_cells(cell_lift_);
   voidage_.sum_cells(cell_beta_);
   const Communicator& comm = voidage_.halo().communicator();
   report_.drag = comm.sum(report_.drag);
