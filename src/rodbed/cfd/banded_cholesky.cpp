@@ -59,16 +59,29 @@ void BandedCholesky::solve_lower(double* x) const {
 
 void BandedCholesky::solve_upper(double* x) const {
   const std::size_t w = b_ + 1;
-  // Backward, L^T x = y: row j of L^T is column j of L.
-  for (std::size_t j = n_; j-- > 0;) {
+  // Backward, L^T x = y: row j of L^T is column j of L, so x_j takes a dot product of that
+  // column with the x below it. Two columns at a time: column j - 1's product over rows j + 1
+  // and below does not wait for x_j, so both products are in flight at once (one alone waits
+  // on its additions' latency); its row-j term is added once x_j is known.
+  auto column_dot = [&](std::size_t j, std::size_t from) {
     const double* col_j = &columns_[j * w];
     const std::size_t below = std::min(b_, n_ - 1 - j);
     const double* rest = &x[j];
     double sum = 0;
 #pragma omp simd reduction(+ : sum)
-    for (std::size_t t = 1; t <= below; ++t) sum += col_j[t] * rest[t];
-    x[j] = (x[j] - sum) * inverse_diagonal_[j];
+    for (std::size_t t = from; t <= below; ++t) sum += col_j[t] * rest[t];
+    return sum;
+  };
+  std::size_t j = n_;
+  for (; j >= 2; j -= 2) {
+    const std::size_t hi = j - 1, lo = j - 2;
+    const double sum_hi = column_dot(hi, 1);
+    const double sum_lo = column_dot(lo, 2);
+    x[hi] = (x[hi] - sum_hi) * inverse_diagonal_[hi];
+    const double l_hi_lo = b_ >= 1 ? columns_[lo * w + 1] : 0.0;
+    x[lo] = (x[lo] - (sum_lo + l_hi_lo * x[hi])) * inverse_diagonal_[lo];
   }
+  if (j == 1) x[0] = (x[0] - column_dot(0, 1)) * inverse_diagonal_[0];
 }
 
 }  // namespace rodbed

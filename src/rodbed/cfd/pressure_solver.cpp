@@ -213,8 +213,8 @@ void PressureSolver::set_direct_matrix(const System& system) {
       std::max({d.band_index[std::min<std::size_t>(1, n - 1)], d.band_index[std::min(nx, n - 1)],
                 d.band_index[std::min(nx * ny, n - 1)]});
   d.factor.reset(n, band);
-  d.matrix.diag.resize(n);
-  for (auto& off : d.matrix.off) off.resize(n);
+  d.matrix.diag = system.diag;
+  for (std::size_t dir = 0; dir < 6; ++dir) d.matrix.off[dir] = system.off[dir];
   // The lower triangle: each cell's -x, -y, -z neighbours come before it in any axis order.
   // Every entry has one cell that writes it, so the cells fill it over the threads.
   const std::array<std::size_t, 3> stride{1, nx, nx * ny};
@@ -222,8 +222,6 @@ void PressureSolver::set_direct_matrix(const System& system) {
 #pragma omp parallel for schedule(static)
   for (long long cc = 0; cc < cells; ++cc) {
     const auto c = static_cast<std::size_t>(cc);
-    d.matrix.diag[c] = system.diag[c];
-    for (std::size_t dir = 0; dir < 6; ++dir) d.matrix.off[dir][c] = system.off[dir][c];
     const std::size_t p = d.band_index[c];
     d.factor.lower(p, p) = system.diag[c];
     for (std::size_t axis = 0; axis < 3; ++axis) {

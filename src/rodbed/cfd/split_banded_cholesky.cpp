@@ -36,21 +36,6 @@ void SplitBandedCholesky::reset(std::size_t n, std::size_t bandwidth) {
   separator_values_.resize(b_);
 }
 
-double& SplitBandedCholesky::lower(std::size_t i, std::size_t j) {
-  if (!split_) return halves_[0].lower(i, j);
-  const std::size_t s = separator_begin_, b = b_;
-  if (i < s) return halves_[0].lower(i, j);
-  if (i < s + b) {
-    const std::size_t k = i - s;
-    if (j >= s) return separator_[k * b + (j - s)];
-    // Row j of the lower half lies in its last b rows, since i - j <= b.
-    return coupling_[0][(j - (s - b)) * b + k];
-  }
-  // The upper half, numbered backwards: A(i, j) is its entry (row(j), row(i)).
-  if (j >= s + b) return halves_[1].lower(upper_row(j), upper_row(i));
-  return coupling_[1][(upper_row(i) - (half_rows_[1] - b)) * b + (j - s)];
-}
-
 bool SplitBandedCholesky::factor() {
   if (!split_) return halves_[0].factor();
   const std::size_t b = b_;

@@ -26,7 +26,8 @@ class SplitBandedCholesky {
   std::size_t bandwidth() const { return b_; }
   bool is_split() const { return split_; }
 
-  // Entry A(i, j) of the lower triangle, i - bandwidth <= j <= i; set before factor().
+  // Entry A(i, j) of the lower triangle, i - bandwidth <= j <= i; set before factor(). Inline:
+  // the pressure solver sets four per cell.
   double& lower(std::size_t i, std::size_t j);
 
   // Replaces the matrix by its factor. Returns false (the factor is then unusable) when a pivot
@@ -57,5 +58,20 @@ class SplitBandedCholesky {
   std::array<std::vector<double>, 2> schur_share_;  // W_h^T W_h, lower triangle
   std::vector<double> upper_half_values_, separator_values_;
 };
+
+inline double& SplitBandedCholesky::lower(std::size_t i, std::size_t j) {
+  if (!split_) return halves_[0].lower(i, j);
+  const std::size_t s = separator_begin_, b = b_;
+  if (i < s) return halves_[0].lower(i, j);
+  if (i < s + b) {
+    const std::size_t k = i - s;
+    if (j >= s) return separator_[k * b + (j - s)];
+    // Row j of the lower half lies in its last b rows, since i - j <= b.
+    return coupling_[0][(j - (s - b)) * b + k];
+  }
+  // The upper half, numbered backwards: A(i, j) is its entry (row(j), row(i)).
+  if (j >= s + b) return halves_[1].lower(upper_row(j), upper_row(i));
+  return coupling_[1][(upper_row(i) - (half_rows_[1] - b)) * b + (j - s)];
+}
 
 }  // namespace rodbed
