@@ -9,8 +9,9 @@ reaches the fluidised plateau (the construction of Kunii & Levenspiel, Fluidizat
 - The plateau: the mean of the fluidised and bubbling points' pressure drops, each weighted by
   1 / SE^2 (batch-means standard errors, docs/model.md section 16); where the points scatter
   more than their SEs allow (reduced chi^2 > 1) the SE is scaled by sqrt(chi^2), so a plateau
-  that is not flat does not claim a precision it lacks. Without reliable SEs: the plain mean,
-  with the standard error of the points' scatter.
+  that is not flat does not claim a precision it lacks. Where some point lacks a reliable SE:
+  the plain mean, with the larger of the scatter's SE and the part the reliable SEs carry,
+  sqrt(sum SE_i^2) / n, stated as a lower bound.
 - U_mf solves a U + b U^2 = plateau; its SE is the plateau's divided by the slope there,
   a + 2 b U_mf (the packed points are steady, their SE ~ 0 Pa; the fit's largest relative
   residual is reported to show how well the Ergun form carries them).
@@ -43,23 +44,29 @@ def packed_fit(u, dp):
 
 
 def plateau(dp, se, reliable):
-    """(mean, SE, reduced chi^2 or NaN) of the plateau points."""
+    """(mean, SE, reduced chi^2 or NaN, points without a reliable SE) of the plateau points."""
     dp = np.asarray(dp, float)
     se = np.asarray(se, float)
     if len(dp) == 0:
         raise ValueError("no fluidised or bubbling point in the sweep: there is no plateau")
-    usable = bool(np.all(np.isfinite(se)) and np.all(se > 0) and all(reliable))
-    if usable:
+    known = np.isfinite(se) & (se > 0) & np.asarray(reliable, bool)
+    if bool(np.all(known)):
         w = 1 / se**2
         mean = float(np.sum(w * dp) / np.sum(w))
         error = float(1 / math.sqrt(np.sum(w)))
         chi2 = float(np.sum(w * (dp - mean) ** 2) / (len(dp) - 1)) if len(dp) > 1 else float("nan")
         if np.isfinite(chi2) and chi2 > 1:
             error *= math.sqrt(chi2)
-        return mean, error, chi2
+        return mean, error, chi2, 0
+    # The plain mean. Its SE is at least the scatter's, and at least what the points with a
+    # reliable SE alone put into the mean, sqrt(sum SE_i^2) / n (the others add more, unknown):
+    # two points that happen to agree must not hide the SE one of them is known to carry.
     mean = float(np.mean(dp))
-    error = float(np.std(dp, ddof=1) / math.sqrt(len(dp))) if len(dp) > 1 else float("nan")
-    return mean, error, float("nan")
+    scatter = float(np.std(dp, ddof=1) / math.sqrt(len(dp))) if len(dp) > 1 else float("nan")
+    carried = float(math.sqrt(np.sum(se[known] ** 2)) / len(dp)) if np.any(known) else float("nan")
+    error = float(np.nanmax([scatter, carried])) if np.isfinite([scatter, carried]).any() \
+        else float("nan")
+    return mean, error, float("nan"), int(np.sum(~known))
 
 
 def crossing(a, b, level):
@@ -81,12 +88,13 @@ def from_table(t):
     packed = [i for i in range(n) if regime[i] in PACKED]
     fluid = [i for i in range(n) if regime[i] in PLATEAU]
     a, b = packed_fit(u[packed], dp[packed])
-    level, level_se, chi2 = plateau(dp[fluid], se[fluid], [bool(rel[i]) for i in fluid])
+    level, level_se, chi2, unknown = plateau(dp[fluid], se[fluid], [bool(rel[i]) for i in fluid])
     umf = crossing(a, b, level)
     fitted = a * u[packed] + b * u[packed] ** 2
     residual = float(np.max(np.abs(fitted / dp[packed] - 1))) if len(packed) > 1 else 0.0
     return {"u_mf": umf, "u_mf_se": level_se / (a + 2 * b * umf), "plateau_pa": level,
-            "plateau_se_pa": level_se, "plateau_reduced_chi2": chi2, "a": a, "b": b,
+            "plateau_se_pa": level_se, "plateau_reduced_chi2": chi2,
+            "plateau_points_without_se": unknown, "a": a, "b": b,
             "packed_points": len(packed), "plateau_points": len(fluid),
             "packed_fit_max_relative_residual": residual,
             "last_packed_m_s": float(max(u[packed])), "first_plateau_m_s": float(min(u[fluid]))}
@@ -106,6 +114,10 @@ def describe(r, ergun=None):
             f"{r['a']:.1f} U + {r['b']:.1f} U^2 Pa ({r['packed_points']} packed points, largest "
             f"residual {100 * r['packed_fit_max_relative_residual']:.1f} %) meets the plateau "
             f"{r['plateau_pa']:.1f} +- {r['plateau_se_pa']:.1f} Pa ({r['plateau_points']} points)")
+    if r.get("plateau_points_without_se", 0):
+        n = r["plateau_points_without_se"]
+        text += (f"; {n} plateau point{'s' if n > 1 else ''} without a reliable SE, so both SEs "
+                 f"are lower bounds")
     if not (r["last_packed_m_s"] < r["u_mf"] < r["first_plateau_m_s"]):
         text += (f"; it lies outside the gap between the last packed point "
                  f"({r['last_packed_m_s']:.2f} m/s) and the first fluidised one "

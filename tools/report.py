@@ -354,7 +354,8 @@ def main():
             md += ["## Minimum fluidisation", "",
                    minimum_fluidisation.describe(umf, a.ergun_umf) + " "
                    "(tools/minimum_fluidisation.py: the packed-bed curve in the Ergun form, the "
-                   "plateau weighted by 1 / SE^2).", ""]
+                   + ("plain mean of the plateau)." if umf["plateau_points_without_se"]
+                      else "plateau weighted by 1 / SE^2)."), ""]
     md += ["## Statements of the paper and what the results show", ""]
     fluid = fluidised(runs)
     checks = {1: check_voidage(runs) or not_applicable(runs, fluid),

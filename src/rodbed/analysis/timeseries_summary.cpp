@@ -38,7 +38,8 @@ TimeseriesSummary summarise_timeseries(const CsvTable& series, const Case& c) {
   if (s.pressure_drop.samples == 0) {
     throw InputError(series.source, "pressure_drop_pa", "no samples to average");
   }
-  s.regime = classify_regime(s.pressure_drop.mean, s.pressure_drop.std_dev, s.bed_weight);
+  s.regime = classify_regime({s.pressure_drop.mean, s.pressure_drop.std_dev, s.bed_height.std_dev},
+                             s.bed_weight, smallest_rod_diameter(c));
   return s;
 }
 

@@ -56,14 +56,18 @@ std::string regime_name(Regime r) {
   return "unknown";
 }
 
-Regime classify_regime(double pressure_drop_mean, double pressure_drop_std, double bed_weight_pa,
+Regime classify_regime(const BedWindow& window, double bed_weight_pa, double rod_diameter,
                        const RegimeThresholds& thresholds) {
   if (!(bed_weight_pa > 0)) throw InputError("regime: the bed weight must be positive");
-  const double ratio = pressure_drop_mean / bed_weight_pa;
-  const double fluctuation = pressure_drop_std / bed_weight_pa;
+  if (!(rod_diameter > 0)) throw InputError("regime: the rod diameter must be positive");
+  const double ratio = window.pressure_drop_mean / bed_weight_pa;
+  const double fluctuation = window.pressure_drop_std / bed_weight_pa;
+  const double surface_motion = window.bed_height_std / rod_diameter;
   if (fluctuation >= thresholds.bubbling_fluctuation) return Regime::bubbling;
-  if (ratio < thresholds.supported_ratio) return Regime::packed;
-  return Regime::fluidised;
+  if (ratio >= thresholds.carried_ratio) return Regime::fluidised;
+  const bool moving = surface_motion >= thresholds.moving_surface;
+  if (ratio >= thresholds.supported_ratio && moving) return Regime::fluidised;
+  return Regime::packed;
 }
 
 }  // namespace rodbed::analysis

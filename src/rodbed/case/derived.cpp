@@ -71,6 +71,13 @@ CaseInfo compute_case_info(const Case& c) {
   return info;
 }
 
+double smallest_rod_diameter(const Case& c) {
+  if (c.particles.empty()) throw InputError(c.source_file, "particles", "no rod species");
+  double d = std::numeric_limits<double>::infinity();
+  for (const ParticleSpec& p : c.particles) d = std::min(d, p.diameter);
+  return d;
+}
+
 int dem_steps_per_gas_step(const Case& c) {
   const double ratio = c.time.gas_step / c.time.dem_step;
   const double whole = std::round(ratio);

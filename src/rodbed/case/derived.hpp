@@ -33,6 +33,10 @@ struct CaseInfo {
 
 CaseInfo compute_case_info(const Case& c);
 
+// The smallest diameter of the case's rod species (m): the length scale of the regime test
+// (analysis/window_stats.hpp). Throws InputError when the case lists no species.
+[[nodiscard]] double smallest_rod_diameter(const Case& c);
+
 // DEM sub-steps per gas step, time.gas_step / time.dem_step: the one place that computes it.
 // Throws InputError naming the case file and time.gas_step when it is not a whole multiple.
 [[nodiscard]] int dem_steps_per_gas_step(const Case& c);

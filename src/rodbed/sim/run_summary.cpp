@@ -12,7 +12,8 @@ RunSummary::RunSummary(const Case& c, const std::string& out_dir, std::size_t ro
       window_start_(c.time.average_start),
       window_end_(c.time.end),
       gas_(c.gas.enabled),
-      bed_weight_(compute_case_info(c).pressure_drop_buoyant) {
+      bed_weight_(compute_case_info(c).pressure_drop_buoyant),
+      rod_diameter_(smallest_rod_diameter(c)) {
   json_["case"] = c.name;
   json_["rodbed_version"] = kVersion;
   json_["rods"] = rods;
@@ -77,8 +78,8 @@ void RunSummary::add_window_statistics(const std::vector<std::vector<double>>& r
     json_["pressure_drop_mean_pa"] = dps.mean;
     json_["pressure_drop_std_pa"] = dps.std_dev;
     put_error("pressure_drop", "pa", dps);
-    json_["regime"] =
-        analysis::regime_name(analysis::classify_regime(dps.mean, dps.std_dev, bed_weight_));
+    json_["regime"] = analysis::regime_name(
+        analysis::classify_regime({dps.mean, dps.std_dev, hs.std_dev}, bed_weight_, rod_diameter_));
   }
   json_["bed_weight_pa"] = bed_weight_;
   json_["bed_height_mean_m"] = hs.mean;

@@ -52,7 +52,8 @@ class RunSummary {
   std::string out_dir_;
   double window_start_ = 0, window_end_ = 0;  // time.average_start, time.end (s)
   bool gas_ = true;
-  double bed_weight_ = 0;  // the buoyant weight of the rods over the cross-section (Pa)
+  double bed_weight_ = 0;    // the buoyant weight of the rods over the cross-section (Pa)
+  double rod_diameter_ = 0;  // the smallest species' (m): the regime test's length scale
   nlohmann::json json_;
 };
 

@@ -70,6 +70,18 @@ def main():
     check("without reliable SEs: the scatter's SE", r["plateau_se_pa"] == 0.0 and
           abs(r["u_mf"] - TRUE_UMF) < 1e-9, f"SE {r['plateau_se_pa']} Pa for identical points")
 
+    # One plateau point with SE 25 Pa, one without: however well the two agree, the mean
+    # carries at least 25 / 2 Pa, and the estimate says its SE is a lower bound.
+    pair = {"velocity_m_s": np.array([0.8, 1.0, 1.2, 2.0]),
+            "pressure_drop_mean_pa": np.array([A * 0.8 + B * 0.64, A + B, WEIGHT + 1, WEIGHT - 1]),
+            "regime": np.array(["packed", "packed", "fluidised", "bubbling"]),
+            "pressure_drop_se_pa": np.array([0.001, 0.001, np.nan, 25.0]),
+            "pressure_drop_se_reliable": np.array([1, 1, 0, 1])}
+    r = from_table(pair)
+    check("a point without an SE: the known SEs bound it from below",
+          abs(r["plateau_se_pa"] - 12.5) < 1e-9 and r["plateau_points_without_se"] == 1,
+          f"SE {r['plateau_se_pa']:.3f} Pa against 25 / 2 (the scatter alone gives 1)")
+
     full = sweep([WEIGHT] * len(PLATEAU_U), 10.0)
     n_packed = len(PACKED_U)
     only_packed = {k: v[:n_packed] for k, v in full.items()}

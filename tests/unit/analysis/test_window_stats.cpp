@@ -5,6 +5,7 @@
 #include "rodbed/analysis/pressure_drop.hpp"
 #include "rodbed/analysis/window_stats.hpp"
 #include "rodbed/core/constants.hpp"
+#include "rodbed/core/error.hpp"
 
 namespace rodbed::analysis {
 namespace {
@@ -35,13 +36,31 @@ TEST(WindowStats, NonFiniteSamplesAreSkipped) {
 }
 
 TEST(Regime, PressureDropAgainstBedWeight) {
-  const double w = 766.7;  // small bed (docs/validation-targets.md 3.8)
-  EXPECT_EQ(classify_regime(300.0, 0.5, w), Regime::packed);        // Ergun range, quiet
-  EXPECT_EQ(classify_regime(760.0, 3.0, w), Regime::fluidised);     // carried, quiet
-  EXPECT_EQ(classify_regime(755.0, 80.0, w), Regime::bubbling);     // carried, swinging
-  EXPECT_EQ(classify_regime(0.5 * w, 0.2, w), Regime::packed);      // not carried, quiet
-  EXPECT_EQ(classify_regime(0.85 * w, 80.0, w), Regime::bubbling);  // walls carry some weight
+  const double w = 766.7;         // small bed (docs/validation-targets.md 3.8)
+  const double d = 1.5e-3;        // its rod diameter
+  const double moving = 0.5 * d;  // the surface of the small bed at 1.2 m/s swings 0.76 mm
+  EXPECT_EQ(classify_regime({300.0, 0.5, 0.0}, w, d), Regime::packed);           // Ergun range
+  EXPECT_EQ(classify_regime({760.0, 3.0, moving}, w, d), Regime::fluidised);     // carried, quiet
+  EXPECT_EQ(classify_regime({755.0, 80.0, moving}, w, d), Regime::bubbling);     // swinging
+  EXPECT_EQ(classify_regime({0.5 * w, 0.2, moving}, w, d), Regime::packed);      // not carried
+  EXPECT_EQ(classify_regime({0.85 * w, 80.0, moving}, w, d), Regime::bubbling);  // walls carry
   EXPECT_EQ(regime_name(Regime::bubbling), "bubbling");
+}
+
+TEST(Regime, CarriedBedWhoseRodsStandStillIsPacked) {
+  // The small bed at 1.0 m/s over an 8 s window: 714.0 Pa (93 % of its weight), steady to
+  // 0.05 Pa, its top still to 1e-14 m; at 0.8 m/s it stood at the same height. The gas carries
+  // most of the weight, but a bed that does not move is not fluidised: it lies on the
+  // packed-bed line that fixes U_mf.
+  const double w = 766.0, d = 1.5e-3;
+  EXPECT_EQ(classify_regime({714.0, 0.054, 1.3e-14}, w, d), Regime::packed);
+  // The same pressure drop once the surface moves by a few per cent of a rod diameter.
+  EXPECT_EQ(classify_regime({714.0, 0.054, 0.05 * d}, w, d), Regime::fluidised);
+  // A bed that carries its whole weight is at or above U_mf, moving or not: the large bed at
+  // 1.6 m/s (2290.7 Pa, -0.4 %, top still to 2e-7 m) belongs on the plateau.
+  EXPECT_EQ(classify_regime({0.996 * w, 0.1, 2.2e-7}, w, d), Regime::fluidised);
+  EXPECT_EQ(classify_regime({0.96 * w, 0.1, 2.2e-7}, w, d), Regime::packed);
+  EXPECT_THROW(classify_regime({714.0, 0.054, 0.0}, w, 0.0), InputError);
 }
 
 TEST(PressureDrop, BedPartRemainsAfterTheHydrostaticHeadIsRemoved) {
