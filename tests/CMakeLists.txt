@@ -87,7 +87,12 @@ add_test(NAME cli.help_version_info
 add_test(NAME cli.decompose
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_decompose.py
                  $<TARGET_FILE:rodbed> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.bad_cases cli.help_version_info cli.decompose PROPERTIES LABELS cli)
+# tools/campaign.py, the study's resumable campaign (docs/validation.md), on a tiny sweep.
+add_test(NAME cli.campaign
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_campaign.py
+                 $<TARGET_FILE:rodbed> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bad_cases cli.help_version_info cli.decompose cli.campaign PROPERTIES
+                     LABELS cli)
 
 # Faults a user can cause from the command line, one script per kind (tests/cli/check_*.py),
 # each on a small case that runs in seconds.
@@ -113,7 +118,8 @@ set_tests_properties(tools.plots tools.batch_means tools.minimum_fluidisation PR
                      tools)
 if(RODBED_SANITIZE)  # the command-line tests run the sanitized rodbed
   set_tests_properties(cli.bad_cases cli.help_version_info cli.threads_range cli.output_lock
-                       cli.signals cli.sweep_resume cli.run_checks cli.decompose PROPERTIES
+                       cli.signals cli.sweep_resume cli.run_checks cli.decompose cli.campaign
+                       PROPERTIES
                        ENVIRONMENT "${RODBED_SANITIZER_ENVIRONMENT}")
 endif()
 
