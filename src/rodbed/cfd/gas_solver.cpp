@@ -433,7 +433,7 @@ void GasSolver::solve_predictor() {
       return static_cast<std::size_t>(r % c.dims[1]) * c.stride[1] +
              static_cast<std::size_t>(r / c.dims[1]) * c.stride[2];
     };
-    auto& row_squares = row_squares_;
+    auto& row_squares = row_sums_;
     row_squares.assign(2 * static_cast<std::size_t>(rows), 0.0);
     // Sums over the unknowns of first(fi)^2 and second(fi)^2, by lattice rows over threads, rows
     // added in order (SECOND is evaluated after FIRST for each unknown).
@@ -693,24 +693,40 @@ void GasSolver::account_exchange() {
   const double vol = fields_.grid.cell_volume();
   report_.exchange_force.setZero();
   report_.exchange_force_on_walls.setZero();
+  // By lattice rows over threads, the rows' sums added in row order: the same on any number of
+  // threads (a diagnostic: it changes no field).
+  auto& row_sums = row_sums_;
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     const auto& u = component(fields_, d);
-    staggered::for_each(c.dims, [&](const Index3& f) {
-      const std::size_t fi = staggered::linear(c.dims, f);
-      if (!c.owned[fi]) return;
-      const CvShare share = detail::domain_share(d, f[ud(d)] + origin_[ud(d)], n[ud(d)]);
-      double force = 0;
-      for (const auto& [q, w] :
-           {std::pair{c.cell_lo[fi], share.lo}, std::pair{c.cell_hi[fi], share.hi}}) {
-        if (q < 0 || w == 0.0) continue;
-        const auto qc = static_cast<std::size_t>(q);
-        force += w * vol *
-                 (-fields_.exchange_coefficient[qc] * (u[fi] - fields_.solids_velocity[qc][d]) +
-                  fields_.explicit_source[qc][d]);
+    const int rows = c.dims[1] * c.dims[2];
+    row_sums.assign(2 * static_cast<std::size_t>(rows), 0.0);
+#pragma omp parallel for schedule(static)
+    for (int r = 0; r < rows; ++r) {
+      double in_box = 0, on_walls = 0;
+      for (int i = 0; i < c.dims[0]; ++i) {
+        const Index3 f{i, r % c.dims[1], r / c.dims[1]};
+        const std::size_t fi = staggered::linear(c.dims, f);
+        if (!c.owned[fi]) continue;
+        const CvShare share = detail::domain_share(d, f[ud(d)] + origin_[ud(d)], n[ud(d)]);
+        double force = 0;
+        for (const auto& [q, w] :
+             {std::pair{c.cell_lo[fi], share.lo}, std::pair{c.cell_hi[fi], share.hi}}) {
+          if (q < 0 || w == 0.0) continue;
+          const auto qc = static_cast<std::size_t>(q);
+          force += w * vol *
+                   (-fields_.exchange_coefficient[qc] * (u[fi] - fields_.solids_velocity[qc][d]) +
+                    fields_.explicit_source[qc][d]);
+        }
+        (c.unknown[fi] ? in_box : on_walls) += force;
       }
-      (c.unknown[fi] ? report_.exchange_force : report_.exchange_force_on_walls)[d] += force;
-    });
+      row_sums[2 * static_cast<std::size_t>(r)] = in_box;
+      row_sums[2 * static_cast<std::size_t>(r) + 1] = on_walls;
+    }
+    for (std::size_t q = 0; q < row_sums.size(); q += 2) {
+      report_.exchange_force[d] += row_sums[q];
+      report_.exchange_force_on_walls[d] += row_sums[q + 1];
+    }
   }
   if (halo_) {
     report_.exchange_force = comm_.sum(report_.exchange_force);

@@ -145,7 +145,7 @@ class GasSolver {
   GasStepReport report_;
   PressureSolver::System pressure_system_;  // kept to avoid reallocating every correction
   std::array<std::vector<double>, 3> hat_, r_;
-  std::vector<double> row_squares_;     // per lattice row, summed in row order (predictor)
+  std::vector<double> row_sums_;        // per lattice row, added in row order (predictor, exchange)
   std::vector<double> owned_pressure_;  // the owned cells' pressure, for the solver (cut grid)
 };
 
