@@ -84,13 +84,17 @@ def sweep_command(a, s):
 
 
 def point_state(folder):
-    """('done', t_end), ('stopped', t) or ('running', t) from a point's folder; None if absent."""
+    """(state, t) of a point's folder, None if absent: ('done', t_end); ('stopped', t) where its
+    summary.json says it was interrupted or failed; ('running', t) where it has none yet;
+    ('not started', 0) for an empty folder. t: the last time in its series."""
     summary = os.path.join(folder, "summary.json")
+    stopped = False
     if os.path.exists(summary):
         with open(summary, encoding="utf-8") as f:
             j = json.load(f)
         if j.get("status") == "completed":
             return "done", j.get("time_s", float("nan"))
+        stopped = True
     series = os.path.join(folder, "timeseries.csv")
     if not os.path.exists(series):
         return ("not started", 0.0) if os.path.isdir(folder) else None
@@ -103,7 +107,7 @@ def point_state(folder):
         t = float(last)
     except ValueError:
         t = 0.0
-    return ("stopped" if os.path.exists(summary) else "running"), t
+    return ("stopped" if stopped else "running"), t
 
 
 def ergun_umf(a, case):
@@ -142,8 +146,7 @@ def collect(a, tranche):
             shutil.copy2(os.path.join(runs, "case.yaml"), os.path.join(dst, "case.yaml"))
         for u in done:
             collect_point(a, os.path.join(runs, s.point(u)), os.path.join(dst, s.point(u)))
-        tools = [PYTHON, os.path.join(HERE, "gather_sweep.py"), dst]
-        subprocess.run(tools, check=True)
+        subprocess.run([PYTHON, os.path.join(HERE, "gather_sweep.py"), dst], check=True)
         subprocess.run([PYTHON, os.path.join(HERE, "report.py"), dst, "--ergun-umf",
                         f"{ergun_umf(a, s.case):g}"], check=True)
         print(f"{s.name}: {len(done)} of {len(s.velocities)} points in {dst}")

@@ -64,8 +64,8 @@ def plateau(dp, se, reliable):
     mean = float(np.mean(dp))
     scatter = float(np.std(dp, ddof=1) / math.sqrt(len(dp))) if len(dp) > 1 else float("nan")
     carried = float(math.sqrt(np.sum(se[known] ** 2)) / len(dp)) if np.any(known) else float("nan")
-    error = float(np.nanmax([scatter, carried])) if np.isfinite([scatter, carried]).any() \
-        else float("nan")
+    bounds = [x for x in (scatter, carried) if math.isfinite(x)]
+    error = max(bounds) if bounds else float("nan")
     return mean, error, float("nan"), int(np.sum(~known))
 
 

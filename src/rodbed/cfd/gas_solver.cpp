@@ -703,9 +703,10 @@ void GasSolver::account_exchange() {
     row_sums.assign(2 * static_cast<std::size_t>(rows), 0.0);
 #pragma omp parallel for schedule(static)
     for (int r = 0; r < rows; ++r) {
+      const int j = r % c.dims[1], k = r / c.dims[1];
       double in_box = 0, on_walls = 0;
       for (int i = 0; i < c.dims[0]; ++i) {
-        const Index3 f{i, r % c.dims[1], r / c.dims[1]};
+        const Index3 f{i, j, k};
         const std::size_t fi = staggered::linear(c.dims, f);
         if (!c.owned[fi]) continue;
         const CvShare share = detail::domain_share(d, f[ud(d)] + origin_[ud(d)], n[ud(d)]);
