@@ -1,6 +1,7 @@
 #include "rodbed/coupling/coupler.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -204,59 +205,56 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     // store per rod into them made the second thread slower than none (false sharing).
     Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero(), rotational_total = Vec3::Zero();
     const auto [first, last] = chunk_range(n, nt, t);
-    for (std::size_t i = first; i < last; ++i) {
-      // Gas velocity and voidage at the rod: mean over its satellites of the values of the
-      // cells they lie in (the weights of the void fraction and of the exchange; see
-      // sampled_gas_velocity).
-      Vec3 uf = Vec3::Zero();
-      double eps = 0;
-      for (int k = 0; k < kSatellites; ++k) {
-        const std::uint32_t c = voidage_.cell(i, k);
-        uf += cell_velocity[c];
-        eps += f.voidage[c];
-      }
-      uf /= kSatellites;
-      eps /= kSatellites;
-      const auto sh = static_cast<std::size_t>(ps.shape[i]);
-      RodFluidForce& r = rod_[i] =
-          model_.evaluate(uf - ps.velocity[i], ps.axis[i], eps, shapes_[sh]);
-      if (rotational) {
-        Vec3 gas_omega = Vec3::Zero();
-        for (int k = 0; k < kSatellites; ++k) gas_omega += gas_rotation_[voidage_.cell(i, k)];
-        const RodShape& shape = ps.shapes[sh];
-        r.rotational = rotational_torque_over_step(
-            model_.rotational_torque, ps.omega[i] - gas_omega / kSatellites, ps.axis[i],
-            resistance_[sh], shape.axial_inertia, shape.transverse_inertia, gas_dt_,
-            model_.gas_density, model_.gas_viscosity);
-      }
-      // The reaction with the satellites' weights, summed in a register over each run of
-      // satellites in one cell and stored once per run: the additions of one per satellite,
-      // in the same order (the same bits), without a chain of stores and reloads of one cell.
-      std::uint32_t run_cell = voidage_.cell(i, 0);
-      Vec3 run_drag = mine.drag[run_cell];
-      Vec3 run_lift = lifting ? mine.lift[run_cell] : Vec3::Zero();
-      double run_beta = mine.beta[run_cell];
-      for (int k = 0; k < kSatellites; ++k) {
-        const std::uint32_t c = voidage_.cell(i, k);
-        if (c != run_cell) {
-          mine.drag[run_cell] = run_drag;
-          if (lifting) mine.lift[run_cell] = run_lift;
-          mine.beta[run_cell] = run_beta;
-          run_cell = c;
-          run_drag = mine.drag[c];
-          if (lifting) run_lift = mine.lift[c];
-          run_beta = mine.beta[c];
+    // The rods four at a time (RodFluidModel::evaluate_four); the lanes past the chunk's end
+    // repeat its last rod and are dropped. A rod's force does not depend on its lane.
+    FourRodInputs four;
+    std::array<RodFluidForce, 4> four_forces;
+    for (std::size_t i0 = first; i0 < last; i0 += 4) {
+      const std::size_t group = std::min<std::size_t>(4, last - i0);
+      for (std::size_t q = 0; q < 4; ++q) {
+        const std::size_t i = i0 + std::min(q, group - 1);
+        // Gas velocity and voidage at the rod: mean over its satellites of the values of the
+        // cells they lie in (the weights of the void fraction and of the exchange; see
+        // sampled_gas_velocity).
+        Vec3 uf = Vec3::Zero();
+        double eps = 0;
+        for (int k = 0; k < kSatellites; ++k) {
+          const std::uint32_t c = voidage_.cell(i, k);
+          uf += cell_velocity[c];
+          eps += f.voidage[c];
         }
-        run_drag += w * r.drag;
-        if (lifting) run_lift += w * r.lift;
-        run_beta += w * r.drag_per_slip;
+        uf /= kSatellites;
+        eps /= kSatellites;
+        four.slip[q] = uf - ps.velocity[i];
+        four.axis[q] = ps.axis[i];
+        four.eps[q] = eps;
+        four.shape[q] = &shapes_[static_cast<std::size_t>(ps.shape[i])];
       }
-      mine.drag[run_cell] = run_drag;
-      if (lifting) mine.lift[run_cell] = run_lift;
-      mine.beta[run_cell] = run_beta;
-      drag_total += r.drag;
-      lift_total += r.lift;
-      rotational_total += r.rotational;
+      model_.evaluate_four(four, four_forces);
+      for (std::size_t i = i0; i < i0 + group; ++i) {
+        const auto sh = static_cast<std::size_t>(ps.shape[i]);
+        RodFluidForce& r = rod_[i] = four_forces[i - i0];
+        if (rotational) {
+          Vec3 gas_omega = Vec3::Zero();
+          for (int k = 0; k < kSatellites; ++k) gas_omega += gas_rotation_[voidage_.cell(i, k)];
+          const RodShape& shape = ps.shapes[sh];
+          r.rotational = rotational_torque_over_step(
+              model_.rotational_torque, ps.omega[i] - gas_omega / kSatellites, ps.axis[i],
+              resistance_[sh], shape.axial_inertia, shape.transverse_inertia, gas_dt_,
+              model_.gas_density, model_.gas_viscosity);
+        }
+        // The reaction with the satellites' weights, once per run of satellites in one cell
+        // (VoidFraction::for_each_run).
+        voidage_.for_each_run(i, [&](std::uint32_t c, int /*first*/, int satellites) {
+          const double share = w * static_cast<double>(satellites);
+          mine.drag[c] += share * r.drag;
+          if (lifting) mine.lift[c] += share * r.lift;
+          mine.beta[c] += share * r.drag_per_slip;
+        });
+        drag_total += r.drag;
+        lift_total += r.lift;
+        rotational_total += r.rotational;
+      }
     }
     mine.drag_total = drag_total;
     mine.lift_total = lift_total;

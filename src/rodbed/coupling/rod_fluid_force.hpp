@@ -3,6 +3,8 @@
 // pitching torque. The pressure-gradient force -V_p grad p is added by the coupler.
 #pragma once
 
+#include <array>
+
 #include "rodbed/case/case.hpp"
 #include "rodbed/coupling/drag_law.hpp"
 #include "rodbed/coupling/lift_torque_models.hpp"
@@ -21,6 +23,13 @@ struct RodFluidForce {
   double cos_theta = 1;            // |cos| of the incidence angle
   double drag_coefficient = 0;     // single-rod C_D at Re_s
   double voidage_factor = 1;       // G
+};
+
+// The inputs of RodFluidModel::evaluate for four rods.
+struct FourRodInputs {
+  std::array<Vec3, 4> slip, axis;
+  std::array<double, 4> eps{};
+  std::array<const DragShape*, 4> shape{};
 };
 
 struct RodFluidModel {
@@ -44,6 +53,11 @@ struct RodFluidModel {
   // slip = u_f(x_p) - v_p (interstitial), axis = unit rod axis, eps = voidage at the rod.
   [[nodiscard]] RodFluidForce evaluate(const Vec3& slip, const Vec3& axis, double eps,
                                        const DragShape& s) const;
+  // evaluate for four rods at once (rod_fluid_force_four.cpp): an AVX2 kernel where
+  // has_four_rod_kernel() (drag alone, Hoelzer-Sommerfeld with a Di Felice correction; equal to
+  // evaluate to rounding, test_rod_fluid_force_four.cpp), evaluate rod by rod otherwise.
+  void evaluate_four(const FourRodInputs& in, std::array<RodFluidForce, 4>& out) const;
+  [[nodiscard]] bool has_four_rod_kernel() const;
 };
 
 }  // namespace rodbed

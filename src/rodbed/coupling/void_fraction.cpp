@@ -79,6 +79,28 @@ struct CellLocator {
   }
 };
 
+// Bit k set where cells[k] != cells[k - 1], and bit 0: where the runs of equal cells start.
+std::uint32_t cell_changes(const std::uint32_t* cells) {
+  static_assert(kSatellites == 16);
+#if defined(__AVX2__)
+  const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cells));
+  const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cells + 8));
+  const __m256i a_before =
+      _mm256_permutevar8x32_epi32(a, _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6));
+  const __m256i b_before = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cells + 7));
+  const auto same = [](__m256i x, __m256i y) {
+    return static_cast<std::uint32_t>(
+        _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(x, y))));
+  };
+  return (~(same(a, a_before) | (same(b, b_before) << 8)) & 0xFFFFU) | 1U;
+#else
+  std::uint32_t starts = 1;
+  for (std::size_t k = 1; k < kSatellites; ++k)
+    starts |= static_cast<std::uint32_t>(cells[k] != cells[k - 1]) << k;
+  return starts;
+#endif
+}
+
 }  // namespace
 
 VoidFraction::SatelliteVectors VoidFraction::levers(const ParticleStore& ps, std::size_t i) const {
@@ -100,6 +122,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   const std::size_t n = ps.n_owned;
   const std::size_t cells = g.cells();
   cell_.resize(n * kSatellites);
+  run_starts_.resize(n);
   solids_.resize(cells);
   momentum_.resize(cells);
   const double vc = g.cell_volume();
@@ -143,6 +166,7 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       for (std::size_t k = 0; k < kSatellites; ++k)
         rod_cells[k] =
             static_cast<std::uint32_t>(ci[k] + locator.sx * (cj[k] + locator.sy * ck[k]));
+      run_starts_[i] = static_cast<std::uint16_t>(cell_changes(rod_cells));
       for (std::size_t k = 0; k < kSatellites; ++k) {
         const std::uint32_t c = rod_cells[k];
         mine.solids[c] += share;

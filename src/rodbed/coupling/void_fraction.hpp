@@ -8,6 +8,7 @@
 // so the field does not depend on the decomposition.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,28 @@ class VoidFraction {
   }
   // Cell index of satellite k of owned rod i (after deposit()).
   [[nodiscard]] std::uint32_t cell(std::size_t i, int k) const { return cell_[slot(i, k)]; }
+  // Bit k set where satellite k of owned rod i lies in another cell than satellite k - 1, and
+  // bit 0 (after deposit()): the runs of the rod's satellites in one cell.
+  [[nodiscard]] std::uint32_t run_starts(std::size_t i) const { return run_starts_[i]; }
+  // f(cell, first, satellites) for each run of owned rod i's satellites in one cell (satellites
+  // first to first + satellites - 1), in satellite order: sums go into a cell once per run, not
+  // once per satellite (a chain of stores and reloads of one cell, or a branch per satellite,
+  // costs more than the arithmetic).
+  template <typename F>
+  static void for_each_run(std::uint32_t run_starts, const std::uint32_t* cells, const F& f) {
+    std::uint32_t starts = run_starts | (1U << kSatellites);
+    int k = 0;
+    while (k < kSatellites) {
+      starts &= starts - 1;  // clear bit k, the lowest set
+      const int next = std::countr_zero(starts);
+      f(cells[k], k, next - k);
+      k = next;
+    }
+  }
+  template <typename F>
+  void for_each_run(std::size_t i, const F& f) const {
+    for_each_run(run_starts(i), &cell_[slot(i, 0)], f);
+  }
   // World position of satellite k of owned rod i in PS, as the deposit computes it.
   [[nodiscard]] Vec3 satellite_position(const ParticleStore& ps, std::size_t i, int k) const;
   [[nodiscard]] const std::vector<double>& solids_volume() const { return solids_; }  // per cell
@@ -67,6 +90,8 @@ class VoidFraction {
   const GasHalo* cut_ = nullptr;
   CellBlock owned_, stored_;  // of the grid of the last deposit
   std::vector<std::uint32_t> cell_;
+  static_assert(kSatellites <= 16, "run_starts_ holds a bit per satellite");
+  std::vector<std::uint16_t> run_starts_;  // per owned rod
   std::vector<double> solids_;
   std::vector<Vec3> momentum_;  // sum of V v per cell
   struct CellSums {
