@@ -8,9 +8,12 @@
 // apart from evaluate's; 2e-14 is asserted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "rodbed/coupling/rod_fluid_force.hpp"
 #include "rodbed/coupling/simd4_math.hpp"
@@ -26,8 +29,10 @@ double relative_difference(double a, double b) {
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
+// The largest relative difference of vector_f from scalar_f over xs (padded to a multiple of 4).
 template <typename Vector, typename Scalar>
-double worst_relative(const std::vector<double>& xs, Vector vector_f, Scalar scalar_f) {
+double worst_relative(std::vector<double> xs, Vector vector_f, Scalar scalar_f) {
+  while (xs.size() % 4 != 0) xs.push_back(1.0);
   double worst = 0;
   for (std::size_t q = 0; q + 4 <= xs.size(); q += 4) {
     alignas(32) double out[4];
@@ -38,6 +43,12 @@ double worst_relative(const std::vector<double>& xs, Vector vector_f, Scalar sca
   return worst;
 }
 
+double first_lane(simd4::D4 x) {
+  alignas(32) double out[4];
+  simd4::store(out, x);
+  return out[0];
+}
+
 TEST(Simd4Math, ExpWithinThreeUlpOfGlibc) {
   std::mt19937_64 rng(11);
   std::vector<double> xs{0.0,   -0.0,   1e-300, -1e-300, 1.0, -1.0, 0.5 * std::log(2.0),
@@ -45,14 +56,12 @@ TEST(Simd4Math, ExpWithinThreeUlpOfGlibc) {
   std::uniform_real_distribution<double> wide(-708, 709), narrow(-4, 4);
   for (int k = 0; k < 20000; ++k) xs.push_back(wide(rng));
   for (int k = 0; k < 20000; ++k) xs.push_back(narrow(rng));
-  while (xs.size() % 4 != 0) xs.push_back(1.0);
-  const double worst = worst_relative(
-      xs, [](simd4::D4 x) { return simd4::exp(x); }, [](double x) { return std::exp(x); });
-  EXPECT_LE(worst, 3 * kUlp);
+  EXPECT_LE(
+      worst_relative(
+          xs, [](simd4::D4 x) { return simd4::exp(x); }, [](double x) { return std::exp(x); }),
+      3 * kUlp);
   // exactly 1 at 0, as glibc's: a rod in an empty cell (eps = 1) gets G = 1
-  alignas(32) double out[4];
-  simd4::store(out, simd4::exp(simd4::zero()));
-  EXPECT_EQ(out[0], 1.0);
+  EXPECT_EQ(first_lane(simd4::exp(simd4::zero())), 1.0);
 }
 
 TEST(Simd4Math, LogWithinThreeUlpOfGlibc) {
@@ -72,13 +81,11 @@ TEST(Simd4Math, LogWithinThreeUlpOfGlibc) {
   std::uniform_real_distribution<double> exponent(-300, 300), near_one(0.5, 2.0);
   for (int k = 0; k < 20000; ++k) xs.push_back(std::pow(10.0, exponent(rng)));
   for (int k = 0; k < 20000; ++k) xs.push_back(near_one(rng));
-  while (xs.size() % 4 != 0) xs.push_back(1.0);
-  const double worst = worst_relative(
-      xs, [](simd4::D4 x) { return simd4::log(x); }, [](double x) { return std::log(x); });
-  EXPECT_LE(worst, 3 * kUlp);
-  alignas(32) double out[4];
-  simd4::store(out, simd4::log(simd4::splat(1.0)));
-  EXPECT_EQ(out[0], 0.0);
+  EXPECT_LE(
+      worst_relative(
+          xs, [](simd4::D4 x) { return simd4::log(x); }, [](double x) { return std::log(x); }),
+      3 * kUlp);
+  EXPECT_EQ(first_lane(simd4::log(simd4::splat(1.0))), 0.0);
 }
 #endif
 
