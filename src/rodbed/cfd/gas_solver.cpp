@@ -435,10 +435,15 @@ void GasSolver::solve_predictor() {
     };
     auto& row_squares = row_sums_;
     row_squares.assign(2 * static_cast<std::size_t>(rows), 0.0);
-    // Sums over the unknowns of first(fi)^2 and second(fi)^2, by lattice rows over threads, rows
-    // added in order (SECOND is evaluated after FIRST for each unknown).
-    const auto sums_of_squares = [&](const auto& first, const auto& second) {
-#pragma omp parallel for schedule(static)
+    // The whole solve of the component is one parallel region: its loops are shared by `omp
+    // for` (the static split of a parallel for), and what needs one thread (the sums of the rows'
+    // squares in row order, MPI) runs on the main thread between barriers. A parallel region
+    // per loop cost about 3 us more per loop on two threads than a barrier, with only 5-20 us of
+    // work in each (4320 cells).
+    // Sums over the unknowns of first(fi)^2 and second(fi)^2 into the rows' slots (SECOND is
+    // evaluated after FIRST for each unknown); every thread calls it.
+    const auto row_sums_of_squares = [&](const auto& first, const auto& second) {
+#pragma omp for schedule(static)
       for (int r = 0; r < rows; ++r) {
         double squares_1 = 0, squares_2 = 0;
         const std::size_t f0 = row_start(r);
@@ -452,6 +457,9 @@ void GasSolver::solve_predictor() {
         row_squares[2 * static_cast<std::size_t>(r)] = squares_1;
         row_squares[2 * static_cast<std::size_t>(r) + 1] = squares_2;
       }
+    };
+    // The rows' sums added in row order, over the processes (main thread only).
+    const auto total_of_pairs = [&] {
       std::array<double, 2> total{0, 0};
       for (std::size_t q = 0; q < row_squares.size(); ++q) total[q % 2] += row_squares[q];
       if (halo_) total = {comm_.sum(total[0]), comm_.sum(total[1])};
@@ -462,8 +470,8 @@ void GasSolver::solve_predictor() {
     const auto first_of_parity = [&](int parity, int r) {
       return (parity + origin_parity + r % c.dims[1] + r / c.dims[1]) % 2;
     };
-    const auto sum_of_squares = [&](const auto& value, int parity) {
-#pragma omp parallel for schedule(static)
+    const auto row_sum_of_squares = [&](const auto& value, int parity) {
+#pragma omp for schedule(static)
       for (int r = 0; r < rows; ++r) {
         double squares = 0;
         const std::size_t f0 = row_start(r);
@@ -475,6 +483,8 @@ void GasSolver::solve_predictor() {
         }
         row_squares[static_cast<std::size_t>(r)] = squares;
       }
+    };
+    const auto total_of_rows = [&] {
       double total = 0;
       for (int r = 0; r < rows; ++r) total += row_squares[static_cast<std::size_t>(r)];
       return halo_ ? comm_.sum(total) : total;
@@ -488,39 +498,56 @@ void GasSolver::solve_predictor() {
     const auto relative = [](double r2, double rhs_norm) {
       return rhs_norm > 0 ? std::sqrt(r2) / rhs_norm : std::sqrt(r2);
     };
-    const std::array<double, 2> first_sums = sums_of_squares(
-        [&](std::size_t fi) {
-          rhs[fi] = c.b[fi] -
-                    c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
-          return rhs[fi];
-        },
-        residual_at);
-    const double rhs_norm = std::sqrt(first_sums[0]);
-    // After a sweep's second half the unknowns of parity 1 solve their equations from their
-    // parity-0 neighbours, which it left unchanged: their residuals are rounding (1e-16
-    // relative), far below any tolerance, so only parity 0 is summed (half a pass).
-    const auto residual = [&]() { return relative(sum_of_squares(residual_at, 0), rhs_norm); };
     const GasLattice lattice = static_cast<GasLattice>(d);
-    const auto half_sweep = [&](int parity) {
-#pragma omp parallel for schedule(static)
-      for (int r = 0; r < rows; ++r) {
-        const std::size_t f0 = row_start(r);
-        for (int i = first_of_parity(parity, r); i < nx; i += 2) {
-          const std::size_t fi = f0 + static_cast<std::size_t>(i);
-          if (c.solved[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
-        }
-      }
-      if (halo_) halo_->refresh(HaloField{lattice, u});
-    };
-    double rel = relative(first_sums[1], rhs_norm);
+    double rhs_norm = 0, rel = 0;
     int sweeps = 0;
-    while (rel > settings_.momentum_tolerance && sweeps < settings_.momentum_max_sweeps) {
-      for (int twice = 0; twice < 2; ++twice) {
-        half_sweep(0);
-        half_sweep(1);
+#pragma omp parallel
+    {
+      row_sums_of_squares(
+          [&](std::size_t fi) {
+            rhs[fi] = c.b[fi] -
+                      c.eps[fi] * vol / h_[d] * pressure_difference(c, fi, fields_.pressure, p_out);
+            return rhs[fi];
+          },
+          residual_at);
+#pragma omp master
+      {
+        const std::array<double, 2> first_sums = total_of_pairs();
+        rhs_norm = std::sqrt(first_sums[0]);
+        rel = relative(first_sums[1], rhs_norm);
       }
-      sweeps += 2;
-      rel = residual();
+#pragma omp barrier
+      // rel and sweeps change on the main thread between barriers: every thread sees the same
+      // values and takes the same number of turns.
+      while (rel > settings_.momentum_tolerance && sweeps < settings_.momentum_max_sweeps) {
+        // two sweeps, each of its two halves (one parity of unknowns) a loop over the rows
+        for (int half = 0; half < 4; ++half) {
+          const int parity = half % 2;
+#pragma omp for schedule(static)
+          for (int r = 0; r < rows; ++r) {
+            const std::size_t f0 = row_start(r);
+            for (int i = first_of_parity(parity, r); i < nx; i += 2) {
+              const std::size_t fi = f0 + static_cast<std::size_t>(i);
+              if (c.solved[fi]) u[fi] = (rhs[fi] + neighbour_sum(c, u, fi)) / c.ap[fi];
+            }
+          }
+          if (halo_) {
+#pragma omp master
+            halo_->refresh(HaloField{lattice, u});
+#pragma omp barrier
+          }
+        }
+        // After a sweep's second half the unknowns of parity 1 solve their equations from their
+        // parity-0 neighbours, which it left unchanged: their residuals are rounding (1e-16
+        // relative), far below any tolerance, so only parity 0 is summed (half a pass).
+        row_sum_of_squares(residual_at, 0);
+#pragma omp master
+        {
+          sweeps += 2;
+          rel = relative(total_of_rows(), rhs_norm);
+        }
+#pragma omp barrier
+      }
     }
     report_.momentum_sweeps = std::max(report_.momentum_sweeps, sweeps);
     report_.momentum_residual = std::max(report_.momentum_residual, rel);
