@@ -245,7 +245,7 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
         }
         // The reaction with the satellites' weights, once per run of satellites in one cell
         // (VoidFraction::for_each_run).
-        voidage_.for_each_run(i, [&](std::uint32_t c, int /*first*/, int satellites) {
+        voidage_.for_each_run(i, [&](std::uint32_t c, int satellites) {
           const double share = w * static_cast<double>(satellites);
           mine.drag[c] += share * r.drag;
           if (lifting) mine.lift[c] += share * r.lift;

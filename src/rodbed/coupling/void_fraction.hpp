@@ -40,24 +40,19 @@ class VoidFraction {
   // Bit k set where satellite k of owned rod i lies in another cell than satellite k - 1, and
   // bit 0 (after deposit()): the runs of the rod's satellites in one cell.
   [[nodiscard]] std::uint32_t run_starts(std::size_t i) const { return run_starts_[i]; }
-  // f(cell, first, satellites) for each run of owned rod i's satellites in one cell (satellites
-  // first to first + satellites - 1), in satellite order: sums go into a cell once per run, not
-  // once per satellite (a chain of stores and reloads of one cell, or a branch per satellite,
-  // costs more than the arithmetic).
+  // f(cell, satellites) for each run of owned rod i's satellites in one cell, in satellite
+  // order: sums go into a cell once per run, not once per satellite (a chain of stores and
+  // reloads of one cell, or a branch per satellite, costs more than the arithmetic).
   template <typename F>
-  static void for_each_run(std::uint32_t run_starts, const std::uint32_t* cells, const F& f) {
-    std::uint32_t starts = run_starts | (1U << kSatellites);
+  void for_each_run(std::size_t i, const F& f) const {
+    std::uint32_t starts = run_starts(i) | (1U << kSatellites);
     int k = 0;
     while (k < kSatellites) {
       starts &= starts - 1;  // clear bit k, the lowest set
       const int next = std::countr_zero(starts);
-      f(cells[k], k, next - k);
+      f(cell(i, k), next - k);
       k = next;
     }
-  }
-  template <typename F>
-  void for_each_run(std::size_t i, const F& f) const {
-    for_each_run(run_starts(i), &cell_[slot(i, 0)], f);
   }
   // World position of satellite k of owned rod i in PS, as the deposit computes it.
   [[nodiscard]] Vec3 satellite_position(const ParticleStore& ps, std::size_t i, int k) const;

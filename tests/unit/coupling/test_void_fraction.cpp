@@ -46,6 +46,42 @@ TEST(VoidFraction, SolidsVolumeEqualsRodVolumeAnywhere) {
   EXPECT_NEAR(from_voidage, volume, 1e-12 * volume);
 }
 
+// The runs of a rod's satellites in one cell (VoidFraction::run_starts, for_each_run), through
+// which the coupler scatters the drag: laid end to end they give back the satellites' cells one by
+// one, and no two neighbouring runs share a cell (a brute-force walk over the 16 cells).
+TEST(VoidFraction, SatelliteRunsSpellOutTheSatellitesCells) {
+  const Grid grid({12, 3, 10}, Vec3(0.1, 0.014, 0.0833));
+  GasFields f(grid);
+  ParticleStore ps = make_store();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> ux(-0.004, 0.104), uy(-0.004, 0.018), uz(-0.004, 0.087);
+  for (int i = 0; i < 2000; ++i)
+    ps.add(i, i % 3, Vec3(ux(rng), uy(rng), uz(rng)), random_orientation(rng));
+  VoidFraction vf(ps.shapes);
+  vf.deposit(ps, f);
+  std::size_t rods_with_several_runs = 0;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    std::uint32_t expected_starts = 1;
+    for (int k = 1; k < kSatellites; ++k)
+      if (vf.cell(i, k) != vf.cell(i, k - 1)) expected_starts |= 1U << k;
+    EXPECT_EQ(vf.run_starts(i), expected_starts);
+    std::vector<std::uint32_t> spelled;
+    std::uint32_t previous = ~0U;
+    vf.for_each_run(i, [&](std::uint32_t c, int satellites) {
+      EXPECT_GE(satellites, 1);
+      EXPECT_NE(c, previous);
+      previous = c;
+      spelled.insert(spelled.end(), static_cast<std::size_t>(satellites), c);
+    });
+    ASSERT_EQ(spelled.size(), static_cast<std::size_t>(kSatellites));
+    for (int k = 0; k < kSatellites; ++k)
+      EXPECT_EQ(spelled[static_cast<std::size_t>(k)], vf.cell(i, k));
+    if (expected_starts != 1) ++rods_with_several_runs;
+  }
+  // the rods span cells often enough that the runs are tested, not just the one-run case
+  EXPECT_GT(rods_with_several_runs, ps.n_owned / 4);
+}
+
 // The deposit locates a rod's satellites four at a time; each must land where Grid::nearest_cell
 // puts its point: inside and outside the box, on the whole grid and on a stored block that
 // does not start at cell 0 (a cut grid's ghosted block), one rod at a time so that every cell's
