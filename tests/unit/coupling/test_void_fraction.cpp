@@ -24,20 +24,25 @@ Quat random_orientation(std::mt19937_64& rng) {
   return Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
 }
 
+// COUNT rods of the three shapes in turn, at random orientations and positions from slightly
+// outside the 0.1 x 0.014 x 0.0833 m box to slightly beyond it, so that rods cross faces, touch
+// walls and stick out of the grid.
+ParticleStore rods_in_and_around_the_box(int count, std::uint64_t seed) {
+  ParticleStore ps = make_store();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(-0.004, 0.104), uy(-0.004, 0.018), uz(-0.004, 0.087);
+  for (int i = 0; i < count; ++i)
+    ps.add(i, i % 3, Vec3(ux(rng), uy(rng), uz(rng)), random_orientation(rng));
+  return ps;
+}
+
 TEST(VoidFraction, SolidsVolumeEqualsRodVolumeAnywhere) {
   const Grid grid({12, 3, 10}, Vec3(0.1, 0.014, 0.0833));
   GasFields f(grid);
-  ParticleStore ps = make_store();
-  std::mt19937_64 rng(3);
-  // Positions from slightly outside the box to slightly beyond it, so that rods cross faces,
-  // touch walls and stick out of the grid.
-  std::uniform_real_distribution<double> ux(-0.004, 0.104), uy(-0.004, 0.018), uz(-0.004, 0.087);
+  const ParticleStore ps = rods_in_and_around_the_box(3000, 3);
   double volume = 0;
-  for (int i = 0; i < 3000; ++i) {
-    const auto s = static_cast<std::int32_t>(i % 3);
-    ps.add(i, s, Vec3(ux(rng), uy(rng), uz(rng)), random_orientation(rng));
-    volume += ps.shapes[static_cast<std::size_t>(s)].volume;
-  }
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    volume += ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
   VoidFraction vf(ps.shapes);
   vf.deposit(ps, f);
   EXPECT_NEAR(vf.total_solids_volume(), volume, 1e-12 * volume);
@@ -52,11 +57,7 @@ TEST(VoidFraction, SolidsVolumeEqualsRodVolumeAnywhere) {
 TEST(VoidFraction, SatelliteRunsSpellOutTheSatellitesCells) {
   const Grid grid({12, 3, 10}, Vec3(0.1, 0.014, 0.0833));
   GasFields f(grid);
-  ParticleStore ps = make_store();
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> ux(-0.004, 0.104), uy(-0.004, 0.018), uz(-0.004, 0.087);
-  for (int i = 0; i < 2000; ++i)
-    ps.add(i, i % 3, Vec3(ux(rng), uy(rng), uz(rng)), random_orientation(rng));
+  const ParticleStore ps = rods_in_and_around_the_box(2000, 5);
   VoidFraction vf(ps.shapes);
   vf.deposit(ps, f);
   std::size_t rods_with_several_runs = 0;
