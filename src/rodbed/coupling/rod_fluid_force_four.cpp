@@ -93,18 +93,19 @@ void hdf_drag_four(const RodFluidModel& m, const FourRodInputs& in,
                       eps * eval_speed * g;
   const V4 drag = per_slip * slip;
 
-  alignas(32) double lanes[8][4];
+  // the eight outputs stored by lane (by_lane[output][rod]), then into the four records
+  alignas(32) double by_lane[8][4];
   const D4 fields[8] = {re_s, cos_theta, cd, g, per_slip, drag.x, drag.y, drag.z};
-  for (int f = 0; f < 8; ++f) simd4::store(lanes[f], fields[f]);
+  for (int f = 0; f < 8; ++f) simd4::store(by_lane[f], fields[f]);
   for (std::size_t q = 0; q < 4; ++q) {
     RodFluidForce& r = out[q];
     r = RodFluidForce{};
-    r.reynolds = lanes[0][q];
-    r.cos_theta = lanes[1][q];
-    r.drag_coefficient = lanes[2][q];
-    r.voidage_factor = lanes[3][q];
-    r.drag_per_slip = lanes[4][q];
-    r.drag = Vec3(lanes[5][q], lanes[6][q], lanes[7][q]);
+    r.reynolds = by_lane[0][q];
+    r.cos_theta = by_lane[1][q];
+    r.drag_coefficient = by_lane[2][q];
+    r.voidage_factor = by_lane[3][q];
+    r.drag_per_slip = by_lane[4][q];
+    r.drag = Vec3(by_lane[5][q], by_lane[6][q], by_lane[7][q]);
   }
 }
 
