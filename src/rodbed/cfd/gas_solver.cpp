@@ -240,19 +240,25 @@ void GasSolver::initialise_hydrostatic() {
 
 void GasSolver::update_fluxes() {
   const double vol = fields_.grid.cell_volume();
+  // The three components in one parallel region, each loop shared without a barrier after it
+  // (they write apart): a region costs more than a loop of these few cells (solve_predictor).
+#pragma omp parallel
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     const auto& u = component(fields_, d);
     auto& flux = momentum_->flux[ud(d)];
     const double area = vol / h_[d];
     const auto m = static_cast<long long>(flux.size());
-#pragma omp parallel for schedule(static)
+    // the inlet's faces (the first plane of w faces): the flux imposed exactly
+    const auto imposed = static_cast<long long>(d == 2 && origin_[2] == 0 ? c.stride[2] : 0);
+#pragma omp for schedule(static) nowait
     for (long long ff = 0; ff < m; ++ff) {
       const auto fi = static_cast<std::size_t>(ff);
-      flux[fi] = face_mean(c, fi, [&](std::size_t q) { return fields_.voidage[q]; }) * u[fi] * area;
+      flux[fi] =
+          ff < imposed
+              ? settings_.inlet_velocity * area
+              : face_mean(c, fi, [&](std::size_t q) { return fields_.voidage[q]; }) * u[fi] * area;
     }
-    if (d == 2 && origin_[2] == 0)  // the inlet flux is imposed exactly
-      for (std::size_t fi = 0; fi < c.stride[2]; ++fi) flux[fi] = settings_.inlet_velocity * area;
   }
   // the outer ghost faces saw one of their cells only; the owned faces read their neighbours'
   auto& flux = momentum_->flux;
@@ -558,14 +564,16 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
   const Index3 n = fields_.grid.stored_extent();
   const double vol = fields_.grid.cell_volume();
   const double p_out = settings_.outlet_pressure;
-  // u_f = hat_f - r_f (p_+ - p_-) / h with hat = (H(u) + b) / a_P and r = eps V / a_P
+  // u_f = hat_f - r_f (p_+ - p_-) / h with hat = (H(u) + b) / a_P and r = eps V / a_P; the
+  // components in one region, their loops without a barrier between (see update_fluxes)
+#pragma omp parallel
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     const auto& u = component(fields_, d);
     auto& hat = hat_[ud(d)];
     auto& r = r_[ud(d)];
     const auto m = static_cast<long long>(c.b.size());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long long ff = 0; ff < m; ++ff) {
       const auto fi = static_cast<std::size_t>(ff);
       if (!c.solved[fi]) continue;
@@ -623,13 +631,14 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
   report_.pressure_solves.push_back(res);
   report_.pressure_iterations = std::max(report_.pressure_iterations, res.iterations);
   report_.pressure_residual = std::max(report_.pressure_residual, res.relative_residual);
+#pragma omp parallel
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     auto& u = component(fields_, d);
     const auto& hat = hat_[ud(d)];
     const auto& r = r_[ud(d)];
     const auto m = static_cast<long long>(c.b.size());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long long ff = 0; ff < m; ++ff) {
       const auto fi = static_cast<std::size_t>(ff);
       if (!c.solved[fi]) continue;
@@ -721,14 +730,22 @@ void GasSolver::account_exchange() {
   report_.exchange_force.setZero();
   report_.exchange_force_on_walls.setZero();
   // By lattice rows over threads, the rows' sums added in row order: the same on any number of
-  // threads (a diagnostic: it changes no field).
+  // threads (a diagnostic: it changes no field). The three components in one parallel region,
+  // their rows' slots one after another.
   auto& row_sums = row_sums_;
+  std::array<std::size_t, 4> first_row{};
+  for (int d = 0; d < 3; ++d) {
+    const auto& dims = momentum_->comp[ud(d)].dims;
+    first_row[ud(d) + 1] = first_row[ud(d)] + static_cast<std::size_t>(dims[1] * dims[2]);
+  }
+  row_sums.assign(2 * first_row[3], 0.0);
+#pragma omp parallel
   for (int d = 0; d < 3; ++d) {
     const auto& c = momentum_->comp[ud(d)];
     const auto& u = component(fields_, d);
     const int rows = c.dims[1] * c.dims[2];
-    row_sums.assign(2 * static_cast<std::size_t>(rows), 0.0);
-#pragma omp parallel for schedule(static)
+    double* sums = row_sums.data() + 2 * first_row[ud(d)];
+#pragma omp for schedule(static) nowait
     for (int r = 0; r < rows; ++r) {
       const int j = r % c.dims[1], k = r / c.dims[1];
       double in_box = 0, on_walls = 0;
@@ -748,14 +765,15 @@ void GasSolver::account_exchange() {
         }
         (c.unknown[fi] ? in_box : on_walls) += force;
       }
-      row_sums[2 * static_cast<std::size_t>(r)] = in_box;
-      row_sums[2 * static_cast<std::size_t>(r) + 1] = on_walls;
+      sums[2 * static_cast<std::size_t>(r)] = in_box;
+      sums[2 * static_cast<std::size_t>(r) + 1] = on_walls;
     }
-    for (std::size_t q = 0; q < row_sums.size(); q += 2) {
+  }
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t q = 2 * first_row[ud(d)]; q < 2 * first_row[ud(d) + 1]; q += 2) {
       report_.exchange_force[d] += row_sums[q];
       report_.exchange_force_on_walls[d] += row_sums[q + 1];
     }
-  }
   if (halo_) {
     report_.exchange_force = comm_.sum(report_.exchange_force);
     report_.exchange_force_on_walls = comm_.sum(report_.exchange_force_on_walls);

@@ -58,19 +58,24 @@ ThreadedMultigrid::ThreadedMultigrid(std::array<int, 3> cells) {
   for (Level& l : levels_) {
     const std::size_t n = l.cells();
     l.diag.assign(n, 0.0);
-    for (auto& o : l.off) o.assign(n, 0.0);
+    for (auto& w : l.lower) w.assign(n + 1, 0.0);
     l.x.assign(n, 0.0);
     l.b.assign(n, 0.0);
     l.r.assign(n, 0.0);
   }
+  zero_row_.assign(static_cast<std::size_t>(cells[0]), 0.0);
 }
 
 void ThreadedMultigrid::set_matrix(const std::vector<double>& diag,
                                    const std::array<std::vector<double>, 6>& off) {
   Level& fine = levels_.front();
   if (diag.size() != fine.cells()) throw std::logic_error("ThreadedMultigrid: matrix size");
-  fine.diag = diag;
-  fine.off = off;
+  for_each_cell(fine.n, fine.cells() >= kThreadedCells, [&](int i, int j, int k) {
+    const std::size_t q = at(fine.n, i, j, k);
+    fine.diag[q] = diag[q];
+    const std::array<int, 3> ijk{i, j, k};
+    for (std::size_t d = 0; d < 3; ++d) fine.lower[d][q] = ijk[d] > 0 ? off[2 * d][q] : 0.0;
+  });
   for (std::size_t l = 0; l + 1 < levels_.size(); ++l) coarsen(l);
   for (Level& l : levels_) {
     l.inverse_diag.resize(l.cells());
@@ -88,7 +93,7 @@ void ThreadedMultigrid::set_matrix(const std::vector<double>& diag,
   for (std::size_t q = 0; q < n; ++q) {
     coarsest_.lower(q, q) = c.diag[q];
     for (std::size_t axis = 0; axis < 3; ++axis)
-      if (c.off[2 * axis][q] != 0) coarsest_.lower(q, q - stride[axis]) = -c.off[2 * axis][q];
+      if (c.lower[axis][q] != 0) coarsest_.lower(q, q - stride[axis]) = -c.lower[axis][q];
   }
   if (!coarsest_.factor())
     throw RunError(
@@ -96,12 +101,16 @@ void ThreadedMultigrid::set_matrix(const std::vector<double>& diag,
         "coarsest factor has a non-positive pivot); the gas state is not physical");
 }
 
-// A_c = P^T A P for aggregates of ratio cells along each axis.
+// A_c = P^T A P for aggregates of ratio cells along each axis: the coarse coupling across a
+// face is the sum of the fine couplings across it, and those inside an aggregate leave its
+// diagonal (subtracted in the order of the fine cells and of -d before +d, the order of a
+// six-coupling form, so that the bits are those of summing both sides).
 void ThreadedMultigrid::coarsen(std::size_t level) {
   const Level& f = levels_[level];
   Level& c = levels_[level + 1];
-  std::fill(c.diag.begin(), c.diag.end(), 0.0);
-  for (auto& o : c.off) std::fill(o.begin(), o.end(), 0.0);
+  const std::array<std::size_t, 3> stride{
+      1, static_cast<std::size_t>(f.n[0]),
+      static_cast<std::size_t>(f.n[0]) * static_cast<std::size_t>(f.n[1])};
   for_each_cell(c.n, c.cells() >= kThreadedCells, [&](int ic, int jc, int kc) {
     const std::size_t q = at(c.n, ic, jc, kc);
     const std::array<int, 3> lo{ic * f.ratio[0], jc * f.ratio[1], kc * f.ratio[2]};
@@ -109,7 +118,7 @@ void ThreadedMultigrid::coarsen(std::size_t level) {
                                 std::min(lo[1] + f.ratio[1], f.n[1]),
                                 std::min(lo[2] + f.ratio[2], f.n[2])};
     double diag = 0;
-    std::array<double, 6> off{};
+    std::array<double, 3> lower{};
     for (int k = lo[2]; k < hi[2]; ++k)
       for (int j = lo[1]; j < hi[1]; ++j)
         for (int i = lo[0]; i < hi[0]; ++i) {
@@ -118,33 +127,33 @@ void ThreadedMultigrid::coarsen(std::size_t level) {
           const std::array<int, 3> ijk{i, j, k};
           for (std::size_t d = 0; d < 3; ++d) {
             // -d neighbour: inside the aggregate when not at its low edge
-            const double lower = f.off[2 * d][p], upper = f.off[2 * d + 1][p];
             if (ijk[d] > lo[d])
-              diag -= lower;
+              diag -= f.lower[d][p];
             else
-              off[2 * d] += lower;
-            if (ijk[d] + 1 < hi[d])
-              diag -= upper;
-            else
-              off[2 * d + 1] += upper;
+              lower[d] += f.lower[d][p];
+            // +d neighbour: inside when not at the high edge (whose coupling is the coarse
+            // +d neighbour's lower one)
+            if (ijk[d] + 1 < hi[d]) diag -= f.lower[d][p + stride[d]];
           }
         }
     c.diag[q] = diag;
-    for (std::size_t dir = 0; dir < 6; ++dir) c.off[dir][q] = off[dir];
+    for (std::size_t d = 0; d < 3; ++d) c.lower[d][q] = lower[d];
   });
 }
 
 namespace {
 
-// Row (j, k) of a level: the coefficients of its cells and the rows next to it along y and z
-// (the row itself where there is none: its coefficient is zero there, so any finite value
-// serves).
+// Row (j, k) of a level: the values of its cells and of the rows next to it along y and z
+// (the row itself where there is none: its coupling is zero there, so any finite value
+// serves), and the couplings: -x, -y, -z of the row's cells, +y and +z those of the row beyond
+// (ZERO_ROW at the high end), +x the -x of the next cell (the entry past a row's last cell is
+// the -x of the next row's first, or the padding: 0).
 struct Row {
   const double* x;
   const double *south, *north, *below, *above;
-  std::array<const double*, 6> off;
+  const double *west_of, *south_of, *north_of, *below_of, *above_of;
   int nx;
-  Row(const double* x_row, const std::array<std::vector<double>, 6>& coefficients,
+  Row(const double* x_row, const std::array<std::vector<double>, 3>& lower, const double* zero_row,
       const std::array<int, 3>& n, int j, int k, std::size_t row)
       : x(x_row), nx(n[0]) {
     const std::size_t sy = static_cast<std::size_t>(n[0]), sz = sy * static_cast<std::size_t>(n[1]);
@@ -152,13 +161,17 @@ struct Row {
     north = j + 1 < n[1] ? x + sy : x;
     below = k > 0 ? x - sz : x;
     above = k + 1 < n[2] ? x + sz : x;
-    for (std::size_t dir = 0; dir < 6; ++dir) off[dir] = coefficients[dir].data() + row;
+    west_of = lower[0].data() + row;
+    south_of = lower[1].data() + row;
+    north_of = j + 1 < n[1] ? south_of + sy : zero_row;
+    below_of = lower[2].data() + row;
+    above_of = k + 1 < n[2] ? below_of + sz : zero_row;
   }
-  // sum over the neighbours of cell i of off * x
+  // sum over the neighbours of cell i of coupling * x
   [[nodiscard]] double neighbour_sum(int i) const {
     const double west = i > 0 ? x[i - 1] : 0.0, east = i + 1 < nx ? x[i + 1] : 0.0;
-    return off[0][i] * west + off[1][i] * east + off[2][i] * south[i] + off[3][i] * north[i] +
-           off[4][i] * below[i] + off[5][i] * above[i];
+    return west_of[i] * west + west_of[i + 1] * east + south_of[i] * south[i] +
+           north_of[i] * north[i] + below_of[i] * below[i] + above_of[i] * above[i];
   }
 };
 
@@ -180,7 +193,7 @@ void for_each_row(const std::array<int, 3>& n, bool threaded, F&& f) {
 void ThreadedMultigrid::smooth(Level& l, int colour) const {
   for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
     double* x = l.x.data() + row;
-    const Row r(x, l.off, l.n, j, k, row);
+    const Row r(x, l.lower, zero_row_.data(), l.n, j, k, row);
     const double* b = l.b.data() + row;
     const double* inv = l.inverse_diag.data() + row;
     for (int i = (j + k + colour) & 1; i < l.n[0]; i += 2)
@@ -201,7 +214,7 @@ void ThreadedMultigrid::smooth_from_zero(Level& l) const {
 void ThreadedMultigrid::apply(const Level& l, const std::vector<double>& xv,
                               std::vector<double>& y) const {
   for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
-    const Row r(xv.data() + row, l.off, l.n, j, k, row);
+    const Row r(xv.data() + row, l.lower, zero_row_.data(), l.n, j, k, row);
     const double* d = l.diag.data() + row;
     double* out = y.data() + row;
     for (int i = 0; i < l.n[0]; ++i) out[i] = d[i] * r.x[i] - r.neighbour_sum(i);

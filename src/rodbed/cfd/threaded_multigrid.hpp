@@ -9,8 +9,12 @@
 // its diagonal). The smoother is red-black Gauss-Seidel, red then black before the coarse
 // correction and black then red after it, so that the V-cycle is a symmetric positive-definite
 // preconditioner (Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., sections 9.2 and
-// 13.4); the coarsest level is solved by a banded Cholesky factor. Every sum runs in a fixed
-// order (dot products by z-plane, then the planes in order), so the bits do not depend on the
+// 13.4); the coarsest level is solved by a banded Cholesky factor. The matrix is symmetric, so
+// each level keeps only the couplings to the lower neighbours: the coupling of cell c to c + s
+// along an axis of stride s is that of c + s to c (the pressure equation sets both from the
+// same face; P^T A P keeps the symmetry bit for bit). Six coefficient streams per pass became
+// three, and the passes are bound by memory on the grids that use this solver. Every sum runs in a
+// fixed order (dot products by z-plane, then the planes in order), so the bits do not depend on the
 // thread count.
 #pragma once
 
@@ -30,7 +34,8 @@ struct MultigridResult {
 class ThreadedMultigrid {
  public:
   // Cells of the grid, x fastest. diag and off as PressureSolver::System: diag[c] x_c -
-  // sum_dir off[dir][c] x_nb, dir in the order -x, +x, -y, +y, -z, +z.
+  // sum_dir off[dir][c] x_nb, dir in the order -x, +x, -y, +y, -z, +z. The matrix must be
+  // symmetric (off[+d][c] == off[-d][c + s_d]); only the -x, -y, -z couplings are read.
   explicit ThreadedMultigrid(std::array<int, 3> cells);
   void set_matrix(const std::vector<double>& diag, const std::array<std::vector<double>, 6>& off);
   // PCG from x until ||b - A x|| <= tolerance ||b|| or max_iterations.
@@ -43,7 +48,9 @@ class ThreadedMultigrid {
     std::array<int, 3> n{};
     std::array<int, 3> ratio{1, 1, 1};  // aggregation to the next level, per axis
     std::vector<double> diag, inverse_diag;
-    std::array<std::vector<double>, 6> off;
+    // lower[d][c]: the coupling of cell c to its -d neighbour (0 at the low end of axis d); one
+    // entry past the last cell, 0, so that the +x coupling of every cell is lower[0][c + 1].
+    std::array<std::vector<double>, 3> lower;
     std::vector<double> x, b, r;
     [[nodiscard]] std::size_t cells() const {
       return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) *
@@ -62,6 +69,7 @@ class ThreadedMultigrid {
   std::vector<Level> levels_;
   BandedCholesky coarsest_;
   std::vector<double> coarse_work_;
+  std::vector<double> zero_row_;  // the coupling of a row at the high end of y or z to beyond
   std::vector<double> r_, z_, p_, q_, plane_sums_;
 };
 

@@ -198,9 +198,11 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     CellForces& mine = force_partial_[static_cast<std::size_t>(t)];
-    mine.drag.assign(cells, Vec3::Zero());
-    if (lifting) mine.lift.assign(cells, Vec3::Zero());
-    mine.beta.assign(cells, 0.0);
+    clear_cell_sums(mine.drag, cells, mine.span, Vec3(Vec3::Zero()));
+    if (lifting) clear_cell_sums(mine.lift, cells, mine.span, Vec3(Vec3::Zero()));
+    clear_cell_sums(mine.beta, cells, mine.span, 0.0);
+    // in a local, stored once: the threads' partial structs share cache lines
+    CellSpan span;
     // Totals in locals, stored once: the threads' partial structs share cache lines, and a
     // store per rod into them made the second thread slower than none (false sharing).
     Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero(), rotational_total = Vec3::Zero();
@@ -247,6 +249,7 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
         // (VoidFraction::for_each_run).
         voidage_.for_each_run(i, [&](std::uint32_t c, int satellites) {
           const double share = w * static_cast<double>(satellites);
+          span.cover(c);
           mine.drag[c] += share * r.drag;
           if (lifting) mine.lift[c] += share * r.lift;
           mine.beta[c] += share * r.drag_per_slip;
@@ -259,20 +262,20 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     mine.drag_total = drag_total;
     mine.lift_total = lift_total;
     mine.rotational_total = rotational_total;
+    mine.span = span;
 #pragma omp barrier
-    const auto [c0, c1] = chunk_range(cells, nt, t);
-    for (std::size_t c = c0; c < c1; ++c) {
-      Vec3 drag = Vec3::Zero(), lift = Vec3::Zero();
-      double beta = 0;
-      for (std::size_t q = 0; q < static_cast<std::size_t>(nt); ++q) {
-        drag += force_partial_[q].drag[c];
-        if (lifting) lift += force_partial_[q].lift[c];
-        beta += force_partial_[q].beta[c];
-      }
-      cell_drag_[c] = drag;
-      if (lifting) cell_lift_[c] = lift;
-      cell_beta_[c] = beta;
-    }
+    const CellSumShare share = cell_sum_share(cells, covered_by(force_partial_, nt), nt, t);
+    using Cells = std::vector<Vec3>;
+    add_thread_sums(
+        cell_drag_, share, force_partial_, nt,
+        [](const CellForces& s) -> const Cells& { return s.drag; }, Vec3(Vec3::Zero()));
+    if (lifting)
+      add_thread_sums(
+          cell_lift_, share, force_partial_, nt,
+          [](const CellForces& s) -> const Cells& { return s.lift; }, Vec3(Vec3::Zero()));
+    add_thread_sums(
+        cell_beta_, share, force_partial_, nt,
+        [](const CellForces& s) -> const std::vector<double>& { return s.beta; }, 0.0);
 #pragma omp single
     for (std::size_t q = 0; q < static_cast<std::size_t>(nt); ++q) {
       report_.drag += force_partial_[q].drag_total;

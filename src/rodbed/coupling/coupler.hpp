@@ -19,6 +19,7 @@
 #include "rodbed/coupling/drag_shape.hpp"
 #include "rodbed/coupling/rod_fluid_force.hpp"
 #include "rodbed/coupling/rotational_torque.hpp"
+#include "rodbed/coupling/thread_cell_sums.hpp"
 #include "rodbed/coupling/void_fraction.hpp"
 #include "rodbed/dem/dem_system.hpp"
 
@@ -112,6 +113,7 @@ class Coupler {
     std::vector<Vec3> drag, lift;
     std::vector<double> beta;
     Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero(), rotational_total = Vec3::Zero();
+    CellSpan span;  // the cells added into since the last clear (thread_cell_sums.hpp)
   };
   std::vector<CellForces> force_partial_;
   struct ReportSums {

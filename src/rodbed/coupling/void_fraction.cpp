@@ -136,8 +136,10 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     CellSums& mine = partial_[static_cast<std::size_t>(t)];
-    mine.solids.assign(cells, 0.0);
-    mine.momentum.assign(cells, Vec3::Zero());
+    clear_cell_sums(mine.solids, cells, mine.span, 0.0);
+    clear_cell_sums(mine.momentum, cells, mine.span, Vec3(Vec3::Zero()));
+    // in a local, stored once: the threads' partial structs share cache lines
+    CellSpan span;
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {
       const double share = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume / kSatellites;
@@ -169,22 +171,21 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       run_starts_[i] = static_cast<std::uint16_t>(cell_changes(rod_cells));
       for (std::size_t k = 0; k < kSatellites; ++k) {
         const std::uint32_t c = rod_cells[k];
+        span.cover(c);
         mine.solids[c] += share;
         mine.momentum[c] += Vec3(mx[k], my[k], mz[k]);
       }
     }
+    mine.span = span;
 #pragma omp barrier
-    const auto [c0, c1] = chunk_range(cells, nt, t);
-    for (std::size_t c = c0; c < c1; ++c) {
-      double solids = 0;
-      Vec3 momentum = Vec3::Zero();
-      for (std::size_t q = 0; q < static_cast<std::size_t>(nt); ++q) {
-        solids += partial_[q].solids[c];
-        momentum += partial_[q].momentum[c];
-      }
-      solids_[c] = solids;
-      momentum_[c] = momentum;
-    }
+    const CellSumShare share = cell_sum_share(cells, covered_by(partial_, nt), nt, t);
+    add_thread_sums(
+        solids_, share, partial_, nt,
+        [](const CellSums& s) -> const std::vector<double>& { return s.solids; }, 0.0);
+    add_thread_sums(
+        momentum_, share, partial_, nt,
+        [](const CellSums& s) -> const std::vector<Vec3>& { return s.momentum; },
+        Vec3(Vec3::Zero()));
   }
   // Satellites in another process's cells: their volume and momentum to the owners.
   sum_cells(solids_);

@@ -14,6 +14,7 @@
 
 #include "rodbed/cfd/gas_fields.hpp"
 #include "rodbed/cfd/gas_halo.hpp"
+#include "rodbed/coupling/thread_cell_sums.hpp"
 #include "rodbed/dem/particles.hpp"
 #include "rodbed/parallel/halo.hpp"
 #include "rodbed/shape/satellite_points.hpp"
@@ -92,6 +93,7 @@ class VoidFraction {
   struct CellSums {
     std::vector<double> solids;
     std::vector<Vec3> momentum;
+    CellSpan span;  // the cells added into since the last clear (thread_cell_sums.hpp)
   };
   std::vector<CellSums> partial_;  // per thread, kept between deposits (no allocation)
 };

@@ -194,6 +194,28 @@ TEST(PressureSolver, ThreadedMultigridGivesTheSameBitsOnOneAndTwoThreads) {
     ASSERT_EQ(solutions[0][c], solutions[1][c]) << c;
 }
 
+// The matrix is symmetric, and the threaded V-cycle keeps the couplings to the lower neighbours
+// only: a system whose upper couplings are cleared gives the same bits.
+TEST(PressureSolver, ThreadedMultigridReadsOnlyTheLowerCouplings) {
+  const std::array<int, 3> cells{24, 6, 60};
+  const PressureSolver::System s = random_pressure_system(cells, 5);
+  PressureSolver::System lower_only = s;
+  for (const std::size_t dir : {1, 3, 5})
+    std::fill(lower_only.off[dir].begin(), lower_only.off[dir].end(), 0.0);
+  std::vector<std::vector<double>> solutions;
+  for (const PressureSolver::System* system :
+       std::array<const PressureSolver::System*, 2>{&s, &lower_only}) {
+    PressureSolver solver(cells, 1e-10, 500, PressureMethod::threaded_multigrid);
+    solver.set_matrix(*system);
+    std::vector<double> x(s.rhs.size(), 0.0);
+    EXPECT_GE(solver.solve(s.rhs, x).iterations, 1);
+    solutions.push_back(x);
+  }
+  EXPECT_LE(relative_residual(s, cells, solutions[0]), 2e-10);
+  for (std::size_t c = 0; c < solutions[0].size(); ++c)
+    ASSERT_EQ(solutions[0][c], solutions[1][c]) << c;
+}
+
 TEST(PressureSolver, ThreadedMultigridStopsAtItsIterationLimitWithAnError) {
   const std::array<int, 3> cells{24, 6, 60};
   PressureSolver solver(cells, 1e-12, 2, PressureMethod::threaded_multigrid);
