@@ -61,6 +61,12 @@ inline std::array<std::size_t, 3> strides(const staggered::Index3& dims) {
   return {1, nx, nx * ny};
 }
 
+// The explicit stress terms (gas_stress.cpp) in two parts, so that they can share a parallel
+// region with the assembly that reads them: size_stress_terms on one thread, then
+// fill_stress_terms by every thread of a region (its loops shared; done for every thread once
+// the region's next barrier is passed). update_stress_terms does both in a region of its own.
+void size_stress_terms(const GasFields& fields, MomentumSystem& m);
+void fill_stress_terms(const GasFields& fields, const Vec3& h, double mu, MomentumSystem& m);
 void update_stress_terms(const GasFields& fields, const Vec3& h, double mu, MomentumSystem& m);
 
 }  // namespace rodbed::detail

@@ -60,4 +60,21 @@ void parallel_for_each(const Index3& dims, F&& f) {
   }
 }
 
+// As parallel_for_each, for the threads of an enclosing parallel region: each calls it, and
+// the rows are shared as parallel_for_each shares them, with no barrier at the end (one thread
+// outside a region does every row). One region for several loops saves a fork and join per
+// loop, about 3 us on two threads, against 5-20 us of work in a loop of the paper's grid. Not
+// inlined: the loops of lambdas written inside a region compiled slower than in their own
+// function.
+template <class F>
+[[gnu::noinline]] void for_each_shared(const Index3& dims, const F& f) {
+  const int rows = dims[1] * dims[2];
+#pragma omp for schedule(static) nowait
+  for (int r = 0; r < rows; ++r) {
+    const int j = r % dims[1];
+    const int k = r / dims[1];
+    for (int i = 0; i < dims[0]; ++i) f(Index3{i, j, k});
+  }
+}
+
 }  // namespace rodbed::staggered
