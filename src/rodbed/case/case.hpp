@@ -72,6 +72,7 @@ struct GasSpec {
   std::string over_processes{model_name(gas_spreads(), GasSpread::automatic)};
   double solver_tolerance = 1e-10;
   int solver_max_iterations = 500;
+  double momentum_tolerance = 1e-5;  // GasSettings::momentum_tolerance
   double max_cfl = 0.5;  // only checked (the step is fixed by time.gas_step)
 };
 

@@ -223,6 +223,13 @@ std::vector<KeyDef> build_schema() {
   add(key("gas.solver_tolerance", K::Double, "-", d.gas.solver_tolerance, open_closed(0, 1e-2),
           "Relative residual tolerance of the pressure solver.",
           RB_FIELD(double, c.gas.solver_tolerance)));
+  add(key("gas.momentum_tolerance", K::Double, "-", d.gas.momentum_tolerance,
+          open_closed(0, 1e-2),
+          "Relative residual at which the Gauss-Seidel sweeps of the momentum predictor stop "
+          "(checked after every second sweep). The default leaves an error in the predicted "
+          "velocity of about 1e-5 of its size, which the pressure correction does not carry into "
+          "the mass balance.",
+          RB_FIELD(double, c.gas.momentum_tolerance)));
   add(key("gas.solver_max_iterations", K::Int, "-",
           static_cast<long long>(d.gas.solver_max_iterations), closed(1, 100000),
           "Iteration limit of the pressure solver (a run that hits it stops).",

@@ -22,6 +22,7 @@ GasSettings GasSettings::from_case(const Case& c) {
   s.spread = find_model(gas_spreads(), c.gas.over_processes, "gas.over_processes", c.source_file);
   s.solver_tolerance = c.gas.solver_tolerance;
   s.solver_max_iterations = c.gas.solver_max_iterations;
+  s.momentum_tolerance = c.gas.momentum_tolerance;
   s.max_cfl = c.gas.max_cfl;
   return s;
 }

@@ -28,8 +28,12 @@ struct GasSettings {
   int solver_max_iterations = 500;
   double max_cfl = 0.5;  // reported against, not enforced: the gas step is fixed
   // The momentum predictor is solved by red-black Gauss-Seidel sweeps; the system is strongly
-  // diagonally dominant at the gas steps used here, so a few sweeps suffice.
-  double momentum_tolerance = 1e-9;  // relative residual
+  // diagonally dominant at the gas steps used here, so a few sweeps suffice: two sweeps leave a
+  // relative residual of 1e-7-1e-5 on the paper's grid, four 1e-13-1e-11. The predicted
+  // velocity is only the PISO correctors' start (they impose the mass balance exactly), and an
+  // error of 1e-5 of it is far below the step's splitting error; 1e-9 took four sweeps every
+  // step (BENCHMARKS.md: the pressure drop and bed height unchanged within their standard errors).
+  double momentum_tolerance = 1e-5;  // relative residual
   int momentum_max_sweeps = 200;
 
   static GasSettings from_case(const Case& c);
