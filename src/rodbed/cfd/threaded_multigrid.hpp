@@ -12,10 +12,9 @@
 // 13.4); the coarsest level is solved by a banded Cholesky factor. The matrix is symmetric, so
 // each level keeps only the couplings to the lower neighbours: the coupling of cell c to c + s
 // along an axis of stride s is that of c + s to c (the pressure equation sets both from the
-// same face; P^T A P keeps the symmetry bit for bit). Six coefficient streams per pass became
-// three, and the passes are bound by memory on the grids that use this solver. Every sum runs in a
-// fixed order (dot products by z-plane, then the planes in order), so the bits do not depend on the
-// thread count.
+// same face; P^T A P keeps the symmetry bit for bit): three coefficient arrays per level, not
+// six. Every sum runs in a fixed order (dot products by z-plane, then the planes in order), so
+// the bits do not depend on the thread count.
 #pragma once
 
 #include <array>

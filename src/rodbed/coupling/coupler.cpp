@@ -99,11 +99,8 @@ void Coupler::exchange() {
   voidage_.deposit(ps, f);
   report_.solids_volume_grid = voidage_.total_solids_volume();
   const Communicator& comm = voidage_.halo().communicator();
-  double rod_volume = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    rod_volume += ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
-  report_.solids_volume_rods = comm.sum(rod_volume);
-  report_.min_voidage = comm.min(*std::min_element(f.voidage.begin(), f.voidage.end()));
+  report_.solids_volume_rods = comm.sum(voidage_.rods_volume());
+  report_.min_voidage = comm.min(voidage_.min_voidage());
   const Halo& halo = voidage_.halo();
   report_.deposition_seconds = clock.lap();
 

@@ -125,12 +125,15 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
   run_starts_.resize(n);
   solids_.resize(cells);
   momentum_.resize(cells);
-  const double vc = g.cell_volume();
   const CellLocator locator(g);
   // Each thread deposits a contiguous range of rods into its own cell sums; the sums are then
   // added in thread order (deterministic; one thread adds in rod order, as a serial loop does).
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   if (partial_.size() < threads) partial_.resize(threads);
+  // One process holding the whole grid: the cells' sums are complete inside the region, and
+  // their voidage follows there (a region less); otherwise after the processes' sums.
+  const bool alone = cut_ == nullptr && halo_.communicator().size() == 1;
+  int team = 1;
 #pragma omp parallel
   {
     const int t = omp_get_thread_num();
@@ -140,9 +143,12 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     clear_cell_sums(mine.momentum, cells, mine.span, Vec3(Vec3::Zero()));
     // in a local, stored once: the threads' partial structs share cache lines
     CellSpan span;
+    double rods_volume = 0;
     const auto [first, last] = chunk_range(n, nt, t);
     for (std::size_t i = first; i < last; ++i) {
-      const double share = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume / kSatellites;
+      const double volume = ps.shapes[static_cast<std::size_t>(ps.shape[i])].volume;
+      rods_volume += volume;
+      const double share = volume / kSatellites;
       const SatelliteVectors r = levers(ps, i);
       const Vec3& x = ps.position[i];
       alignas(32) std::array<double, kSatellites> px, py, pz;
@@ -177,6 +183,9 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
       }
     }
     mine.span = span;
+    mine.rods_volume = rods_volume;
+#pragma omp master
+    team = nt;
 #pragma omp barrier
     const CellSumShare share = cell_sum_share(cells, covered_by(partial_, nt), nt, t);
     add_thread_sums(
@@ -186,18 +195,44 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
         momentum_, share, partial_, nt,
         [](const CellSums& s) -> const std::vector<Vec3>& { return s.momentum; },
         Vec3(Vec3::Zero()));
+    if (alone) {
+#pragma omp barrier
+      voidage_from_sums(fields, nt, t);
+    }
   }
-  // Satellites in another process's cells: their volume and momentum to the owners.
-  sum_cells(solids_);
-  sum_cells(momentum_);
-  const auto n_cells = static_cast<long long>(cells);
-#pragma omp parallel for schedule(static)
-  for (long long cc = 0; cc < n_cells; ++cc) {
-    const auto c = static_cast<std::size_t>(cc);
+  if (!alone) {
+    // Satellites in another process's cells: their volume and momentum to the owners.
+    sum_cells(solids_);
+    sum_cells(momentum_);
+#pragma omp parallel
+    voidage_from_sums(fields, omp_get_num_threads(), omp_get_thread_num());
+  }
+  // the diagnostics, thread by thread in order (deterministic)
+  rods_volume_ = 0;
+  double solids = 0;
+  min_voidage_ = 1;
+  for (std::size_t q = 0; q < static_cast<std::size_t>(team); ++q) {
+    rods_volume_ += partial_[q].rods_volume;
+    solids += partial_[q].cells_solids;
+    min_voidage_ = std::min(min_voidage_, partial_[q].min_voidage);
+  }
+  solids_volume_ = cut_ == nullptr ? halo_.sum_over_cells(solids) : sum_over_owned(solids_);
+}
+
+void VoidFraction::voidage_from_sums(GasFields& fields, int threads, int thread) {
+  const double vc = fields.grid.cell_volume();
+  const auto [c0, c1] = chunk_range(solids_.size(), threads, thread);
+  double cells_solids = 0, min_voidage = 1;
+  for (std::size_t c = c0; c < c1; ++c) {
     const double solids = solids_[c];
+    cells_solids += solids;
     fields.voidage[c] = 1.0 - solids / vc;
+    min_voidage = std::min(min_voidage, fields.voidage[c]);
     fields.solids_velocity[c] = solids > 0 ? Vec3(momentum_[c] / solids) : Vec3::Zero();
   }
+  CellSums& mine = partial_[static_cast<std::size_t>(thread)];
+  mine.cells_solids = cells_solids;
+  mine.min_voidage = min_voidage;
 }
 
 Vec3 VoidFraction::satellite_position(const ParticleStore& ps, std::size_t i, int k) const {
@@ -208,7 +243,7 @@ Vec3 VoidFraction::satellite_position(const ParticleStore& ps, std::size_t i, in
 }
 
 double VoidFraction::total_solids_volume() const {
-  return sum_over_owned(solids_);
+  return solids_volume_;
 }
 
 void VoidFraction::sum_cells(std::span<double> field) const {

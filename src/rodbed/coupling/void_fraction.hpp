@@ -59,6 +59,10 @@ class VoidFraction {
   [[nodiscard]] Vec3 satellite_position(const ParticleStore& ps, std::size_t i, int k) const;
   [[nodiscard]] const std::vector<double>& solids_volume() const { return solids_; }  // per cell
   [[nodiscard]] double total_solids_volume() const;  // sum over all cells (m^3)
+  // Of the last deposit: the sum of this process's rods' volumes (m^3), and the smallest cell
+  // voidage of its grid.
+  [[nodiscard]] double rods_volume() const { return rods_volume_; }
+  [[nodiscard]] double min_voidage() const { return min_voidage_; }
   [[nodiscard]] const Halo& halo() const { return halo_; }
   // Cell values summed over the processes: ghost cells into their owners on a cut grid, every
   // process's whole grid in rank order otherwise; every copy ends with the sum.
@@ -94,7 +98,12 @@ class VoidFraction {
     std::vector<double> solids;
     std::vector<Vec3> momentum;
     CellSpan span;  // the cells added into since the last clear (thread_cell_sums.hpp)
+    double rods_volume = 0, cells_solids = 0, min_voidage = 1;  // over the thread's share
   };
+  // The voidage and solids velocity of the thread's share of the cells from the summed
+  // volumes and momenta, with its share of the diagnostics.
+  void voidage_from_sums(GasFields& fields, int threads, int thread);
+  double rods_volume_ = 0, solids_volume_ = 0, min_voidage_ = 1;
   std::vector<CellSums> partial_;  // per thread, kept between deposits (no allocation)
 };
 
