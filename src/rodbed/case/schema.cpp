@@ -47,7 +47,7 @@ namespace {
 // Helpers that turn a member expression into a setter/getter pair.
 #define RB_FIELD(T, expr)                                              \
   [](Case& c, [[maybe_unused]] std::size_t i, const CaseValue& v) {    \
-    expr = static_cast<decltype(expr)>(std::get<T>(v));                \
+    (expr) = static_cast<decltype(expr)>(std::get<T>(v));              \
   },                                                                   \
       [](const Case& c, [[maybe_unused]] std::size_t i) -> CaseValue { \
         return static_cast<T>(expr);                                   \
@@ -223,8 +223,7 @@ std::vector<KeyDef> build_schema() {
   add(key("gas.solver_tolerance", K::Double, "-", d.gas.solver_tolerance, open_closed(0, 1e-2),
           "Relative residual tolerance of the pressure solver.",
           RB_FIELD(double, c.gas.solver_tolerance)));
-  add(key("gas.momentum_tolerance", K::Double, "-", d.gas.momentum_tolerance,
-          open_closed(0, 1e-2),
+  add(key("gas.momentum_tolerance", K::Double, "-", d.gas.momentum_tolerance, open_closed(0, 1e-2),
           "Relative residual at which the Gauss-Seidel sweeps of the momentum predictor stop "
           "(checked after every second sweep). The default leaves an error in the predicted "
           "velocity of about 1e-5 of its size, which the pressure correction does not carry into "

@@ -68,7 +68,8 @@ void fill_stress_terms(const GasFields& fields, const Vec3& h, double mu, Moment
       m.normal_stress[q][ci] = eps[ci] * mu * (du[q] - 2.0 / 3.0 * div);
   });
   // edges of each pair: mean eps of the (up to) four cells around the edge
-  for (const auto& [p, q] : kPairs) {
+  for (const auto& pair_axes : kPairs) {
+    const int p = pair_axes.first, q = pair_axes.second;  // (the lambda below captures them)
     const Index3 dims = edge_dims(n, p, q);
     auto& ee = m.edge_eps[static_cast<std::size_t>(edge_pair(p, q))];
     staggered::for_each_shared(dims, [&](const Index3& g) {
