@@ -198,10 +198,10 @@ void Coupler::compute_rod_forces(const std::vector<Vec3>& cell_velocity) {
     clear_cell_sums(mine.drag, cells, mine.span, Vec3(Vec3::Zero()));
     if (lifting) clear_cell_sums(mine.lift, cells, mine.span, Vec3(Vec3::Zero()));
     clear_cell_sums(mine.beta, cells, mine.span, 0.0);
-    // in a local, stored once: the threads' partial structs share cache lines
+    // Totals and the span of touched cells in locals, stored once: the threads' partial structs
+    // share cache lines, and a store per rod into them made the second thread slower than none
+    // (false sharing).
     CellSpan span;
-    // Totals in locals, stored once: the threads' partial structs share cache lines, and a
-    // store per rod into them made the second thread slower than none (false sharing).
     Vec3 drag_total = Vec3::Zero(), lift_total = Vec3::Zero(), rotational_total = Vec3::Zero();
     const auto [first, last] = chunk_range(n, nt, t);
     // The rods four at a time (RodFluidModel::evaluate_four); the lanes past the chunk's end

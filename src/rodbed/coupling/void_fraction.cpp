@@ -205,7 +205,11 @@ void VoidFraction::deposit(const ParticleStore& ps, GasFields& fields) {
     sum_cells(solids_);
     sum_cells(momentum_);
 #pragma omp parallel
-    voidage_from_sums(fields, omp_get_num_threads(), omp_get_thread_num());
+    {
+#pragma omp master
+      team = omp_get_num_threads();
+      voidage_from_sums(fields, omp_get_num_threads(), omp_get_thread_num());
+    }
   }
   // the diagnostics, thread by thread in order (deterministic)
   rods_volume_ = 0;
