@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "rodbed/core/error.hpp"
 
 namespace rodbed {
@@ -55,13 +57,18 @@ ThreadedMultigrid::ThreadedMultigrid(std::array<int, 3> cells) {
     if (!coarser) break;
     levels_.push_back(std::move(next));
   }
-  for (Level& l : levels_) {
+  for (std::size_t level = 0; level < levels_.size(); ++level) {
+    Level& l = levels_[level];
     const std::size_t n = l.cells();
+    l.shared = n >= kThreadedCells;
     l.diag.assign(n, 0.0);
     for (auto& w : l.lower) w.assign(n + 1, 0.0);
-    l.x.assign(n, 0.0);
-    l.b.assign(n, 0.0);
-    l.r.assign(n, 0.0);
+    // The fine level's x and b are the PCG's z and r; the coarsest level has no residual.
+    if (level > 0 || levels_.size() == 1) {
+      l.x.assign(n, 0.0);
+      l.b.assign(n, 0.0);
+    }
+    if (level + 1 < levels_.size()) l.r.assign(n, 0.0);
   }
   zero_row_.assign(static_cast<std::size_t>(cells[0]), 0.0);
 }
@@ -175,164 +182,234 @@ struct Row {
   }
 };
 
-// f(j, k, row) for every row of a level, its z-planes over threads.
+// f(k) for every z-plane k of a level. Shared: the planes go over the threads of the team the
+// solve runs in (an orphaned `omp for`, its barrier at the end); otherwise all run on the
+// calling thread.
 template <class F>
-void for_each_row(const std::array<int, 3>& n, bool threaded, F&& f) {
-  const auto planes = static_cast<long long>(n[2]);
-#pragma omp parallel for schedule(static) if (threaded)
-  for (long long kk = 0; kk < planes; ++kk) {
-    const int k = static_cast<int>(kk);
-    for (int j = 0; j < n[1]; ++j) f(j, k, at(n, 0, j, k));
+void for_each_plane(int planes, bool shared, F&& f) {
+  if (shared) {
+#pragma omp for schedule(static)
+    for (int k = 0; k < planes; ++k) f(k);
+  } else {
+    for (int k = 0; k < planes; ++k) f(k);
   }
+}
+
+// The sum of a dot product's plane sums, in plane order: the same bits on every thread and at
+// every thread count.
+double sum_in_order(const std::vector<double>& plane_sums) {
+  double sum = 0;
+  for (const double s : plane_sums) sum += s;
+  return sum;
 }
 
 }  // namespace
 
+std::size_t ThreadedMultigrid::plane_cells(const Level& l) {
+  return static_cast<std::size_t>(l.n[0]) * static_cast<std::size_t>(l.n[1]);
+}
+
 // One colour of Gauss-Seidel: cells with (i + j + k) % 2 == colour, each from its neighbours
 // of the other colour only, so any order gives the same bits.
-void ThreadedMultigrid::smooth(Level& l, int colour) const {
-  for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
-    double* x = l.x.data() + row;
-    const Row r(x, l.lower, zero_row_.data(), l.n, j, k, row);
-    const double* b = l.b.data() + row;
-    const double* inv = l.inverse_diag.data() + row;
-    for (int i = (j + k + colour) & 1; i < l.n[0]; i += 2)
-      x[i] = (b[i] + r.neighbour_sum(i)) * inv[i];
+void ThreadedMultigrid::smooth(const Level& l, double* x, const double* b, int colour) const {
+  for_each_plane(l.n[2], l.shared, [&](int k) {
+    for (int j = 0; j < l.n[1]; ++j) {
+      const std::size_t row = at(l.n, 0, j, k);
+      const Row r(x + row, l.lower, zero_row_.data(), l.n, j, k, row);
+      double* xr = x + row;
+      const double* br = b + row;
+      const double* inv = l.inverse_diag.data() + row;
+      for (int i = (j + k + colour) & 1; i < l.n[0]; i += 2)
+        xr[i] = (br[i] + r.neighbour_sum(i)) * inv[i];
+    }
   });
 }
 
 // The first red sweep from x = 0: red cells b / diag, black cells 0 (one pass, no fill).
-void ThreadedMultigrid::smooth_from_zero(Level& l) const {
-  for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
-    double* x = l.x.data() + row;
-    const double* b = l.b.data() + row;
-    const double* inv = l.inverse_diag.data() + row;
-    for (int i = 0; i < l.n[0]; ++i) x[i] = ((i + j + k) & 1) == 0 ? b[i] * inv[i] : 0.0;
+void ThreadedMultigrid::smooth_from_zero(const Level& l, double* x, const double* b) const {
+  for_each_plane(l.n[2], l.shared, [&](int k) {
+    for (int j = 0; j < l.n[1]; ++j) {
+      const std::size_t row = at(l.n, 0, j, k);
+      const double* inv = l.inverse_diag.data() + row;
+      for (int i = 0; i < l.n[0]; ++i)
+        x[row + i] = ((i + j + k) & 1) == 0 ? b[row + i] * inv[i] : 0.0;
+    }
   });
 }
 
-void ThreadedMultigrid::apply(const Level& l, const std::vector<double>& xv,
-                              std::vector<double>& y) const {
-  for_each_row(l.n, l.cells() >= kThreadedCells, [&](int j, int k, std::size_t row) {
-    const Row r(xv.data() + row, l.lower, zero_row_.data(), l.n, j, k, row);
+// r = b - A x on plane k; with SUMS, also the plane's r . r (cells in index order).
+void ThreadedMultigrid::residual_plane(const Level& l, const double* x, const double* b, double* r,
+                                       int k, double* r_dot_r) const {
+  double s = 0;
+  for (int j = 0; j < l.n[1]; ++j) {
+    const std::size_t row = at(l.n, 0, j, k);
+    const Row rw(x + row, l.lower, zero_row_.data(), l.n, j, k, row);
     const double* d = l.diag.data() + row;
-    double* out = y.data() + row;
-    for (int i = 0; i < l.n[0]; ++i) out[i] = d[i] * r.x[i] - r.neighbour_sum(i);
+    for (int i = 0; i < l.n[0]; ++i) {
+      const double ax = d[i] * rw.x[i] - rw.neighbour_sum(i);
+      r[row + i] = b[row + i] - ax;
+      s += r[row + i] * r[row + i];
+    }
+  }
+  if (r_dot_r != nullptr) *r_dot_r = s;
+}
+
+// The residual of level LEVEL and b_c = P^T r on the next, by coarse plane (each takes the
+// residual of its own fine planes, then sums its aggregates in the order of their cells).
+void ThreadedMultigrid::restrict_residual(std::size_t level, const double* x, const double* b) {
+  Level& l = levels_[level];
+  Level& c = levels_[level + 1];
+  for_each_plane(c.n[2], l.shared, [&](int kc) {
+    const int k_end = std::min((kc + 1) * l.ratio[2], l.n[2]);
+    for (int k = kc * l.ratio[2]; k < k_end; ++k) residual_plane(l, x, b, l.r.data(), k, nullptr);
+    for (int jc = 0; jc < c.n[1]; ++jc)
+      for (int ic = 0; ic < c.n[0]; ++ic) {
+        double s = 0;
+        for (int k = kc * l.ratio[2]; k < k_end; ++k)
+          for (int j = jc * l.ratio[1]; j < std::min((jc + 1) * l.ratio[1], l.n[1]); ++j)
+            for (int i = ic * l.ratio[0]; i < std::min((ic + 1) * l.ratio[0], l.n[0]); ++i)
+              s += l.r[at(l.n, i, j, k)];
+        c.b[at(c.n, ic, jc, kc)] = s;
+      }
   });
 }
 
-void ThreadedMultigrid::residual(const Level& l, const std::vector<double>& x,
-                                 const std::vector<double>& b, std::vector<double>& r) const {
-  apply(l, x, r);
-  const auto n = static_cast<long long>(l.cells());
-#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
-  for (long long p = 0; p < n; ++p)
-    r[static_cast<std::size_t>(p)] =
-        b[static_cast<std::size_t>(p)] - r[static_cast<std::size_t>(p)];
-}
-
-// x of this level from b, starting from zero.
-void ThreadedMultigrid::vcycle(std::size_t level) {
+// x of level LEVEL from b, starting from zero. Levels too small to share run on one thread;
+// the others wait at the end of its `single`.
+void ThreadedMultigrid::vcycle(std::size_t level, double* x, const double* b) {
   Level& l = levels_[level];
   if (level + 1 == levels_.size()) {
-    l.x = l.b;
+    std::copy(b, b + l.cells(), l.x.begin());
     coarsest_.solve(l.x);
+    if (x != l.x.data()) std::copy(l.x.begin(), l.x.end(), x);
     return;
   }
-  smooth_from_zero(l);
-  smooth(l, 1);
-  residual(l, l.x, l.b, l.r);
+  smooth_from_zero(l, x, b);
+  smooth(l, x, b, 1);
+  restrict_residual(level, x, b);
   Level& c = levels_[level + 1];
-  // b_c = P^T r: the sum over each aggregate
-  for_each_cell(c.n, c.cells() >= kThreadedCells, [&](int ic, int jc, int kc) {
-    double s = 0;
-    for (int k = kc * l.ratio[2]; k < std::min((kc + 1) * l.ratio[2], l.n[2]); ++k)
-      for (int j = jc * l.ratio[1]; j < std::min((jc + 1) * l.ratio[1], l.n[1]); ++j)
-        for (int i = ic * l.ratio[0]; i < std::min((ic + 1) * l.ratio[0], l.n[0]); ++i)
-          s += l.r[at(l.n, i, j, k)];
-    c.b[at(c.n, ic, jc, kc)] = s;
-  });
-  vcycle(level + 1);
+  if (l.shared && !c.shared) {
+#pragma omp single
+    vcycle(level + 1, c.x.data(), c.b.data());
+  } else {
+    vcycle(level + 1, c.x.data(), c.b.data());
+  }
   // x += P x_c
-  for_each_cell(l.n, l.cells() >= kThreadedCells, [&](int i, int j, int k) {
-    l.x[at(l.n, i, j, k)] +=
-        kCorrectionWeight * c.x[at(c.n, i / l.ratio[0], j / l.ratio[1], k / l.ratio[2])];
+  for_each_plane(l.n[2], l.shared, [&](int k) {
+    for (int j = 0; j < l.n[1]; ++j)
+      for (int i = 0; i < l.n[0]; ++i)
+        x[at(l.n, i, j, k)] +=
+            kCorrectionWeight * c.x[at(c.n, i / l.ratio[0], j / l.ratio[1], k / l.ratio[2])];
   });
-  smooth(l, 1);
-  smooth(l, 0);
+  smooth(l, x, b, 1);
+  smooth(l, x, b, 0);
 }
 
-double ThreadedMultigrid::dot(const std::vector<double>& a, const std::vector<double>& b,
-                              const Level& l) {
-  const std::size_t per_plane = static_cast<std::size_t>(l.n[0]) * static_cast<std::size_t>(l.n[1]);
-  plane_sums_.resize(static_cast<std::size_t>(l.n[2]));
-  const auto planes = static_cast<long long>(l.n[2]);
-#pragma omp parallel for schedule(static) if (l.cells() >= kThreadedCells)
-  for (long long kk = 0; kk < planes; ++kk) {
-    const std::size_t first = static_cast<std::size_t>(kk) * per_plane;
+double ThreadedMultigrid::dot(const double* a, const double* b, std::vector<double>& plane_sums) {
+  const Level& fine = levels_.front();
+  const std::size_t per_plane = plane_cells(fine);
+  for_each_plane(fine.n[2], fine.shared, [&](int k) {
+    const std::size_t first = static_cast<std::size_t>(k) * per_plane;
     double s = 0;
     for (std::size_t p = first; p < first + per_plane; ++p) s += a[p] * b[p];
-    plane_sums_[static_cast<std::size_t>(kk)] = s;
-  }
-  double sum = 0;
-  for (const double s : plane_sums_) sum += s;
-  return sum;
+    plane_sums[static_cast<std::size_t>(k)] = s;
+  });
+  return sum_in_order(plane_sums);
 }
 
 MultigridResult ThreadedMultigrid::solve(const std::vector<double>& b, std::vector<double>& x,
                                          double tolerance, int max_iterations) {
-  Level& fine = levels_.front();
+  const Level& fine = levels_.front();
   const std::size_t n = fine.cells();
+  if (b.size() != n || x.size() != n) throw std::logic_error("ThreadedMultigrid: vector size");
   r_.resize(n);
   z_.resize(n);
   p_.resize(n);
   q_.resize(n);
+  for (auto& sums : plane_sums_) sums.resize(static_cast<std::size_t>(fine.n[2]));
   MultigridResult result;
-  const double b_norm = std::sqrt(dot(b, b, fine));
+  // One parallel region for the whole solve: its phases are separated by the barriers of their
+  // loops, not by a fork and join each (about 1.5 us more each on two threads, and a solve on
+  // the 24 x 6 x 240 grid has about 25 phases per iteration: BENCHMARKS.md).
+#pragma omp parallel if (fine.shared)
+  {
+    const MultigridResult mine = pcg(b.data(), x.data(), tolerance, max_iterations);
+    if (omp_get_thread_num() == 0) result = mine;
+  }
+  return result;
+}
+
+// The PCG iteration, run by every thread of the team: each computes the same scalars from the
+// same plane sums, so all take the same branches.
+MultigridResult ThreadedMultigrid::pcg(const double* b, double* x, double tolerance,
+                                       int max_iterations) {
+  const Level& fine = levels_.front();
+  const int planes = fine.n[2];
+  const std::size_t per_plane = plane_cells(fine);
+  MultigridResult result;
+  std::vector<double>& bb_sums = plane_sums_[0];
+  std::vector<double>& rr_sums = plane_sums_[1];
+  std::vector<double>& pq_sums = plane_sums_[2];
+  std::vector<double>& rz_sums = plane_sums_[3];
+  const double b_norm = std::sqrt(dot(b, b, bb_sums));
   if (b_norm == 0) {
-    std::fill(x.begin(), x.end(), 0.0);
+    for_each_plane(planes, fine.shared, [&](int k) {
+      std::fill_n(x + static_cast<std::size_t>(k) * per_plane, per_plane, 0.0);
+    });
     return result;
   }
-  residual(fine, x, b, r_);
-  double r_norm = std::sqrt(dot(r_, r_, fine));
+  for_each_plane(planes, fine.shared, [&](int k) {
+    residual_plane(fine, x, b, r_.data(), k, &rr_sums[static_cast<std::size_t>(k)]);
+  });
+  double r_norm = std::sqrt(sum_in_order(rr_sums));
   result.relative_residual = r_norm / b_norm;
   if (result.relative_residual <= tolerance) return result;
-  // z = M^-1 r: the V-cycle on the fine level's b
-  // z = M^-1 r: the V-cycle with r as the fine level's b and z as its x (swapped in, not
-  // copied)
-  auto precondition = [&]() {
-    std::swap(fine.b, r_);
-    std::swap(fine.x, z_);
-    vcycle(0);
-    std::swap(fine.b, r_);
-    std::swap(fine.x, z_);
-  };
-  precondition();
-  p_ = z_;
-  double rz = dot(r_, z_, fine);
-  const auto cells = static_cast<long long>(n);
+  // z = M^-1 r: the V-cycle with r as the fine level's b and z as its x
+  vcycle(0, z_.data(), r_.data());
+  for_each_plane(planes, fine.shared, [&](int k) {
+    const std::size_t first = static_cast<std::size_t>(k) * per_plane;
+    std::copy_n(z_.data() + first, per_plane, p_.data() + first);
+  });
+  double rz = dot(r_.data(), z_.data(), rz_sums);
   while (result.iterations < max_iterations) {
-    apply(fine, p_, q_);
-    const double alpha = rz / dot(p_, q_, fine);
-#pragma omp parallel for schedule(static) if (n >= kThreadedCells)
-    for (long long cc = 0; cc < cells; ++cc) {
-      const auto c = static_cast<std::size_t>(cc);
-      x[c] += alpha * p_[c];
-      r_[c] -= alpha * q_[c];
-    }
+    // q = A p, and p . q plane by plane
+    for_each_plane(planes, fine.shared, [&](int k) {
+      double s = 0;
+      for (int j = 0; j < fine.n[1]; ++j) {
+        const std::size_t row = at(fine.n, 0, j, k);
+        const Row rw(p_.data() + row, fine.lower, zero_row_.data(), fine.n, j, k, row);
+        const double* d = fine.diag.data() + row;
+        for (int i = 0; i < fine.n[0]; ++i) {
+          q_[row + i] = d[i] * rw.x[i] - rw.neighbour_sum(i);
+          s += p_[row + i] * q_[row + i];
+        }
+      }
+      pq_sums[static_cast<std::size_t>(k)] = s;
+    });
+    const double alpha = rz / sum_in_order(pq_sums);
+    // x += alpha p, r -= alpha q, and r . r plane by plane
+    for_each_plane(planes, fine.shared, [&](int k) {
+      const std::size_t first = static_cast<std::size_t>(k) * per_plane;
+      double s = 0;
+      for (std::size_t c = first; c < first + per_plane; ++c) {
+        x[c] += alpha * p_[c];
+        r_[c] -= alpha * q_[c];
+        s += r_[c] * r_[c];
+      }
+      rr_sums[static_cast<std::size_t>(k)] = s;
+    });
     ++result.iterations;
-    r_norm = std::sqrt(dot(r_, r_, fine));
+    r_norm = std::sqrt(sum_in_order(rr_sums));
     result.relative_residual = r_norm / b_norm;
     if (result.relative_residual <= tolerance) break;
-    precondition();
-    const double rz_new = dot(r_, z_, fine);
+    vcycle(0, z_.data(), r_.data());
+    const double rz_new = dot(r_.data(), z_.data(), rz_sums);
     const double beta = rz_new / rz;
     rz = rz_new;
-#pragma omp parallel for schedule(static) if (n >= kThreadedCells)
-    for (long long cc = 0; cc < cells; ++cc) {
-      const auto c = static_cast<std::size_t>(cc);
-      p_[c] = z_[c] + beta * p_[c];
-    }
+    for_each_plane(planes, fine.shared, [&](int k) {
+      const std::size_t first = static_cast<std::size_t>(k) * per_plane;
+      for (std::size_t c = first; c < first + per_plane; ++c) p_[c] = z_[c] + beta * p_[c];
+    });
   }
   return result;
 }

@@ -51,25 +51,31 @@ class ThreadedMultigrid {
     // entry past the last cell, 0, so that the +x coupling of every cell is lower[0][c + 1].
     std::array<std::vector<double>, 3> lower;
     std::vector<double> x, b, r;
+    bool shared = false;  // its loops over the planes shared by the solve's threads
     [[nodiscard]] std::size_t cells() const {
       return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) *
              static_cast<std::size_t>(n[2]);
     }
   };
+  static std::size_t plane_cells(const Level& l);
   void coarsen(std::size_t level);
-  void smooth(Level& l, int colour) const;
-  void smooth_from_zero(Level& l) const;
-  void residual(const Level& l, const std::vector<double>& x, const std::vector<double>& b,
-                std::vector<double>& r) const;
-  void vcycle(std::size_t level);
-  void apply(const Level& l, const std::vector<double>& x, std::vector<double>& y) const;
-  double dot(const std::vector<double>& a, const std::vector<double>& b, const Level& l);
+  void smooth(const Level& l, double* x, const double* b, int colour) const;
+  void smooth_from_zero(const Level& l, double* x, const double* b) const;
+  void residual_plane(const Level& l, const double* x, const double* b, double* r, int k,
+                      double* r_dot_r) const;
+  void restrict_residual(std::size_t level, const double* x, const double* b);
+  void vcycle(std::size_t level, double* x, const double* b);
+  // a . b over the fine level, its plane sums in PLANE_SUMS (one array per use, so that no
+  // thread writes the sums another may still be adding)
+  double dot(const double* a, const double* b, std::vector<double>& plane_sums);
+  MultigridResult pcg(const double* b, double* x, double tolerance, int max_iterations);
 
   std::vector<Level> levels_;
   BandedCholesky coarsest_;
   std::vector<double> coarse_work_;
   std::vector<double> zero_row_;  // the coupling of a row at the high end of y or z to beyond
-  std::vector<double> r_, z_, p_, q_, plane_sums_;
+  std::vector<double> r_, z_, p_, q_;
+  std::array<std::vector<double>, 4> plane_sums_;  // of b . b, r . r, p . q, r . z
 };
 
 }  // namespace rodbed

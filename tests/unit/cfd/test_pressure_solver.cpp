@@ -174,13 +174,14 @@ INSTANTIATE_TEST_SUITE_P(LargestExtentOnEachAxis, PressureSolvers,
                                            // four levels of the threaded V-cycle, odd extents
                                            std::array<int, 3>{24, 5, 41}));
 
-// The threaded V-cycle's sums run in a fixed order: one thread and two give the same bits.
-TEST(PressureSolver, ThreadedMultigridGivesTheSameBitsOnOneAndTwoThreads) {
+// The threaded V-cycle's sums run in a fixed order: one, two and three threads (60 planes of
+// the fine level, 30 of the next, run on one thread) give the same bits.
+TEST(PressureSolver, ThreadedMultigridGivesTheSameBitsOnOneTwoAndThreeThreads) {
   const std::array<int, 3> cells{24, 6, 60};
   const PressureSolver::System s = random_pressure_system(cells, 9);
   std::vector<std::vector<double>> solutions;
   const int before = omp_get_max_threads();
-  for (const int threads : {1, 2}) {
+  for (const int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     PressureSolver solver(cells, 1e-10, 500, PressureMethod::threaded_multigrid);
     solver.set_matrix(s);
@@ -190,8 +191,9 @@ TEST(PressureSolver, ThreadedMultigridGivesTheSameBitsOnOneAndTwoThreads) {
     solutions.push_back(x);
   }
   omp_set_num_threads(before);
-  for (std::size_t c = 0; c < solutions[0].size(); ++c)
-    ASSERT_EQ(solutions[0][c], solutions[1][c]) << c;
+  for (std::size_t t = 1; t < solutions.size(); ++t)
+    for (std::size_t c = 0; c < solutions[0].size(); ++c)
+      ASSERT_EQ(solutions[0][c], solutions[t][c]) << t + 1 << " threads, cell " << c;
 }
 
 // The matrix is symmetric, and the threaded V-cycle keeps the couplings to the lower neighbours
