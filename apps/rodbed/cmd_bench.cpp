@@ -89,6 +89,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
   const int sub = coupler.dem_substeps();
   const long long macro = std::max<long long>(1, (opts.steps + sub - 1) / sub);
   TimingBreakdown timing;
+  const std::size_t builds0 = dem.neighbour_builds();
   const auto t0 = std::chrono::steady_clock::now();
   for (long long m = 0; m < macro; ++m) {
     coupler.step();
@@ -102,7 +103,9 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
   const double dem_steps = static_cast<double>(macro) * sub;
   const double psps = dem_steps * static_cast<double>(rods) / wall;
   std::cout << fmt::format("wall time          {:.3f} s\n", wall);
-  std::cout << fmt::format("gas steps          {} ({} DEM sub-steps each)\n", macro, sub);
+  const std::size_t builds = dem.neighbour_builds() - builds0;
+  std::cout << fmt::format("gas steps          {} ({} DEM sub-steps each), neighbour builds {}\n",
+                           macro, sub, builds);
   std::cout << fmt::format(
       "particle-steps/s   {:.4g} per DEM sub-step, gas and coupling included\n", psps);
   std::cout << fmt::format("vs DPMFoam         {:.1f}x its {:.2g}\n",
@@ -119,6 +122,7 @@ int bench_coupled(const Case& c, DemSystem& dem, const std::optional<GasFields>&
                      {"processes", comm.size()},
                      {"gas_steps", macro},
                      {"dem_substeps", sub},
+                     {"neighbour_builds", builds},
                      {"wall_s", wall},
                      {"particle_steps_per_s", psps},
                      {"ratio_to_dpmfoam", psps / kDpmFoamParticleStepsPerSecond},

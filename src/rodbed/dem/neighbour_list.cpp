@@ -174,16 +174,22 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
       const int cy = grid.coord(ri[1], grid.origin[1], grid.ny);
       const int cz = grid.coord(ri[2], grid.origin[2], grid.nz);
       mine.clear();
+      // A slot is its rod's place in the grid's items (cells in index order), so the partners
+      // after slot a (each pair is listed once, by its first slot) lie in a's own cell after a
+      // and in the neighbour cells of larger index: 13 of the 26. Met in slot order, so `mine`
+      // comes out sorted.
+      const std::uint32_t own = grid.index(cx, cy, cz);
       for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, grid.nz - 1); ++z)
         for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y)
           for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, grid.nx - 1); ++x) {
             const std::uint32_t c = grid.index(x, y, z);
-            for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
-              const std::uint32_t j = grid.items[k];
-              const std::uint32_t b = slot[j];
+            if (c < own) continue;
+            const std::uint32_t first =
+                c == own ? static_cast<std::uint32_t>(a) + 1 : grid.start[c];
+            for (std::uint32_t b = first; b < grid.start[c + 1]; ++b) {
+              const std::uint32_t j = grid.items[b];
               // Across a cut the pair is listed once, by the owner of its smaller-ID rod (whose
               // records carry its spring, dem/rod_distribution.hpp); never for two ghosts.
-              if (b <= a) continue;
               if ((ghost || j >= ps.n_owned) && (ps.id[i] < ps.id[j] ? ghost : j >= ps.n_owned))
                 continue;
               const RodShape& sj = ps.shapes[ps.shape[j]];
@@ -198,7 +204,6 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
               if (d.squaredNorm() < reach * reach) mine.push_back(b);
             }
           }
-      std::sort(mine.begin(), mine.end());
       begin[a + 1] = static_cast<std::uint32_t>(mine.size());
       out.insert(out.end(), mine.begin(), mine.end());
       std::uint32_t nw = 0;
@@ -225,18 +230,25 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   }
 
   owner.resize(partner.size());
-  for (std::size_t a = 0; a < n; ++a)
+  const auto slots = static_cast<long long>(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long aa = 0; aa < slots; ++aa) {
+    const auto a = static_cast<std::size_t>(aa);
     std::fill(owner.begin() + begin[a], owner.begin() + begin[a + 1],
               static_cast<std::uint32_t>(a));
+  }
 
   // Carry the history over by global IDs.
   history.assign(partner.size(), Vec3::Zero());
   touching.assign(partner.size(), 0);
   wall_history.assign(2 * wall.size(), Vec3::Zero());
   wall_touching.assign(2 * wall.size(), 0);
+  // Each slot's records are its own: the slots over threads.
   if (!pair_hist.empty()) {
-    for (std::size_t s = 0; s < n; ++s)
-      for (std::uint32_t k = begin[s]; k < begin[s + 1]; ++k) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long ss = 0; ss < slots; ++ss)
+      for (std::uint32_t k = begin[ss]; k < begin[ss + 1]; ++k) {
+        const auto s = static_cast<std::size_t>(ss);
         const std::int64_t a = ps.id[order[s]], b = ps.id[order[partner[k]]];
         const PairKey key{std::min(a, b), std::max(a, b)};
         auto it = std::lower_bound(pair_hist.begin(), pair_hist.end(), key,
@@ -248,9 +260,11 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
       }
   }
   if (!wall_hist.empty()) {
-    for (std::size_t s = 0; s < n; ++s)
-      for (std::uint32_t k = wall_begin[s]; k < wall_begin[s + 1]; ++k)
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long ss = 0; ss < slots; ++ss)
+      for (std::uint32_t k = wall_begin[ss]; k < wall_begin[ss + 1]; ++k)
         for (std::int32_t e = 0; e < 2; ++e) {
+          const auto s = static_cast<std::size_t>(ss);
           const WallKey key{ps.id[order[s]], static_cast<std::int32_t>(wall[k]), e};
           auto it = std::lower_bound(wall_hist.begin(), wall_hist.end(), key,
                                      [](const auto& x, const WallKey& q) { return x.first < q; });
