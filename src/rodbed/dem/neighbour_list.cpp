@@ -9,29 +9,46 @@
 
 #include "rodbed/core/error.hpp"
 #include "rodbed/dem/permute.hpp"
+#include "rodbed/dem/shaft_reach.hpp"
 #include "rodbed/dem/thread_chunks.hpp"
-#include "rodbed/shape/closest_points.hpp"
 
 namespace rodbed {
 
 namespace {
 
-// Key of a pair record, smaller ID first.
-struct PairKey {
-  std::int64_t lo, hi;
-  bool operator<(const PairKey& o) const { return lo < o.lo || (lo == o.lo && hi < o.hi); }
-  bool operator==(const PairKey& o) const { return lo == o.lo && hi == o.hi; }
-};
-
-struct WallKey {
-  std::int64_t id;
-  std::int32_t wall, end;
-  bool operator<(const WallKey& o) const {
-    if (id != o.id) return id < o.id;
-    if (wall != o.wall) return wall < o.wall;
-    return end < o.end;
+// Slot of a rod by its global ID: a table over the span of IDs when they are nearly dense (as
+// a run numbers them), otherwise a sorted list.
+class SlotsById {
+ public:
+  static constexpr std::uint32_t kNone = 0xffffffffU;
+  SlotsById(const std::vector<std::int64_t>& ids, const std::vector<std::uint32_t>& slot) {
+    if (ids.empty()) return;
+    const auto [lo, hi] = std::minmax_element(ids.begin(), ids.end());
+    first_ = *lo;
+    const auto span = static_cast<std::uint64_t>(*hi - *lo) + 1;
+    if (span <= 4 * static_cast<std::uint64_t>(ids.size()) + 64) {
+      table_.assign(span, kNone);
+      for (std::size_t i = 0; i < ids.size(); ++i)
+        table_[static_cast<std::size_t>(ids[i] - first_)] = slot[i];
+      return;
+    }
+    sorted_.reserve(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) sorted_.emplace_back(ids[i], slot[i]);
+    std::sort(sorted_.begin(), sorted_.end());
   }
-  bool operator==(const WallKey& o) const { return id == o.id && wall == o.wall && end == o.end; }
+  std::uint32_t operator()(std::int64_t id) const {
+    if (!table_.empty()) {
+      if (id < first_ || static_cast<std::uint64_t>(id - first_) >= table_.size()) return kNone;
+      return table_[static_cast<std::size_t>(id - first_)];
+    }
+    const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::make_pair(id, 0U));
+    return it != sorted_.end() && it->first == id ? it->second : kNone;
+  }
+
+ private:
+  std::int64_t first_ = 0;
+  std::vector<std::uint32_t> table_;
+  std::vector<std::pair<std::int64_t, std::uint32_t>> sorted_;
 };
 
 // Uniform cell grid over the bounding box of the rod centres, cells at least `cell` wide.
@@ -114,22 +131,6 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
     cap_plus_[i] = ps.position[i] + h * ps.axis[i];
   }
 
-  // History to carry, sorted by key for binary search.
-  std::vector<std::pair<PairKey, Vec3>> pair_hist;
-  std::vector<std::pair<WallKey, Vec3>> wall_hist;
-  for (const auto& r : carry) {
-    if (r.id_j >= 0)
-      pair_hist.push_back(
-          {{std::min(r.id_i, r.id_j), std::max(r.id_i, r.id_j)},
-           r.id_i < r.id_j ? r.tangential_displacement : Vec3(-r.tangential_displacement)});
-    else
-      wall_hist.push_back({{r.id_i, r.wall, r.end}, r.tangential_displacement});
-  }
-  std::sort(pair_hist.begin(), pair_hist.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::sort(wall_hist.begin(), wall_hist.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-
   begin.assign(n + 1, 0);
   wall_begin.assign(n + 1, 0);
   partner.clear();
@@ -156,13 +157,30 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
   // Each thread collects the partners of a contiguous range of slots; concatenated in order.
   std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(threads));
   std::vector<std::vector<std::uint32_t>> found_walls(static_cast<std::size_t>(threads));
+  // The rods' records by slot (shaft_reach.hpp), so that a cell's candidates lie side by side.
+  slot_geometry_.resize(8 * n);
+  const bool any_ghosts = ps.n_owned < n;
 #pragma omp parallel num_threads(threads)
   {
+#pragma omp for schedule(static)
+    for (long long bb = 0; bb < static_cast<long long>(n); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      const std::size_t j = order[b];
+      const RodShape& sj = ps.shapes[ps.shape[j]];
+      double* g = slot_geometry_.data() + 8 * b;
+      for (int d = 0; d < 3; ++d) {
+        g[d] = ps.position[j][d];
+        g[3 + d] = ps.axis[j][d];
+      }
+      g[6] = sj.half_shaft();
+      g[7] = sj.radius;
+    }
     const int t = omp_get_thread_num();
     const Chunk ch = thread_chunk(n, t, threads);
     auto& out = found[static_cast<std::size_t>(t)];
     auto& out_w = found_walls[static_cast<std::size_t>(t)];
-    std::vector<std::uint32_t> mine;
+    std::vector<std::uint32_t> mine, candidates;
+    const double* geom = slot_geometry_.data();
     for (std::size_t a = ch.begin; a < ch.end; ++a) {
       const std::size_t i = order[a];
       // Ghosts (rods past n_owned, owned by another process) meet owned rods only: a pair of
@@ -170,40 +188,57 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
       const bool ghost = i >= ps.n_owned;
       const RodShape& si = ps.shapes[ps.shape[i]];
       const Vec3& ri = ps.position[i];
+      const double* gi = geom + 8 * a;
       const int cx = grid.coord(ri[0], grid.origin[0], grid.nx);
       const int cy = grid.coord(ri[1], grid.origin[1], grid.ny);
       const int cz = grid.coord(ri[2], grid.origin[2], grid.nz);
-      mine.clear();
       // A slot is its rod's place in the grid's items (cells in index order), so the partners
       // after slot a (each pair is listed once, by its first slot) lie in a's own cell after a
       // and in the neighbour cells of larger index: 13 of the 26. Met in slot order, so `mine`
       // comes out sorted.
       const std::uint32_t own = grid.index(cx, cy, cz);
-      for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, grid.nz - 1); ++z)
-        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y)
-          for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, grid.nx - 1); ++x) {
+      const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, grid.nz - 1);
+      const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, grid.ny - 1);
+      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, grid.nx - 1);
+      const auto first_of = [&](std::uint32_t c) {
+        return c == own ? static_cast<std::uint32_t>(a) + 1 : grid.start[c];
+      };
+      std::size_t most = 0;
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) {
+            const std::uint32_t c = grid.index(x, y, z);
+            if (c >= own) most += grid.start[c + 1] - first_of(c);
+          }
+      candidates.resize(most);
+      // Centres closer than the reach plus both half shafts: written always, kept when they
+      // pass (whether a pair passes is a coin toss for the branch predictor).
+      std::size_t kept = 0;
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) {
             const std::uint32_t c = grid.index(x, y, z);
             if (c < own) continue;
-            const std::uint32_t first =
-                c == own ? static_cast<std::uint32_t>(a) + 1 : grid.start[c];
-            for (std::uint32_t b = first; b < grid.start[c + 1]; ++b) {
-              const std::uint32_t j = grid.items[b];
-              // Across a cut the pair is listed once, by the owner of its smaller-ID rod (whose
-              // records carry its spring, dem/rod_distribution.hpp); never for two ghosts.
-              if ((ghost || j >= ps.n_owned) && (ps.id[i] < ps.id[j] ? ghost : j >= ps.n_owned))
-                continue;
-              const RodShape& sj = ps.shapes[ps.shape[j]];
-              const Vec3 rij = ps.position[j] - ri;
-              const double reach = si.radius + sj.radius + skin;
-              const double bound = reach + si.half_shaft() + sj.half_shaft();
-              if (rij.squaredNorm() >= bound * bound) continue;
-              double ti, tj;
-              closest_shaft_parameters(rij, ps.axis[i], si.half_shaft(), ps.axis[j],
-                                       sj.half_shaft(), ti, tj);
-              const Vec3 d = rij + tj * ps.axis[j] - ti * ps.axis[i];
-              if (d.squaredNorm() < reach * reach) mine.push_back(b);
+            for (std::uint32_t b = first_of(c); b < grid.start[c + 1]; ++b) {
+              const double* gj = geom + 8 * std::size_t{b};
+              const double dx = gj[0] - gi[0], dy = gj[1] - gi[1], dz = gj[2] - gi[2];
+              const double reach = gi[7] + gj[7] + skin;
+              const double bound = reach + gi[6] + gj[6];
+              bool pass = dx * dx + dy * dy + dz * dz < bound * bound;
+              if (any_ghosts) {
+                // Across a cut the pair is listed once, by the owner of its smaller-ID rod
+                // (whose records carry its spring, dem/rod_distribution.hpp); never for two
+                // ghosts.
+                const std::uint32_t j = grid.items[b];
+                if ((ghost || j >= ps.n_owned) && (ps.id[i] < ps.id[j] ? ghost : j >= ps.n_owned))
+                  pass = false;
+              }
+              candidates[kept] = b;
+              kept += pass ? 1 : 0;
             }
           }
+      mine.clear();
+      shafts_within_reach(geom, static_cast<std::uint32_t>(a), candidates.data(), kept, skin, mine);
       begin[a + 1] = static_cast<std::uint32_t>(mine.size());
       out.insert(out.end(), mine.begin(), mine.end());
       std::uint32_t nw = 0;
@@ -238,41 +273,40 @@ void NeighbourList::build(const ParticleStore& ps, const std::vector<Wall>& wall
               static_cast<std::uint32_t>(a));
   }
 
-  // Carry the history over by global IDs.
+  // Carry the history over by global IDs: each record to its pair's place in the new list (the
+  // row of its first slot, found among the row's few sorted partners). The first record of a
+  // pair or wall end counts, should the carry hold two.
   history.assign(partner.size(), Vec3::Zero());
   touching.assign(partner.size(), 0);
   wall_history.assign(2 * wall.size(), Vec3::Zero());
   wall_touching.assign(2 * wall.size(), 0);
-  // Each slot's records are its own: the slots over threads.
-  if (!pair_hist.empty()) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long long ss = 0; ss < slots; ++ss)
-      for (std::uint32_t k = begin[ss]; k < begin[ss + 1]; ++k) {
-        const auto s = static_cast<std::size_t>(ss);
-        const std::int64_t a = ps.id[order[s]], b = ps.id[order[partner[k]]];
-        const PairKey key{std::min(a, b), std::max(a, b)};
-        auto it = std::lower_bound(pair_hist.begin(), pair_hist.end(), key,
-                                   [](const auto& e, const PairKey& q) { return e.first < q; });
-        if (it != pair_hist.end() && it->first == key) {
-          history[k] = a < b ? it->second : Vec3(-it->second);
-          touching[k] = 1;
-        }
+  if (carry.empty()) return;
+  const SlotsById slot_of(ps.id, slot);
+  for (const ContactRecord& r : carry) {
+    const std::uint32_t si = slot_of(r.id_i);
+    if (si == SlotsById::kNone) continue;
+    if (r.id_j >= 0) {
+      const std::uint32_t sj = slot_of(r.id_j);
+      if (sj == SlotsById::kNone) continue;
+      const std::uint32_t first = std::min(si, sj), second = std::max(si, sj);
+      const auto row_begin = partner.begin() + begin[first];
+      const auto row_end = partner.begin() + begin[first + 1];
+      const auto it = std::lower_bound(row_begin, row_end, second);
+      if (it == row_end || *it != second) continue;
+      const auto k = static_cast<std::size_t>(it - partner.begin());
+      if (touching[k] != 0) continue;
+      // the record's displacement is of id_j relative to id_i; the list's of partner to row
+      const bool same_way = (r.id_i < r.id_j) == (ps.id[order[first]] < ps.id[order[second]]);
+      history[k] = same_way ? r.tangential_displacement : Vec3(-r.tangential_displacement);
+      touching[k] = 1;
+    } else if (r.end == 0 || r.end == 1) {
+      for (std::uint32_t k = wall_begin[si]; k < wall_begin[si + 1]; ++k) {
+        const std::size_t e = 2 * std::size_t{k} + static_cast<std::size_t>(r.end);
+        if (static_cast<std::int32_t>(wall[k]) != r.wall || wall_touching[e] != 0) continue;
+        wall_history[e] = r.tangential_displacement;
+        wall_touching[e] = 1;
       }
-  }
-  if (!wall_hist.empty()) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long long ss = 0; ss < slots; ++ss)
-      for (std::uint32_t k = wall_begin[ss]; k < wall_begin[ss + 1]; ++k)
-        for (std::int32_t e = 0; e < 2; ++e) {
-          const auto s = static_cast<std::size_t>(ss);
-          const WallKey key{ps.id[order[s]], static_cast<std::int32_t>(wall[k]), e};
-          auto it = std::lower_bound(wall_hist.begin(), wall_hist.end(), key,
-                                     [](const auto& x, const WallKey& q) { return x.first < q; });
-          if (it != wall_hist.end() && it->first == key) {
-            wall_history[2 * k + e] = it->second;
-            wall_touching[2 * k + e] = 1;
-          }
-        }
+    }
   }
 }
 

@@ -84,6 +84,7 @@ class NeighbourList {
   std::vector<std::int64_t> built_ids_;     // global IDs at the build (maps history to records)
   std::vector<Vec3> cap_minus_, cap_plus_;  // cap centres at the build
   std::vector<Vec3> built_position_, built_axis_;
+  std::vector<double> slot_geometry_;  // the build's records by slot (dem/shaft_reach.hpp)
 };
 
 }  // namespace rodbed
