@@ -38,6 +38,7 @@ struct PressureSolver::Direct {
   std::vector<std::size_t> band_index;  // cell (x fastest) -> row of the factor
   System matrix;
   std::vector<double> work, residual;
+  std::vector<double> row_squares;  // per row of nx cells, added in row order
 };
 
 namespace {
@@ -242,24 +243,43 @@ PressureSolveResult PressureSolver::solve_direct(const std::vector<double>& rhs,
   const auto nx = static_cast<std::size_t>(cells_[0]), ny = static_cast<std::size_t>(cells_[1]);
   const std::array<std::size_t, 3> stride{1, nx, nx * ny};
   const auto& m = d.matrix;
-  auto residual_norm = [&]() {
-    double squares = 0;
-    for (std::size_t c = 0; c < n; ++c) {
-      double ax = m.diag[c] * x[c];
-      for (std::size_t dir = 0; dir < 6; ++dir) {
-        const double coef = m.off[dir][c];
-        if (coef == 0) continue;
-        const std::size_t nb = dir % 2 == 0 ? c - stride[dir / 2] : c + stride[dir / 2];
-        ax -= coef * x[nb];
-      }
-      d.residual[c] = rhs[c] - ax;
-      squares += d.residual[c] * d.residual[c];
-    }
-    return std::sqrt(squares);
+  // Norms from the rows' sums of squares, the rows over threads and their sums added in row
+  // order: the same bits on any number of threads.
+  const auto rows = static_cast<long long>(n / nx);
+  d.row_squares.resize(static_cast<std::size_t>(rows));
+  const auto total_of_rows = [&] {
+    double total = 0;
+    for (const double s : d.row_squares) total += s;
+    return total;
   };
-  double rhs_norm = 0;
-  for (const double v : rhs) rhs_norm += v * v;
-  rhs_norm = std::sqrt(rhs_norm);
+  auto residual_norm = [&]() {
+#pragma omp parallel for schedule(static)
+    for (long long row = 0; row < rows; ++row) {
+      double squares = 0;
+      const std::size_t first = static_cast<std::size_t>(row) * nx;
+      for (std::size_t c = first; c < first + nx; ++c) {
+        double ax = m.diag[c] * x[c];
+        for (std::size_t dir = 0; dir < 6; ++dir) {
+          const double coef = m.off[dir][c];
+          if (coef == 0) continue;
+          const std::size_t nb = dir % 2 == 0 ? c - stride[dir / 2] : c + stride[dir / 2];
+          ax -= coef * x[nb];
+        }
+        d.residual[c] = rhs[c] - ax;
+        squares += d.residual[c] * d.residual[c];
+      }
+      d.row_squares[static_cast<std::size_t>(row)] = squares;
+    }
+    return std::sqrt(total_of_rows());
+  };
+#pragma omp parallel for schedule(static)
+  for (long long row = 0; row < rows; ++row) {
+    double squares = 0;
+    const std::size_t first = static_cast<std::size_t>(row) * nx;
+    for (std::size_t c = first; c < first + nx; ++c) squares += rhs[c] * rhs[c];
+    d.row_squares[static_cast<std::size_t>(row)] = squares;
+  }
+  const double rhs_norm = std::sqrt(total_of_rows());
   d.residual.resize(n);
   d.work.resize(n);
   PressureSolveResult result;
@@ -269,12 +289,20 @@ PressureSolveResult PressureSolver::solve_direct(const std::vector<double>& rhs,
   }
   // x = A^-1 rhs, then refinement steps x += A^-1 (rhs - A x) while round-off leaves the
   // residual above the tolerance.
-  std::fill(x.begin(), x.end(), 0.0);
-  d.residual = rhs;
+  const auto cells = static_cast<long long>(n);
   for (int solves = 1; solves <= std::min(max_iterations_, 4); ++solves) {
-    for (std::size_t c = 0; c < n; ++c) d.work[d.band_index[c]] = d.residual[c];
+    const std::vector<double>& from = solves == 1 ? rhs : d.residual;
+#pragma omp parallel for schedule(static)
+    for (long long cc = 0; cc < cells; ++cc) {
+      const auto c = static_cast<std::size_t>(cc);
+      d.work[d.band_index[c]] = from[c];
+    }
     d.factor.solve(d.work);
-    for (std::size_t c = 0; c < n; ++c) x[c] += d.work[d.band_index[c]];
+#pragma omp parallel for schedule(static)
+    for (long long cc = 0; cc < cells; ++cc) {
+      const auto c = static_cast<std::size_t>(cc);
+      x[c] = (solves == 1 ? 0.0 : x[c]) + d.work[d.band_index[c]];  // from x = 0
+    }
     result.iterations = solves;
     result.relative_residual = residual_norm() / rhs_norm;
     if (result.relative_residual <= tolerance_) break;
