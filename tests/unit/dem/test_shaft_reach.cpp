@@ -22,13 +22,16 @@ struct Rods {
     geom.insert(geom.end(), {r.x(), r.y(), r.z(), u.x(), u.y(), u.z(), h, radius});
   }
   [[nodiscard]] std::uint32_t size() const { return static_cast<std::uint32_t>(geom.size() / 8); }
+  [[nodiscard]] const double* record(std::uint32_t i) const {
+    return geom.data() + 8 * std::size_t{i};
+  }
 };
 
 // The shortest distance between the shafts of rods a and b, sampled at `samples` + 1 points
 // along each: at most the shaft spacing above the true one.
 double sampled_distance(const Rods& rods, std::uint32_t a, std::uint32_t b, int samples) {
-  const double* ga = rods.geom.data() + 8 * a;
-  const double* gb = rods.geom.data() + 8 * b;
+  const double* ga = rods.record(a);
+  const double* gb = rods.record(b);
   double best = 1e300;
   for (int s = 0; s <= samples; ++s)
     for (int t = 0; t <= samples; ++t) {
@@ -64,12 +67,11 @@ TEST(ShaftReach, FourAtOnceGivesTheScalarListAndBothTheSampledDistance) {
     ASSERT_EQ(fast, reference) << "rod " << a;
     for (const std::uint32_t b : candidates) {
       const bool listed = std::binary_search(reference.begin(), reference.end(), b);
-      const double reach = rods.geom[8 * a + 7] + rods.geom[8 * b + 7] + skin;
+      const double *ga = rods.record(a), *gb = rods.record(b);
+      const double reach = ga[7] + gb[7] + skin;
       (listed ? within_total : apart_total) += 1;
-      const Vec3 centres(rods.geom[8 * b] - rods.geom[8 * a],
-                         rods.geom[8 * b + 1] - rods.geom[8 * a + 1],
-                         rods.geom[8 * b + 2] - rods.geom[8 * a + 2]);
-      if (centres.norm() > reach + rods.geom[8 * a + 6] + rods.geom[8 * b + 6]) {
+      const Vec3 centres(gb[0] - ga[0], gb[1] - ga[1], gb[2] - ga[2]);
+      if (centres.norm() > reach + ga[6] + gb[6]) {
         EXPECT_FALSE(listed) << a << " " << b;  // not even the centres come within reach
         continue;
       }
