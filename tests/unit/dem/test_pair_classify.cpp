@@ -8,19 +8,14 @@
 #include <random>
 #include <vector>
 
+#include "rod_records.hpp"
 #include "rodbed/core/types.hpp"
 #include "rodbed/dem/pair_classify.hpp"
 
 namespace rodbed {
 namespace {
 
-struct Rods {
-  std::vector<double> geom;  // x y z px py pz h R per rod
-  void add(const Vec3& r, const Vec3& p, double h, double radius) {
-    const Vec3 u = p.normalized();
-    geom.insert(geom.end(), {r.x(), r.y(), r.z(), u.x(), u.y(), u.z(), h, radius});
-  }
-};
+using Rods = test::RodRecords;
 
 TEST(PairClassify, FourAtOnceAgreesWithTheScalarClosestPoints) {
   std::mt19937_64 rng(11);
@@ -59,8 +54,8 @@ TEST(PairClassify, FourAtOnceAgreesWithTheScalarClosestPoints) {
     // Round-off (fused multiply-adds in another order) moves t by far less than 1e-12 m except
     // where the minimiser is not unique (parallel shafts side by side): there both give
     // midpoints of the same overlap, so the distance is what must agree.
-    const double* gi = &rods.geom[8 * owner[k]];
-    const double* gj = &rods.geom[8 * partner[k]];
+    const double* gi = rods.record(owner[k]);
+    const double* gj = rods.record(partner[k]);
     auto dist = [&](double a, double b) {
       const Vec3 d = Vec3(gj[0], gj[1], gj[2]) + b * Vec3(gj[3], gj[4], gj[5]) -
                      Vec3(gi[0], gi[1], gi[2]) - a * Vec3(gi[3], gi[4], gi[5]);

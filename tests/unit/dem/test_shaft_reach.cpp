@@ -9,23 +9,14 @@
 #include <random>
 #include <vector>
 
+#include "rod_records.hpp"
 #include "rodbed/core/types.hpp"
 #include "rodbed/dem/shaft_reach.hpp"
 
 namespace rodbed {
 namespace {
 
-struct Rods {
-  std::vector<double> geom;  // x y z px py pz h R per rod
-  void add(const Vec3& r, const Vec3& p, double h, double radius) {
-    const Vec3 u = p.normalized();
-    geom.insert(geom.end(), {r.x(), r.y(), r.z(), u.x(), u.y(), u.z(), h, radius});
-  }
-  [[nodiscard]] std::uint32_t size() const { return static_cast<std::uint32_t>(geom.size() / 8); }
-  [[nodiscard]] const double* record(std::uint32_t i) const {
-    return geom.data() + 8 * std::size_t{i};
-  }
-};
+using Rods = test::RodRecords;
 
 // The shortest distance between the shafts of rods a and b, sampled at `samples` + 1 points
 // along each: at most the shaft spacing above the true one.
