@@ -237,10 +237,9 @@ void ThreadedMultigrid::smooth_from_zero(const Level& l, double* x, const double
   });
 }
 
-// r = b - A x on plane k; with SUMS, also the plane's r . r (cells in index order).
+// r = b - A x on plane k.
 void ThreadedMultigrid::residual_plane(const Level& l, const double* x, const double* b, double* r,
-                                       int k, double* r_dot_r) const {
-  double s = 0;
+                                       int k) const {
   for (int j = 0; j < l.n[1]; ++j) {
     const std::size_t row = at(l.n, 0, j, k);
     const Row rw(x + row, l.lower, zero_row_.data(), l.n, j, k, row);
@@ -248,10 +247,8 @@ void ThreadedMultigrid::residual_plane(const Level& l, const double* x, const do
     for (int i = 0; i < l.n[0]; ++i) {
       const double ax = d[i] * rw.x[i] - rw.neighbour_sum(i);
       r[row + i] = b[row + i] - ax;
-      s += r[row + i] * r[row + i];
     }
   }
-  if (r_dot_r != nullptr) *r_dot_r = s;
 }
 
 // The residual of level LEVEL and b_c = P^T r on the next, by coarse plane (each takes the
@@ -261,7 +258,7 @@ void ThreadedMultigrid::restrict_residual(std::size_t level, const double* x, co
   Level& c = levels_[level + 1];
   for_each_plane(c.n[2], l.shared, [&](int kc) {
     const int k_end = std::min((kc + 1) * l.ratio[2], l.n[2]);
-    for (int k = kc * l.ratio[2]; k < k_end; ++k) residual_plane(l, x, b, l.r.data(), k, nullptr);
+    for (int k = kc * l.ratio[2]; k < k_end; ++k) residual_plane(l, x, b, l.r.data(), k);
     for (int jc = 0; jc < c.n[1]; ++jc)
       for (int ic = 0; ic < c.n[0]; ++ic) {
         double s = 0;
@@ -358,8 +355,13 @@ MultigridResult ThreadedMultigrid::pcg(const double* b, double* x, double tolera
     });
     return result;
   }
+  // r = b - A x, and r . r plane by plane while the plane is in cache
   for_each_plane(planes, fine.shared, [&](int k) {
-    residual_plane(fine, x, b, r_.data(), k, &rr_sums[static_cast<std::size_t>(k)]);
+    residual_plane(fine, x, b, r_.data(), k);
+    const std::size_t first = static_cast<std::size_t>(k) * per_plane;
+    double s = 0;
+    for (std::size_t c = first; c < first + per_plane; ++c) s += r_[c] * r_[c];
+    rr_sums[static_cast<std::size_t>(k)] = s;
   });
   double r_norm = std::sqrt(sum_in_order(rr_sums));
   result.relative_residual = r_norm / b_norm;

@@ -61,8 +61,7 @@ class ThreadedMultigrid {
   void coarsen(std::size_t level);
   void smooth(const Level& l, double* x, const double* b, int colour) const;
   void smooth_from_zero(const Level& l, double* x, const double* b) const;
-  void residual_plane(const Level& l, const double* x, const double* b, double* r, int k,
-                      double* r_dot_r) const;
+  void residual_plane(const Level& l, const double* x, const double* b, double* r, int k) const;
   void restrict_residual(std::size_t level, const double* x, const double* b);
   void vcycle(std::size_t level, double* x, const double* b);
   // a . b over the fine level, its plane sums in PLANE_SUMS (one array per use, so that no
@@ -72,7 +71,6 @@ class ThreadedMultigrid {
 
   std::vector<Level> levels_;
   BandedCholesky coarsest_;
-  std::vector<double> coarse_work_;
   std::vector<double> zero_row_;  // the coupling of a row at the high end of y or z to beyond
   std::vector<double> r_, z_, p_, q_;
   std::array<std::vector<double>, 4> plane_sums_;  // of b . b, r . r, p . q, r . z
