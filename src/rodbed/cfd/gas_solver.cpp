@@ -285,117 +285,140 @@ void GasSolver::assemble_momentum(double dt) {
       const auto& vel = component(fields_, d);
       const auto& flux_d = sys.flux[ud(d)];
       const double g = settings_.gravity_on ? settings_.gravity[d] : 0.0;
-      staggered::for_each_shared(c.dims, [&](const Index3& f) {
-        const std::size_t fi = staggered::linear(c.dims, f);
-        const double eps_f = face_mean(c, fi, [&](std::size_t q) { return eps[q]; });
-        c.eps[fi] = eps_f;
-        for (auto& a : c.a) a[fi] = 0.0;
-        if (!c.solved[fi]) {  // fixed, or a ghost face its owner solves
-          c.ap[fi] = 1.0;
-          c.b[fi] = vel[fi];
-          return;
-        }
-        const Index3 fg = global(f);
-        const int m = fg[ud(d)];
-        const bool outlet_face = m == n[ud(d)];
-        const auto lo = static_cast<std::size_t>(c.cell_lo[fi]);
-        // Control volume in cells and the shares of the two cells in it: the first z face reaches
-        // down to the inlet (whole bottom row + half the second: 1.5 cells).
-        const CvShare share = detail::equation_share(d, m, n[ud(d)]);
-        const double cv = share.lo + share.hi;
-        // time term (backward Euler), drag K (implicit) with K u_s, explicit force, gravity; the
-        // exchange is the integral of the cells' values over the control volume
-        double k_int = 0, kus_int = 0, src_int = 0;
-        for (const auto& [q, w] :
-             {std::pair{c.cell_lo[fi], share.lo}, std::pair{c.cell_hi[fi], share.hi}}) {
-          if (q < 0 || w == 0.0) continue;
-          const auto qc = static_cast<std::size_t>(q);
-          const double k = fields_.exchange_coefficient[qc];
-          k_int += w * k;
-          kus_int += w * k * fields_.solids_velocity[qc][d];
-          src_int += w * fields_.explicit_source[qc][d];
-        }
-        double ap = rho * eps_f * vol * cv / dt + k_int * vol;
-        double b = rho * eps_f * vol * cv / dt * vel[fi] + kus_int * vol +
-                   vol * (src_int + cv * eps_f * rho * g);
-        // explicit stress: normal part between the two cell centres (top cell repeated above
-        // the outlet, i.e. zero gradient there)
-        const std::size_t hi_cell = outlet_face ? lo : static_cast<std::size_t>(c.cell_hi[fi]);
-        double stress = (sys.normal_stress[ud(d)][hi_cell] - sys.normal_stress[ud(d)][lo]) / h_[d];
-
-        // along d: the control-volume faces are the cell centres on either side
-        {
-          const double he2 = h_[d] * h_[d];
-          const std::size_t sd = c.stride[ud(d)];
-          // -d side: cell lo, between faces fi - sd and fi (the first z face: the inlet plane)
-          {
-            const double diff = mu * eps[lo] * vol / he2;
-            const double mflux =
-                cv > 1.0 ? rho * flux_d[fi - sd] : 0.5 * rho * (flux_d[fi - sd] + flux_d[fi]);
-            double a = diff + (mflux > 0 ? mflux : 0.0);  // inflow from below: upwind value
-            ap += a;
-            c.a[2 * ud(d)][fi] = a;
-          }
-          if (!outlet_face) {
-            const std::size_t hi = static_cast<std::size_t>(c.cell_hi[fi]);
-            const double diff = mu * eps[hi] * vol / he2;
-            const double mflux = 0.5 * rho * (flux_d[fi] + flux_d[fi + sd]);
-            double a = diff + (mflux < 0 ? -mflux : 0.0);
-            ap += a;
-            c.a[2 * ud(d) + 1][fi] = a;
-          } else if (flux_d[fi] < 0) {
-            // above the outlet: zero gradient; gas coming back in brings no momentum (as an
-            // inlet-outlet condition does), which damps backflow
-            ap += -rho * flux_d[fi];
-          }
-        }
-        // across: the control-volume faces lie on the grid edges of the pair (d, e)
+      // The faces row by row along x, the offsets of the edges and e-faces around them found
+      // once per row (per face, that index arithmetic cost as much as the equation). Per face
+      // the arithmetic is the equation's as written below, in the same order.
+      staggered::for_each_row_shared(c.dims, [&](int j, int k) {
+        const Index3 row_start{0, j, k};
+        const Index3 gr = global(row_start);
+        const std::size_t f0 = staggered::linear(c.dims, row_start);
+        // per direction e != d and side: the offsets of the edge and of the e-face at d-cell m
+        // for i = 0 (along x the edge index also moves with the side)
+        struct Across {
+          std::size_t edge = 0, face = 0;
+        };
+        std::array<std::array<Across, 2>, 3> across{};
         for (int e = 0; e < 3; ++e) {
           if (e == d) continue;
-          const auto se = ud(e);
-          const double he = h_[e];
           const auto pair = static_cast<std::size_t>(detail::edge_pair(d, e));
-          const Index3& edims = sys.edge_dims[pair];
-          const auto& fe = sys.comp[se];
-          const auto& flux_e = sys.flux[se];
-          const auto& shear = sys.shear[ud(d)][se];
-          double shear_side[2] = {0, 0};
           for (int side = 0; side <= 1; ++side) {
-            const int s = side == 0 ? -1 : 1;
-            Index3 edge = f;
-            edge[se] += side;
-            const std::size_t ei = staggered::linear(edims, edge);
-            shear_side[side] = shear[ei];
-            // side faces of the control volume are cv cells tall
-            const double diff = cv * mu * sys.edge_eps[pair][ei] * vol / (he * he);
-            // flux through the edge: the e-face fluxes of the cells on either side, weighted by
-            // their part of the control volume's height
-            const std::size_t ef_hi = staggered::linear(fe.dims, edge);  // e-face, d-cell m
-            const std::size_t ef_lo = ef_hi - fe.stride[ud(d)];          // d-cell m - 1
-            const double mflux = outlet_face
-                                     ? rho * flux_e[ef_lo]
-                                     : rho * (share.lo * flux_e[ef_lo] + share.hi * flux_e[ef_hi]);
-            const bool inflow = s * mflux < 0;
-            const int nb = fg[se] + s;
-            if (nb < 0 || nb >= n[se]) {  // boundary across e
-              if (e < 2) {
-                if (no_slip) ap += 2 * diff;  // u = 0 on the wall: ghost value -u
-              } else if (s < 0) {
-                ap += 2 * diff;  // inlet: no tangential gas velocity
-                if (inflow) ap += std::abs(mflux);
-              } else if (inflow) {
-                ap += std::abs(mflux);  // outlet: inflow blocked, carries no momentum
-              }
-              continue;
-            }
-            const double a = diff + (inflow ? std::abs(mflux) : 0.0);
-            ap += a;
-            c.a[2 * se + ud(side)][fi] = a;
+            Index3 edge = row_start;
+            edge[ud(e)] += side;
+            across[ud(e)][ud(side)] = {staggered::linear(sys.edge_dims[pair], edge),
+                                       staggered::linear(sys.comp[ud(e)].dims, edge)};
           }
-          if (!outlet_face) stress += cv * (shear_side[1] - shear_side[0]) / he;
         }
-        c.ap[fi] = ap;
-        c.b[fi] = b + vol * stress;
+        for (int i = 0; i < c.dims[0]; ++i) {
+          const std::size_t fi = f0 + static_cast<std::size_t>(i);
+          const double eps_f = face_mean(c, fi, [&](std::size_t q) { return eps[q]; });
+          c.eps[fi] = eps_f;
+          for (auto& a : c.a) a[fi] = 0.0;
+          if (!c.solved[fi]) {  // fixed, or a ghost face its owner solves
+            c.ap[fi] = 1.0;
+            c.b[fi] = vel[fi];
+            continue;
+          }
+          const Index3 fg{gr[0] + i, gr[1], gr[2]};
+          const int m = fg[ud(d)];
+          const bool outlet_face = m == n[ud(d)];
+          const auto lo = static_cast<std::size_t>(c.cell_lo[fi]);
+          // Control volume in cells and the shares of the two cells in it: the first z face
+          // reaches down to the inlet (whole bottom row + half the second: 1.5 cells).
+          const CvShare share = detail::equation_share(d, m, n[ud(d)]);
+          const double cv = share.lo + share.hi;
+          // time term (backward Euler), drag K (implicit) with K u_s, explicit force, gravity;
+          // the exchange is the integral of the cells' values over the control volume
+          double k_int = 0, kus_int = 0, src_int = 0;
+          for (const auto& [q, w] :
+               {std::pair{c.cell_lo[fi], share.lo}, std::pair{c.cell_hi[fi], share.hi}}) {
+            if (q < 0 || w == 0.0) continue;
+            const auto qc = static_cast<std::size_t>(q);
+            const double kq = fields_.exchange_coefficient[qc];
+            k_int += w * kq;
+            kus_int += w * kq * fields_.solids_velocity[qc][d];
+            src_int += w * fields_.explicit_source[qc][d];
+          }
+          double ap = rho * eps_f * vol * cv / dt + k_int * vol;
+          const double b = rho * eps_f * vol * cv / dt * vel[fi] + kus_int * vol +
+                           vol * (src_int + cv * eps_f * rho * g);
+          // explicit stress: normal part between the two cell centres (top cell repeated above
+          // the outlet, i.e. zero gradient there)
+          const std::size_t hi_cell = outlet_face ? lo : static_cast<std::size_t>(c.cell_hi[fi]);
+          double stress =
+              (sys.normal_stress[ud(d)][hi_cell] - sys.normal_stress[ud(d)][lo]) / h_[d];
+
+          // along d: the control-volume faces are the cell centres on either side
+          {
+            const double he2 = h_[d] * h_[d];
+            const std::size_t sd = c.stride[ud(d)];
+            // -d side: cell lo, between faces fi - sd and fi (the first z face: the inlet plane)
+            {
+              const double diff = mu * eps[lo] * vol / he2;
+              const double mflux =
+                  cv > 1.0 ? rho * flux_d[fi - sd] : 0.5 * rho * (flux_d[fi - sd] + flux_d[fi]);
+              const double a = diff + (mflux > 0 ? mflux : 0.0);  // inflow from below: upwind
+              ap += a;
+              c.a[2 * ud(d)][fi] = a;
+            }
+            if (!outlet_face) {
+              const std::size_t hi = static_cast<std::size_t>(c.cell_hi[fi]);
+              const double diff = mu * eps[hi] * vol / he2;
+              const double mflux = 0.5 * rho * (flux_d[fi] + flux_d[fi + sd]);
+              const double a = diff + (mflux < 0 ? -mflux : 0.0);
+              ap += a;
+              c.a[2 * ud(d) + 1][fi] = a;
+            } else if (flux_d[fi] < 0) {
+              // above the outlet: zero gradient; gas coming back in brings no momentum (as an
+              // inlet-outlet condition does), which damps backflow
+              ap += -rho * flux_d[fi];
+            }
+          }
+          // across: the control-volume faces lie on the grid edges of the pair (d, e)
+          for (int e = 0; e < 3; ++e) {
+            if (e == d) continue;
+            const auto se = ud(e);
+            const double he = h_[e];
+            const auto pair = static_cast<std::size_t>(detail::edge_pair(d, e));
+            const auto& fe = sys.comp[se];
+            const auto& flux_e = sys.flux[se];
+            const auto& shear = sys.shear[ud(d)][se];
+            const auto& edge_eps = sys.edge_eps[pair];
+            double shear_side[2] = {0, 0};
+            for (int side = 0; side <= 1; ++side) {
+              const int s = side == 0 ? -1 : 1;
+              const std::size_t ei = across[se][ud(side)].edge + static_cast<std::size_t>(i);
+              shear_side[side] = shear[ei];
+              // side faces of the control volume are cv cells tall
+              const double diff = cv * mu * edge_eps[ei] * vol / (he * he);
+              // flux through the edge: the e-face fluxes of the cells on either side, weighted
+              // by their part of the control volume's height
+              const std::size_t ef_hi = across[se][ud(side)].face + static_cast<std::size_t>(i);
+              const std::size_t ef_lo = ef_hi - fe.stride[ud(d)];  // d-cell m - 1
+              const double mflux =
+                  outlet_face ? rho * flux_e[ef_lo]
+                              : rho * (share.lo * flux_e[ef_lo] + share.hi * flux_e[ef_hi]);
+              const bool inflow = s * mflux < 0;
+              const int nb = fg[se] + s;
+              if (nb < 0 || nb >= n[se]) {  // boundary across e
+                if (e < 2) {
+                  if (no_slip) ap += 2 * diff;  // u = 0 on the wall: ghost value -u
+                } else if (s < 0) {
+                  ap += 2 * diff;  // inlet: no tangential gas velocity
+                  if (inflow) ap += std::abs(mflux);
+                } else if (inflow) {
+                  ap += std::abs(mflux);  // outlet: inflow blocked, carries no momentum
+                }
+                continue;
+              }
+              const double a = diff + (inflow ? std::abs(mflux) : 0.0);
+              ap += a;
+              c.a[2 * se + ud(side)][fi] = a;
+            }
+            if (!outlet_face) stress += cv * (shear_side[1] - shear_side[0]) / he;
+          }
+          c.ap[fi] = ap;
+          c.b[fi] = b + vol * stress;
+        }
       });
     }
   }

@@ -77,4 +77,13 @@ template <class F>
   }
 }
 
+// As for_each_shared, calling f(j, k) once per row (j, k) of the lattice: loops along x then
+// run over contiguous memory with their offsets computed once per row.
+template <class F>
+[[gnu::noinline]] void for_each_row_shared(const Index3& dims, const F& f) {
+  const int rows = dims[1] * dims[2];
+#pragma omp for schedule(static) nowait
+  for (int r = 0; r < rows; ++r) f(r % dims[1], r / dims[1]);
+}
+
 }  // namespace rodbed::staggered
