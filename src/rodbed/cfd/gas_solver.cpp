@@ -621,40 +621,49 @@ void GasSolver::correct_pressure(double dt, bool new_matrix) {
                        owned.hi[2] - owned.lo[2]};
   const Index3 to_stored{owned.lo[0] - origin_[0], owned.lo[1] - origin_[1],
                          owned.lo[2] - origin_[2]};
-  staggered::parallel_for_each(owned_n, [&](const Index3& owned_cell) {
-    const std::size_t ci = staggered::linear(owned_n, owned_cell);  // in the system
-    const Index3 cell{owned_cell[0] + to_stored[0], owned_cell[1] + to_stored[1],
-                      owned_cell[2] + to_stored[2]};
-    const std::size_t si = staggered::linear(n, cell);  // stored
-    double diag = 0;
-    double rhs = -vol * (fields_.voidage[si] - fields_.voidage_old[si]) / dt;
-    for (int d = 0; d < 3; ++d) {
-      const auto& c = momentum_->comp[ud(d)];
-      const double area = vol / h_[d];
-      const std::size_t f_lo = staggered::linear(c.dims, cell);
-      for (int side = 0; side <= 1; ++side) {
-        const std::size_t fi = side == 0 ? f_lo : f_lo + c.stride[ud(d)];
-        const double sigma = side == 1 ? 1.0 : -1.0;  // outward
-        if (!c.unknown[fi]) {
-          rhs -= sigma * momentum_->flux[ud(d)][fi];  // walls: 0; inlet: U0 A
-          continue;
+  // Row by row along x, the rows' offsets found once (see assemble_momentum).
+  const auto owned_nx = static_cast<std::size_t>(owned_n[0]);
+  const int owned_rows = owned_n[1] * owned_n[2];
+#pragma omp parallel for schedule(static)
+  for (int row = 0; row < owned_rows; ++row) {
+    const Index3 owned_start{0, row % owned_n[1], row / owned_n[1]};
+    const std::size_t c0 = staggered::linear(owned_n, owned_start);  // in the system
+    const Index3 start{to_stored[0], owned_start[1] + to_stored[1], owned_start[2] + to_stored[2]};
+    const std::size_t s0 = staggered::linear(n, start);  // stored
+    std::array<std::size_t, 3> f0{};
+    for (int d = 0; d < 3; ++d) f0[ud(d)] = staggered::linear(momentum_->comp[ud(d)].dims, start);
+    for (std::size_t i = 0; i < owned_nx; ++i) {
+      const std::size_t ci = c0 + i, si = s0 + i;
+      double diag = 0;
+      double rhs = -vol * (fields_.voidage[si] - fields_.voidage_old[si]) / dt;
+      for (int d = 0; d < 3; ++d) {
+        const auto& c = momentum_->comp[ud(d)];
+        const double area = vol / h_[d];
+        const std::size_t f_lo = f0[ud(d)] + i;
+        for (int side = 0; side <= 1; ++side) {
+          const std::size_t fi = side == 0 ? f_lo : f_lo + c.stride[ud(d)];
+          const double sigma = side == 1 ? 1.0 : -1.0;  // outward
+          if (!c.unknown[fi]) {
+            rhs -= sigma * momentum_->flux[ud(d)][fi];  // walls: 0; inlet: U0 A
+            continue;
+          }
+          const double eps_f = c.eps[fi];
+          const double coef = eps_f * area * r_[ud(d)][fi] / h_[d];
+          rhs -= sigma * eps_f * area * hat_[ud(d)][fi];
+          if (c.cell_hi[fi] < 0) {  // outlet: p_+ = 2 p_out - p_c
+            diag += 2.0 * coef;
+            rhs += 2.0 * coef * p_out;
+            sys.off[ud(2 * d + side)][ci] = 0.0;
+            continue;
+          }
+          diag += coef;
+          sys.off[ud(2 * d + side)][ci] = coef;
         }
-        const double eps_f = c.eps[fi];
-        const double coef = eps_f * area * r_[ud(d)][fi] / h_[d];
-        rhs -= sigma * eps_f * area * hat_[ud(d)][fi];
-        if (c.cell_hi[fi] < 0) {  // outlet: p_+ = 2 p_out - p_c
-          diag += 2.0 * coef;
-          rhs += 2.0 * coef * p_out;
-          sys.off[ud(2 * d + side)][ci] = 0.0;
-          continue;
-        }
-        diag += coef;
-        sys.off[ud(2 * d + side)][ci] = coef;
       }
+      sys.diag[ci] = diag;
+      sys.rhs[ci] = rhs;
     }
-    sys.diag[ci] = diag;
-    sys.rhs[ci] = rhs;
-  });
+  }
   if (new_matrix) pressure_solver_->set_matrix(sys);
   const PressureSolveResult res = solve_pressure(sys.rhs);
   report_.pressure_solves.push_back(res);
