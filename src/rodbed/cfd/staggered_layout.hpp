@@ -2,7 +2,6 @@
 // grid form an n + e_d lattice, stored x-fastest exactly as GasFields::u/v/w_index do.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -33,11 +32,6 @@ inline Index3 shifted(Index3 ijk, int d, int by) {
   return ijk;
 }
 
-inline Index3 clamped(Index3 ijk, const Index3& n) {
-  for (std::size_t d = 0; d < 3; ++d) ijk[d] = std::clamp(ijk[d], 0, n[d] - 1);
-  return ijk;
-}
-
 // Calls f(ijk) for every point of a dims lattice, x fastest.
 template <class F>
 void for_each(const Index3& dims, F&& f) {
@@ -46,39 +40,14 @@ void for_each(const Index3& dims, F&& f) {
       for (int i = 0; i < dims[0]; ++i) f(Index3{i, j, k});
 }
 
-// As for_each, with the rows (j, k) shared among the OpenMP threads: f must write only what
-// belongs to its own point (no sums across points), so the result does not depend on the
-// thread count.
-template <class F>
-void parallel_for_each(const Index3& dims, F&& f) {
-  const int rows = dims[1] * dims[2];
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r < rows; ++r) {
-    const int j = r % dims[1];
-    const int k = r / dims[1];
-    for (int i = 0; i < dims[0]; ++i) f(Index3{i, j, k});
-  }
-}
-
-// As parallel_for_each, for the threads of an enclosing parallel region: each calls it, and
-// the rows are shared as parallel_for_each shares them, with no barrier at the end (one thread
-// outside a region does every row). One region for several loops saves a fork and join per
-// loop, about 3 us on two threads, against 5-20 us of work in a loop of the paper's grid. Not
-// inlined: the loops of lambdas written inside a region compiled slower than in their own
-// function.
-template <class F>
-[[gnu::noinline]] void for_each_shared(const Index3& dims, const F& f) {
-  const int rows = dims[1] * dims[2];
-#pragma omp for schedule(static) nowait
-  for (int r = 0; r < rows; ++r) {
-    const int j = r % dims[1];
-    const int k = r / dims[1];
-    for (int i = 0; i < dims[0]; ++i) f(Index3{i, j, k});
-  }
-}
-
-// As for_each_shared, calling f(j, k) once per row (j, k) of the lattice: loops along x then
-// run over contiguous memory with their offsets computed once per row.
+// Calls f(j, k) for every row (j, k) of a dims lattice, the rows shared among the threads of an
+// enclosing parallel region as a parallel for's static split shares them, with no barrier at
+// the end (one thread outside a region does every row). f must write only what belongs to its
+// row, so the result does not depend on the thread count. Its loops along x then run over
+// contiguous memory with their offsets computed once per row. One region for several loops
+// saves a fork and join per loop, about 3 us on two threads, against 5-20 us of work in a loop
+// of the paper's grid. Not inlined: loops of lambdas written inside a region compiled slower
+// than in their own function.
 template <class F>
 [[gnu::noinline]] void for_each_row_shared(const Index3& dims, const F& f) {
   const int rows = dims[1] * dims[2];
